@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(jcf_render VERSION 0.1.0 LANGUAGES CXX)
+
+# Configurable rendering effects for mobile molecule visualization:
+# an offline JCF -> shader bundle compiler (jcfc) and a thin GLES 3.0 runtime.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(JCF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(JCF_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(JCF_BUILD_TESTS "Build the test suite" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+include(cmake/ProjectWarnings.cmake)
+include(cmake/Sanitizers.cmake)
+
+find_package(nlohmann_json 3.11 REQUIRED CONFIG)
+
+add_subdirectory(compiler)
+
+if(JCF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

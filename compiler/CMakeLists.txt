@@ -1,0 +1,2 @@
+add_subdirectory(jcf)
+add_subdirectory(cli)
