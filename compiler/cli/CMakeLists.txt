@@ -1,0 +1,9 @@
+add_library(jcf_cli STATIC cli_args.cpp check_command.cpp)
+target_include_directories(jcf_cli PUBLIC ${PROJECT_SOURCE_DIR}/compiler)
+target_link_libraries(jcf_cli PUBLIC jcf_model)
+jcf_project_warnings(jcf_cli)
+
+add_executable(jcfc main.cpp)
+target_compile_definitions(jcfc PRIVATE JCF_VERSION="${PROJECT_VERSION}")
+target_link_libraries(jcfc PRIVATE jcf_cli)
+jcf_project_warnings(jcfc)

@@ -1,0 +1,32 @@
+#pragma once
+// Command-line parsing for jcfc: the first stage of its pipeline.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace jcf::cli {
+
+enum class Command { Help, Version, Check };
+
+struct CheckOptions {
+  std::vector<std::string> files;
+  bool json = false;
+  bool summary = false;
+  bool warningsAsErrors = false;
+};
+
+struct Args {
+  Command command = Command::Help;
+  CheckOptions check;
+};
+
+struct ArgsResult {
+  std::optional<Args> args;
+  std::string error;  // usage error, when args is empty
+};
+
+ArgsResult parseArgs(const std::vector<std::string>& argv);
+std::string usageText();
+
+}  // namespace jcf::cli

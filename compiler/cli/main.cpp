@@ -1,0 +1,32 @@
+// jcfc: reads a JCF and (so far) validates it. The pipeline reads top to bottom:
+// args -> input (JSON with positions) -> validated model -> output.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/check_command.h"
+#include "cli/cli_args.h"
+
+#ifndef JCF_VERSION
+#define JCF_VERSION "0.0.0"
+#endif
+
+int main(int argc, char** argv) {
+  std::vector<std::string> arguments(argv + 1, argv + argc);
+  jcf::cli::ArgsResult parsed = jcf::cli::parseArgs(arguments);
+  if (!parsed.args) {
+    std::cerr << "jcfc: " << parsed.error << "\n\n" << jcf::cli::usageText();
+    return 2;
+  }
+  switch (parsed.args->command) {
+    case jcf::cli::Command::Help:
+      std::cout << jcf::cli::usageText();
+      return 0;
+    case jcf::cli::Command::Version:
+      std::cout << "jcfc " << JCF_VERSION << "\n";
+      return 0;
+    case jcf::cli::Command::Check:
+      return jcf::cli::runCheck(parsed.args->check, std::cout);
+  }
+  return 2;
+}

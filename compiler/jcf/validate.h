@@ -1,0 +1,30 @@
+#pragma once
+// Turns a parsed JSON document into the typed Config, reporting every problem at once.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "jcf/diagnostic.h"
+#include "jcf/json_document.h"
+#include "jcf/model.h"
+
+namespace jcf {
+
+inline constexpr std::size_t kMaxLights = 8;
+
+// Returns the Config when the document has no errors (warnings allowed).
+std::optional<Config> validateConfig(const JsonDocument& document, const std::string& fileName,
+                                     Diagnostics& diagnostics);
+
+struct LoadResult {
+  std::optional<Config> config;  // set when valid
+  Diagnostics diagnostics;       // sorted by position
+};
+
+// Parse + validate JCF text; `fileName` is only used in diagnostics.
+LoadResult loadConfigText(std::string_view text, const std::string& fileName);
+// Reads the file first; an unreadable file is an error diagnostic, never an exception.
+LoadResult loadConfigFile(const std::string& path);
+
+}  // namespace jcf

@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED CONFIG)
+include(GoogleTest)
+
+# Unit and golden tests of the JCF front end.
+add_executable(jcf_tests
+  jcf/json_document_test.cpp
+  jcf/validate_test.cpp
+  jcf/golden_test.cpp)
+target_link_libraries(jcf_tests PRIVATE jcf_model GTest::gtest_main)
+target_compile_definitions(jcf_tests PRIVATE
+  JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  JCF_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/jcf/bad")
+jcf_project_warnings(jcf_tests)
+gtest_discover_tests(jcf_tests DISCOVERY_TIMEOUT 60)
+
+# The jcfc command line: exit codes, text and JSON output, the paper configs.
+add_test(NAME jcfc_cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_cli_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
+
+add_subdirectory(fuzz)
