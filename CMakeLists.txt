@@ -26,6 +26,11 @@ find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 
 add_subdirectory(compiler)
 
+option(JCF_BUILD_BENCH "Build the benchmarks" ON)
+if(JCF_BUILD_BENCH AND NOT JCF_SANITIZE)
+  add_subdirectory(bench)
+endif()
+
 if(JCF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

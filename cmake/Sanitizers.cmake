@@ -2,7 +2,7 @@
 # With JCF_FUZZ the same clang build also instruments our libraries for libFuzzer coverage.
 if(JCF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer -g -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(JCF_FUZZ)
