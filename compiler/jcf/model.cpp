@@ -42,8 +42,6 @@ std::string_view toString(ShadowType type) {
   return "?";
 }
 
-std::string_view toString(LightSpace space) { return space == LightSpace::View ? "view" : "world"; }
-
 std::string_view toString(Resolution resolution) {
   return resolution == Resolution::Full ? "full" : "half";
 }

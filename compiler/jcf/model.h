@@ -82,17 +82,17 @@ struct ShaderDef {
 
 enum class LightType { Point, Directional };
 enum class ShadowType { None, Hard, Soft };
-enum class LightSpace { View, World };
 
 struct Light {
   LightType type = LightType::Directional;
-  Vec3 position{1.0, 1.0, 1.0};  // bounding-sphere radii from the molecule centre (or direction)
+  // View space (x right, y up, z towards the viewer), in bounding-sphere radii from the
+  // molecule centre; for a directional light, the direction it comes from.
+  Vec3 position{1.0, 1.0, 1.0};
   Rgb8 color{255, 255, 255};
   double intensity = 1.0;
   ShadowType shadow = ShadowType::None;
   double strength = 1.0;  // shadow darkness 0..1
   bool movable = false;   // false: baked into the shaders as constants
-  LightSpace space = LightSpace::View;
 };
 
 // Objects of the molecule scene a shader can be mapped to, in drawing order.
@@ -121,7 +121,6 @@ bool isPostEffect(ShaderKind kind);
 std::string_view toString(ShaderKind kind);
 std::string_view toString(LightType type);
 std::string_view toString(ShadowType type);
-std::string_view toString(LightSpace space);
 std::string_view toString(Resolution resolution);
 
 }  // namespace jcf

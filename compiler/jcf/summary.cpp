@@ -95,8 +95,7 @@ ojson toJson(const Config& config) {
                       {"intensity", l.intensity},
                       {"shadow", toString(l.shadow)},
                       {"strength", l.strength},
-                      {"movable", l.movable},
-                      {"space", toString(l.space)}});
+                      {"movable", l.movable}});
   out["lights"] = lights;
   return out;
 }
@@ -119,8 +118,7 @@ std::string summarize(const Config& config) {
   out += "\n  lights: " + std::to_string(config.lights.size()) + "\n";
   for (const auto& l : config.lights) {
     out += "    " + std::string(toString(l.type)) + " at [" + num(l.position.x) + ", " +
-           num(l.position.y) + ", " + num(l.position.z) + "] (" + std::string(toString(l.space)) +
-           " space), colour " + rgbText(l.color) + ", intensity " + num(l.intensity) + ", shadow " +
+           num(l.position.y) + ", " + num(l.position.z) + "], colour " + rgbText(l.color) + ", intensity " + num(l.intensity) + ", shadow " +
            std::string(toString(l.shadow));
     if (l.shadow != ShadowType::None) out += " strength " + num(l.strength);
     out += l.movable ? ", movable\n" : ", fixed\n";

@@ -592,7 +592,7 @@ class ConfigReader {
       if (!expectObject(l, lp, "a light")) continue;
       checkKeys(l, lp,
                 toStrings({"type", "position", "color", "intensity", "shadow", "strength",
-                           "movable", "space"}),
+                           "movable"}),
                 "a light");
       Light light;
       std::size_t index = 0;
@@ -623,8 +623,15 @@ class ConfigReader {
         warning(child(lp, "strength"), "strength has no effect on a light without shadow",
                 "set \"shadow\" to \"hard\" or \"soft\", or remove \"strength\"");
       readBool(l, lp, "movable", light.movable);
-      if (readEnum(l, lp, "space", toStrings({"view", "world"}), index))
-        light.space = static_cast<LightSpace>(index);
+      const Vec3& q = light.position;
+      if (ok && light.type == LightType::Point && light.shadow != ShadowType::None &&
+          q.x * q.x + q.y * q.y + q.z * q.z <= 1.0) {
+        error(child(lp, "position"),
+              "a shadow-casting point light must be outside the molecule's bounding sphere "
+              "(|position| > 1 radius), or its shadow map cannot see the whole molecule",
+              "move the light further out, e.g. [2, 2, 2], or set \"shadow\": \"none\"");
+        ok = false;
+      }
       if (ok) config.lights.push_back(light);
     }
   }

@@ -11,7 +11,7 @@
 
 namespace jcf {
 
-inline constexpr std::size_t kMaxLights = 8;
+inline constexpr std::size_t kMaxLights = 4;  // light slots of the uber-shaders
 
 // Returns the Config when the document has no errors (warnings allowed).
 std::optional<Config> validateConfig(const JsonDocument& document, const std::string& fileName,

@@ -79,7 +79,6 @@ TEST(Defaults, OmittedKeysTakeTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(l.intensity, 1.0);
   EXPECT_EQ(l.shadow, ShadowType::None);
   EXPECT_FALSE(l.movable);
-  EXPECT_EQ(l.space, LightSpace::View);
 }
 
 TEST(DofLayers, FlatAndNestedFormsAreTheSame) {
