@@ -16,6 +16,9 @@ add_library(jcf_spirv STATIC
   src/check_essl.cpp
   src/spirv_module.cpp
   src/inspect.cpp
+  src/optimizer_run.cpp
+  src/precision_fixup.cpp
+  src/specialize.cpp
 )
 target_include_directories(jcf_spirv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
