@@ -19,6 +19,8 @@ add_library(jcf_spirv STATIC
   src/optimizer_run.cpp
   src/precision_fixup.cpp
   src/specialize.cpp
+  src/reflect.cpp
+  src/interface.cpp
 )
 target_include_directories(jcf_spirv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
