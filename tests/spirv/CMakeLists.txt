@@ -9,6 +9,7 @@ add_executable(spirv_stage_tests
   emit_check_test.cpp
   specialize_test.cpp
   interface_test.cpp
+  precision_test.cpp
 )
 target_link_libraries(spirv_stage_tests PRIVATE jcf_spirv GTest::gtest_main)
 if(COMMAND jcf_project_warnings)

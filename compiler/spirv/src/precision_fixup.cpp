@@ -64,19 +64,6 @@ bool valueOperands(const Instruction& inst, uint32_t glslStd, std::vector<uint32
   ids.clear();
   if (o.size() < 3) return false;
   switch (inst.opcode) {
-    case FNegate:
-    case FAdd:
-    case FSub:
-    case FMul:
-    case FDiv:
-    case FRem:
-    case FMod:
-    case VectorTimesScalar:
-    case MatrixTimesScalar:
-    case VectorTimesMatrix:
-    case MatrixTimesVector:
-    case MatrixTimesMatrix:
-    case Dot:
     case CompositeConstruct:
     case CopyObject:
       ids.assign(o.begin() + 2, o.end());
@@ -103,8 +90,30 @@ bool valueOperands(const Instruction& inst, uint32_t glslStd, std::vector<uint32
       for (size_t i = 2; i < o.size(); i += 2) ids.push_back(o[i]);
       return true;
     case ExtInst:
-      if (o.size() < 5 || o[2] != glslStd) return false;
-      ids.assign(o.begin() + 4, o.end());
+      // Arithmetic is deliberately not restored: after mem2reg a highp op
+      // fed by mediump values is indistinguishable from a mediump op whose
+      // decoration was dropped (`highp float h = m; h * h`), and guessing
+      // wrong would put highp work at mediump. Measured, see README.
+      (void)glslStd;
+      return false;
+    default:
+      return false;
+  }
+}
+
+// Ops that only move values (select a component, build a vector, forward).
+// Relaxing one of them when all its inputs are already relaxed loses nothing,
+// so glslang's highp choice on such an op (e.g. the component extracts of a
+// highp constructor `vec4(mediumpVec3, h)`) is no evidence for rule (c).
+bool isDataMovement(uint32_t opcode) {
+  switch (opcode) {
+    case CompositeExtract:
+    case CompositeConstruct:
+    case VectorShuffle:
+    case CopyObject:
+    case Load:
+    case Phi:
+    case Select:
       return true;
     default:
       return false;
@@ -118,9 +127,7 @@ Key keyOf(const Instruction& inst) {
   return {inst.opcode, ext, inst.operands[0]};
 }
 
-}  // namespace
-
-size_t restoreRelaxedPrecision(Words& words, uint32_t firstNewId) {
+struct Scan {
   std::unordered_set<uint32_t> relaxed;
   std::unordered_set<uint32_t> constants;
   std::unordered_set<uint32_t> precisionTypes;
@@ -128,58 +135,64 @@ size_t restoreRelaxedPrecision(Words& words, uint32_t firstNewId) {
   size_t annotationEnd = 0;  // word offset after the last annotation
   size_t firstTypeOffset = 0;
   std::vector<Instruction> body;  // instructions inside functions
+  std::vector<uint32_t> ids;      // scratch
 
-  bool inFunctions = false;
-  const bool ok = forEachInstruction(words, [&](const Instruction& inst) {
-    const auto& o = inst.operands;
-    switch (inst.opcode) {
-      case ExtInstImport:
-        if (o.size() >= 2 && inst.stringAt(1) == "GLSL.std.450") glslStd = o[0];
-        break;
-      case Decorate:
-        if (o.size() >= 2 && o[1] == kDecorationRelaxedPrecision) relaxed.insert(o[0]);
-        annotationEnd = inst.offset + 1 + o.size();
-        break;
-      case MemberDecorate:
-      case DecorationGroup:
-      case GroupDecorate:
-      case GroupMemberDecorate:
-      case DecorateId:
-        annotationEnd = inst.offset + 1 + o.size();
-        break;
-      case TypeFloat:
-        if (o.size() >= 2 && o[1] == 32) precisionTypes.insert(o[0]);
-        break;
-      case TypeVector:
-        if (o.size() >= 2 && precisionTypes.count(o[1]) != 0) precisionTypes.insert(o[0]);
-        break;
-      case TypeImage:
-      case TypeSampledImage:  // a sampler's precision is its result's precision
-        if (!o.empty()) precisionTypes.insert(o[0]);
-        break;
-      case Undef:
-      case ConstantTrue:
-      case ConstantFalse:
-      case Constant:
-      case ConstantComposite:
-      case ConstantNull:
-        if (o.size() >= 2) constants.insert(o[1]);
-        break;
-      case Function:
-        inFunctions = true;
-        break;
-      default:
-        break;
-    }
-    if (firstTypeOffset == 0 && inst.opcode >= 19 && inst.opcode <= 39) {
-      firstTypeOffset = inst.offset;
-    }
-    if (inFunctions) body.push_back(inst);
-  });
-  if (!ok || glslStd == 0 || words.size() < 5) return 0;
+  bool scan(const Words& words) {
+    bool inFunctions = false;
+    const bool ok = forEachInstruction(words, [&](const Instruction& inst) {
+      const auto& o = inst.operands;
+      switch (inst.opcode) {
+        case ExtInstImport:
+          if (o.size() >= 2 && inst.stringAt(1) == "GLSL.std.450") glslStd = o[0];
+          break;
+        case Decorate:
+          if (o.size() >= 2 && o[1] == kDecorationRelaxedPrecision) relaxed.insert(o[0]);
+          annotationEnd = inst.offset + 1 + o.size();
+          break;
+        case MemberDecorate:
+        case DecorationGroup:
+        case GroupDecorate:
+        case GroupMemberDecorate:
+        case DecorateId:
+          annotationEnd = inst.offset + 1 + o.size();
+          break;
+        case TypeFloat:
+          if (o.size() >= 2 && o[1] == 32) precisionTypes.insert(o[0]);
+          break;
+        case TypeVector:
+          if (o.size() >= 2 && precisionTypes.count(o[1]) != 0) precisionTypes.insert(o[0]);
+          break;
+        case TypeImage:
+        case TypeSampledImage:  // a sampler's precision is its result's precision
+          if (!o.empty()) precisionTypes.insert(o[0]);
+          break;
+        case Undef:
+        case ConstantTrue:
+        case ConstantFalse:
+        case Constant:
+        case ConstantComposite:
+        case ConstantNull:
+          if (o.size() >= 2) constants.insert(o[1]);
+          break;
+        case Function:
+          inFunctions = true;
+          break;
+        default:
+          break;
+      }
+      if (firstTypeOffset == 0 && inst.opcode >= 19 && inst.opcode <= 39) {
+        firstTypeOffset = inst.offset;
+      }
+      if (inFunctions) body.push_back(inst);
+    });
+    return ok && glslStd != 0;
+  }
 
-  std::vector<uint32_t> ids;
-  auto operandsRelaxed = [&](const Instruction& inst) {
+  bool candidate(const Instruction& inst) const {
+    return inst.operands.size() >= 2 && precisionTypes.count(inst.operands[0]) != 0;
+  }
+
+  bool operandsRelaxed(const Instruction& inst) {
     if (!valueOperands(inst, glslStd, ids)) return false;
     bool any = false;
     for (uint32_t id : ids) {
@@ -188,19 +201,47 @@ size_t restoreRelaxedPrecision(Words& words, uint32_t firstNewId) {
       any = true;
     }
     return any;
-  };
-  auto candidate = [&](const Instruction& inst) {
-    return inst.operands.size() >= 2 && precisionTypes.count(inst.operands[0]) != 0;
-  };
+  }
 
-  // (c): kinds that glslang itself kept highp despite mediump operands.
-  std::set<Key> keepHighp;
-  for (const Instruction& inst : body) {
-    if (!candidate(inst) || inst.operands[1] >= firstNewId) continue;
-    if (relaxed.count(inst.operands[1]) == 0 && operandsRelaxed(inst)) {
-      keepHighp.insert(keyOf(inst));
+  // (c): arithmetic kinds that are highp despite only mediump operands.
+  void collectKeepHighp(uint32_t limit, std::set<Key>& keepHighp) {
+    for (const Instruction& inst : body) {
+      if (!candidate(inst) || inst.operands[1] >= limit || isDataMovement(inst.opcode)) continue;
+      if (relaxed.count(inst.operands[1]) == 0 && operandsRelaxed(inst)) {
+        keepHighp.insert(keyOf(inst));
+      }
     }
   }
+};
+
+// Fma is what the folder makes of FMul + FAdd: evidence on either counts.
+bool keptHighp(const std::set<Key>& keepHighp, const Key& key) {
+  if (keepHighp.count(key) != 0) return true;
+  constexpr uint32_t kGlslFma = 50;
+  const auto [opcode, ext, type] = key;
+  if (opcode == ExtInst && ext == kGlslFma) {
+    return keepHighp.count(Key{FMul, 0u, type}) != 0 || keepHighp.count(Key{FAdd, 0u, type}) != 0;
+  }
+  return false;
+}
+
+}  // namespace
+
+size_t restoreRelaxedPrecision(Words& words, uint32_t firstNewId, const Words* evidence) {
+  Scan m;
+  if (!m.scan(words) || words.size() < 5) return 0;
+  std::set<Key> keepHighp;
+  m.collectKeepHighp(firstNewId, keepHighp);
+  if (evidence != nullptr) {
+    Scan e;
+    if (e.scan(*evidence)) e.collectKeepHighp(~0u, keepHighp);
+  }
+  auto& relaxed = m.relaxed;
+  auto& body = m.body;
+  const size_t annotationEnd = m.annotationEnd;
+  const size_t firstTypeOffset = m.firstTypeOffset;
+  auto candidate = [&](const Instruction& inst) { return m.candidate(inst); };
+  auto operandsRelaxed = [&](const Instruction& inst) { return m.operandsRelaxed(inst); };
 
   std::vector<uint32_t> added;
   for (bool changed = true; changed;) {
@@ -209,7 +250,7 @@ size_t restoreRelaxedPrecision(Words& words, uint32_t firstNewId) {
       if (!candidate(inst)) continue;
       const uint32_t id = inst.operands[1];
       if (id < firstNewId || relaxed.count(id) != 0) continue;
-      if (keepHighp.count(keyOf(inst)) != 0 || !operandsRelaxed(inst)) continue;
+      if (keptHighp(keepHighp, keyOf(inst)) || !operandsRelaxed(inst)) continue;
       relaxed.insert(id);
       added.push_back(id);
       changed = true;

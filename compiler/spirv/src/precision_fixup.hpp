@@ -20,6 +20,9 @@ namespace jcf::spirv::detail {
 // source converted to highp: the copies must stay highp too).
 // Nothing that depends on a highp value is ever relaxed.
 // Returns the number of decorations added.
-size_t restoreRelaxedPrecision(Words& words, uint32_t firstNewId);
+// |evidence|, when given, is an earlier form of the same module (e.g. before
+// unrolling, when the loop body is still there once); its highp-with-mediump
+// -operands arithmetic counts for (c) too. Fma counts as FMul/FAdd.
+size_t restoreRelaxedPrecision(Words& words, uint32_t firstNewId, const Words* evidence = nullptr);
 
 }  // namespace jcf::spirv::detail

@@ -138,29 +138,32 @@ SpirvResult run(const Words& words, const std::map<uint32_t, SpecValue>& values)
           "specialize", diags)) {
     return result;
   }
-  // 4. perf passes, full unroll of [[unroll]] loops (their trip count is a
-  // constant now), perf passes again to clean up the unrolled bodies.
+  // 4. perf passes; the result is kept as precision evidence (the loop body
+  // is still there once, with glslang's precision choices).
+  if (!detail::runPasses(w, registerOptimization, "optimize", diags)) return result;
+  const Words beforeUnroll = w;
+  // 5. full unroll of [[unroll]] loops (their trip count is a constant
+  // now), perf passes again to clean up the unrolled bodies.
   if (!detail::runPasses(
           w,
           [](spvtools::Optimizer& o) {
-            o.RegisterPerformancePasses();
             o.RegisterPass(spvtools::CreateLoopUnrollPass(true));
             o.RegisterPerformancePasses();
           },
           "optimize", diags)) {
     return result;
   }
-  // 5. fixpoint-ish: the perf list again until nothing changes.
+  // 6. fixpoint-ish: the perf list again until nothing changes.
   for (int round = 0; round < kMaxExtraRounds; ++round) {
     Words next = w;
     if (!detail::runPasses(next, registerOptimization, "optimize", diags)) return result;
     if (next == w) break;
     w = std::move(next);
   }
-  // 6. SPIRV-Tools 2023.1 drops RelaxedPrecision on the instructions it
+  // 7. SPIRV-Tools 2023.1 drops RelaxedPrecision on the instructions it
   // creates (unrolled copies, #5902; fold-created Fma): put it back where
   // GLSL's precision rule says so. Ids >= the input's bound are new.
-  detail::restoreRelaxedPrecision(w, words[3]);
+  detail::restoreRelaxedPrecision(w, words[3], &beforeUnroll);
 
   if (containsSpecConstants(w)) {
     diags.push_back(detail::spirvError("specialize: specialization constants remain"));
