@@ -12,7 +12,8 @@ namespace jcf::spirv {
 // derived OpSpecConstantOp/Composite, then optimizes:
 //   perf passes -> loop-unroll(full, [[unroll]] loops only) -> perf passes
 //   -> (repeat perf passes until the module stops changing, at most 4 times)
-//   -> restore RelaxedPrecision lost by the unroller (SPIRV-Tools #5902)
+//   -> restore RelaxedPrecision the optimizer dropped on samples, loads and
+//      data movement (SPIRV-Tools #5902; arithmetic is left highp)
 //   -> validate.
 // Debug names are kept. Errors: ids that are not SpecIds of the module,
 // value kinds that do not match the constant's type (int32<->uint32 is
