@@ -1,2 +1,3 @@
 add_subdirectory(jcf)
+add_subdirectory(spirv)
 add_subdirectory(cli)

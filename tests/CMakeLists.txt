@@ -18,3 +18,4 @@ add_test(NAME jcfc_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_cli_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
 
 add_subdirectory(fuzz)
+add_subdirectory(spirv)

@@ -1,4 +1,5 @@
 # jcf_spirv: GLSL 310 es -> SPIR-V -> specialize/optimize -> ESSL 300, in process.
+find_package(Threads REQUIRED)  # glslang::OSDependent links Threads::Threads
 find_package(glslang CONFIG REQUIRED)
 find_package(SPIRV-Tools CONFIG REQUIRED)
 find_package(SPIRV-Tools-opt CONFIG REQUIRED)
