@@ -1,0 +1,77 @@
+#version 310 es
+// DoF step 3: compose sharp colour and the blurred layers by the same borders.
+// Contract: shader_src/post/README.md.
+precision highp float;
+precision highp int;
+
+#ifndef DOF_HAS_NEAR
+#define DOF_HAS_NEAR 1
+#endif
+#ifndef DOF_HAS_FAR
+#define DOF_HAS_FAR 1
+#endif
+#if !DOF_HAS_NEAR && !DOF_HAS_FAR
+#error "DoF with neither near nor far layer is the identity: do not plan the pass"
+#endif
+
+layout(constant_id = 0) const bool ORTHOGRAPHIC = false;
+#if DOF_HAS_NEAR
+layout(constant_id = 20) const float DOF_TR0 = 0.0;
+layout(constant_id = 21) const float DOF_TR1 = 0.0;
+uniform highp sampler2D uNear;  // blurred near layer, premultiplied, LINEAR
+#endif
+#if DOF_HAS_FAR
+layout(constant_id = 22) const float DOF_TR2 = 0.7;
+layout(constant_id = 23) const float DOF_TR3 = 0.9;
+uniform highp sampler2D uFar;  // blurred far layer, premultiplied, LINEAR
+#endif
+
+uniform highp sampler2D uColor;  // RGBA8 sharp scene colour (the focus layer)
+uniform highp sampler2D uDepth;  // DEPTH_COMPONENT24, NEAREST
+uniform highp vec2 uNearFar;     // near, far (view-space distances, positive)
+
+in highp vec2 vUv;
+layout(location = 0) out mediump vec4 oColor;
+
+// --- shared depth helpers (identical text in ssao.frag, dof_separate.frag, dof_compose.frag) ---
+// View distance (positive) from window depth d in [0,1].
+highp float linearViewDepth(highp float d) {
+  highp float n = uNearFar.x;
+  highp float f = uNearFar.y;
+  return ORTHOGRAPHIC ? n + d * (f - n) : (n * f) / (f - d * (f - n));
+}
+// --- end shared depth helpers ---
+
+// Blurred layer colour without premultiplication (the sharp colour where the layer is empty).
+mediump vec3 unpremultiply(mediump vec4 c, mediump vec3 fallback) {
+  return c.a > 0.0 ? c.rgb / c.a : fallback;
+}
+
+void main() {
+  highp float d = texture(uDepth, vUv).r;
+  highp float t = (linearViewDepth(d) - uNearFar.x) / (uNearFar.y - uNearFar.x);
+  mediump vec3 sharp = texture(uColor, vUv).rgb;
+  mediump vec3 result = sharp;
+#if DOF_HAS_FAR
+  // 0 up to TR2, linear across the far transition (TR2,TR3], 1 in the far layer.
+  highp float wFar = t <= DOF_TR2 ? 0.0
+                   : (DOF_TR3 > DOF_TR2 ? clamp((t - DOF_TR2) / (DOF_TR3 - DOF_TR2), 0.0, 1.0)
+                                        : 1.0);
+  result = mix(result, unpremultiply(texture(uFar, vUv), sharp), wFar);
+#endif
+#if DOF_HAS_NEAR
+  mediump vec4 nearBlur = texture(uNear, vUv);
+  mediump vec3 nearColour = unpremultiply(nearBlur, sharp);
+  if (t < DOF_TR1) {
+    // Own pixels of the near layer / near transition: by position, as the separation.
+    highp float wNear = t < DOF_TR0 ? 1.0
+                      : (DOF_TR1 > DOF_TR0 ? clamp((DOF_TR1 - t) / (DOF_TR1 - DOF_TR0), 0.0, 1.0)
+                                           : 0.0);
+    result = mix(result, nearColour, wNear);
+  } else {
+    // Near colour spread over focus/far pixels: blurred near drawn OVER with its blurred alpha.
+    result = mix(result, nearColour, nearBlur.a);
+  }
+#endif
+  oColor = vec4(result, 1.0);
+}

@@ -1,0 +1,77 @@
+#version 310 es
+#extension GL_EXT_control_flow_attributes : require
+// SSAO, random-vector variant of Filion & McNaughton (paper Section 4.2).
+// Writes occlusion in [0,1] to .r of an R8 target (full or half resolution).
+// Contract: shader_src/post/README.md.
+precision highp float;
+precision highp int;
+
+layout(constant_id = 0) const bool ORTHOGRAPHIC = false;
+layout(constant_id = 10) const float SSAO_RADIUS = 1.0;  // view units (angstrom)
+layout(constant_id = 11) const float SSAO_BIAS = 0.05;   // view units
+layout(constant_id = 12) const int SSAO_NOISE_SIZE = 4;  // uNoise is NOISE x NOISE texels
+
+// Kernel from compiler/effects (ssaoKernel + glslVec3List): "vec3(..),vec3(..),..".
+#ifndef SSAO_KERNEL
+#error "SSAO_KERNEL must be defined (comma-separated vec3 list from jcf::effects::ssaoKernel)"
+#endif
+const vec3 kKernel[] = vec3[](SSAO_KERNEL);
+const int kSamples = kKernel.length();
+
+uniform highp sampler2D uDepth;   // DEPTH_COMPONENT24, NEAREST
+uniform highp sampler2D uNormal;  // RGBA8, n * 0.5 + 0.5, alpha 0 = background
+uniform highp sampler2D uNoise;   // RGBA8, SSAO_NOISE_SIZE^2, REPEAT, NEAREST
+uniform highp vec2 uNearFar;      // near, far (view-space distances, positive)
+uniform highp vec2 uProjScale;    // persp: tan(fovY/2)*aspect, tan(fovY/2); ortho: half w, half h
+
+in highp vec2 vUv;
+layout(location = 0) out mediump vec4 oAo;
+
+// --- shared depth helpers (identical text in ssao.frag, dof_separate.frag, dof_compose.frag) ---
+// View distance (positive) from window depth d in [0,1].
+highp float linearViewDepth(highp float d) {
+  highp float n = uNearFar.x;
+  highp float f = uNearFar.y;
+  return ORTHOGRAPHIC ? n + d * (f - n) : (n * f) / (f - d * (f - n));
+}
+// --- end shared depth helpers ---
+
+// View-space position (camera looks down -z) of the pixel at uv with view distance z.
+highp vec3 viewPosition(highp vec2 uv, highp float z) {
+  highp vec2 ndc = uv * 2.0 - 1.0;
+  highp vec2 xy = ORTHOGRAPHIC ? ndc * uProjScale : ndc * uProjScale * z;
+  return vec3(xy, -z);
+}
+
+// Texture coordinate of view-space point p (inverse of viewPosition).
+highp vec2 projectToUv(highp vec3 p) {
+  highp vec2 ndc = ORTHOGRAPHIC ? p.xy / uProjScale : p.xy / (uProjScale * max(-p.z, uNearFar.x));
+  return ndc * 0.5 + 0.5;
+}
+
+void main() {
+  highp float d = texture(uDepth, vUv).r;
+  mediump vec4 normalEnc = texture(uNormal, vUv);
+  if (d >= 1.0 || normalEnc.a == 0.0) {
+    oAo = vec4(0.0, 0.0, 0.0, 1.0);  // background: no occlusion
+    return;
+  }
+  highp float z = linearViewDepth(d);
+  highp vec3 p = viewPosition(vUv, z);
+  highp vec3 n = normalize(normalEnc.xyz * 2.0 - 1.0);
+  mediump vec2 noise = texture(uNoise, gl_FragCoord.xy / float(SSAO_NOISE_SIZE)).xy * 2.0 - 1.0;
+  highp vec3 r = normalize(vec3(noise, 0.0));
+
+  highp float occlusion = 0.0;
+  [[unroll]] for (highp int i = 0; i < kSamples; ++i) {
+    highp vec3 k = reflect(kKernel[i], r);
+    k = dot(k, n) < 0.0 ? -k : k;  // into the normal's hemisphere
+    highp vec3 s = p + k * SSAO_RADIUS;
+    highp float sampleZ = -s.z;
+    highp float storedZ = linearViewDepth(texture(uDepth, projectToUv(s)).r);
+    highp float occluded = storedZ <= sampleZ - SSAO_BIAS ? 1.0 : 0.0;
+    highp float inRange = abs(z - storedZ) <= SSAO_RADIUS ? 1.0 : 0.0;
+    occlusion += occluded * inRange;
+  }
+  oAo = vec4(occlusion / float(kSamples), 0.0, 0.0, 1.0);
+}

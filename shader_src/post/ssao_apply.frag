@@ -1,0 +1,37 @@
+#version 310 es
+#extension GL_EXT_control_flow_attributes : require
+// SSAO apply: box blur of the AO buffer over SSAO_BLUR x SSAO_BLUR of its texels,
+// then colour * (1 - intensity * ao). Contract: shader_src/post/README.md.
+precision highp float;
+precision highp int;
+
+layout(constant_id = 13) const int SSAO_BLUR = 4;            // 0 or 1: no blur
+layout(constant_id = 14) const float SSAO_INTENSITY = 1.0;
+
+uniform highp sampler2D uColor;   // RGBA8 scene colour
+uniform highp sampler2D uAo;      // R8 AO (.r), LINEAR, CLAMP_TO_EDGE; may be half resolution
+uniform highp vec2 uAoTexelSize;  // 1 / size of the AO buffer
+
+in highp vec2 vUv;
+layout(location = 0) out mediump vec4 oColor;
+
+void main() {
+  mediump float ao;
+  if (SSAO_BLUR <= 1) {
+    ao = texture(uAo, vUv).r;
+  } else {
+    // Offsets j - (B-1)/2 texels: integers for odd B; for even B half-integers, where the
+    // LINEAR fetch averages two texels, which is exactly a box of width B centred on the pixel
+    // (end texels weighted 1/2), not a box shifted by half a texel.
+    mediump float sum = 0.0;
+    [[unroll]] for (highp int y = 0; y < SSAO_BLUR; ++y) {
+      [[unroll]] for (highp int x = 0; x < SSAO_BLUR; ++x) {
+        highp vec2 offset = vec2(float(x), float(y)) - 0.5 * float(SSAO_BLUR - 1);
+        sum += texture(uAo, vUv + offset * uAoTexelSize).r;
+      }
+    }
+    ao = sum / float(SSAO_BLUR * SSAO_BLUR);
+  }
+  mediump vec3 colour = texture(uColor, vUv).rgb;
+  oColor = vec4(colour * clamp(1.0 - SSAO_INTENSITY * ao, 0.0, 1.0), 1.0);
+}
