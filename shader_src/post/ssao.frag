@@ -52,26 +52,28 @@ highp vec2 projectToUv(highp vec3 p) {
 void main() {
   highp float d = texture(uDepth, vUv).r;
   mediump vec4 normalEnc = texture(uNormal, vUv);
-  if (d >= 1.0 || normalEnc.a == 0.0) {
-    oAo = vec4(0.0, 0.0, 0.0, 1.0);  // background: no occlusion
-    return;
-  }
-  highp float z = linearViewDepth(d);
-  highp vec3 p = viewPosition(vUv, z);
-  highp vec3 n = normalize(normalEnc.xyz * 2.0 - 1.0);
-  mediump vec2 noise = texture(uNoise, gl_FragCoord.xy / float(SSAO_NOISE_SIZE)).xy * 2.0 - 1.0;
-  highp vec3 r = normalize(vec3(noise, 0.0));
+  highp float ao = 0.0;  // background (depth 1 or normal alpha 0): no occlusion
+  // No early return: it would come back as a do { ... } while (false) wrapper.
+  if (d < 1.0 && normalEnc.a > 0.0) {
+    highp float z = linearViewDepth(d);
+    highp vec3 p = viewPosition(vUv, z);
+    highp vec3 n = normalize(normalEnc.xyz * 2.0 - 1.0);
+    mediump vec2 noise = texture(uNoise, gl_FragCoord.xy / float(SSAO_NOISE_SIZE)).xy * 2.0 - 1.0;
+    highp vec3 r = normalize(vec3(noise, 0.0));
 
-  highp float occlusion = 0.0;
-  [[unroll]] for (highp int i = 0; i < kSamples; ++i) {
-    highp vec3 k = reflect(kKernel[i], r);
-    k = dot(k, n) < 0.0 ? -k : k;  // into the normal's hemisphere
-    highp vec3 s = p + k * SSAO_RADIUS;
-    highp float sampleZ = -s.z;
-    highp float storedZ = linearViewDepth(texture(uDepth, projectToUv(s)).r);
-    highp float occluded = storedZ <= sampleZ - SSAO_BIAS ? 1.0 : 0.0;
-    highp float inRange = abs(z - storedZ) <= SSAO_RADIUS ? 1.0 : 0.0;
-    occlusion += occluded * inRange;
+    highp float occlusion = 0.0;
+    [[unroll]] for (highp int i = 0; i < kSamples; ++i) {
+      // Reflect by the per-pixel random vector, flip into the normal's hemisphere
+      // (faceforward(k, -n, k) = dot(k, n) > 0 ? k : -k, one instruction, no branch).
+      highp vec3 k = faceforward(reflect(kKernel[i], r), -n, reflect(kKernel[i], r));
+      highp vec3 s = p + k * SSAO_RADIUS;
+      highp float sampleZ = -s.z;
+      highp float storedZ = linearViewDepth(texture(uDepth, projectToUv(s)).r);
+      highp float occluded = storedZ <= sampleZ - SSAO_BIAS ? 1.0 : 0.0;
+      highp float inRange = abs(z - storedZ) <= SSAO_RADIUS ? 1.0 : 0.0;  // range check
+      occlusion += occluded * inRange;
+    }
+    ao = occlusion / float(kSamples);
   }
-  oAo = vec4(occlusion / float(kSamples), 0.0, 0.0, 1.0);
+  oAo = vec4(ao, 0.0, 0.0, 1.0);
 }

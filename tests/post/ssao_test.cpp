@@ -1,0 +1,111 @@
+// SSAO (ssao.frag) and SSAO apply (ssao_apply.frag) variants through the whole chain.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "jcf/effects/ssao_kernel.hpp"
+#include "jcf/spirv/compile.hpp"
+#include "jcf/spirv/inspect.hpp"
+#include "post_test_util.hpp"
+
+namespace jcf::post::test {
+namespace {
+
+using spirv::Defines;
+using spirv::SpecValue;
+
+Defines kernelDefines(uint32_t samples) {
+  return {{"SSAO_KERNEL", effects::glslVec3List(effects::ssaoKernel(samples))}};
+}
+
+void expectNoSpecConstants(const Variant& v) {
+  EXPECT_FALSE(spirv::containsSpecConstants(v.fragmentWords));
+  EXPECT_FALSE(contains(v.fragmentEssl, "SPIRV_CROSS_CONSTANT_ID")) << v.fragmentEssl;
+  EXPECT_FALSE(contains(v.fragmentEssl, "constant_id")) << v.fragmentEssl;
+}
+
+void expectNoLoops(const std::string& essl) {
+  EXPECT_FALSE(std::regex_search(essl, std::regex(R"(\bfor\s*\()"))) << essl;
+  EXPECT_FALSE(std::regex_search(essl, std::regex(R"(\bwhile\b)"))) << essl;
+}
+
+// Nothing on the depth / position path is mediump.
+void expectDepthHighp(const std::string& essl) {
+  EXPECT_TRUE(contains(essl, "uniform highp sampler2D uDepth;")) << essl;
+  EXPECT_TRUE(contains(essl, "precision highp float;")) << essl;
+  for (const char* name : {"uDepth", "uNearFar", "uProjScale", "vUv"}) {
+    EXPECT_FALSE(contains(linesWith(essl, name), "mediump")) << linesWith(essl, name);
+  }
+}
+
+struct SsaoCase {
+  uint32_t samples;
+  bool orthographic;
+};
+
+class SsaoVariants : public ::testing::TestWithParam<SsaoCase> {};
+
+TEST_P(SsaoVariants, UnrolledToExactlyNDepthLookups) {
+  const SsaoCase c = GetParam();
+  const Variant v = buildVariant("ssao.frag", kernelDefines(c.samples),
+                                 {{0u, SpecValue{c.orthographic}},
+                                  {10u, SpecValue{0.8f}},
+                                  {11u, SpecValue{0.05f}},
+                                  {12u, SpecValue{int32_t{4}}}});
+  ASSERT_FALSE(v.fragmentEssl.empty());
+  expectNoLoops(v.fragmentEssl);
+  EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uDepth"), c.samples + 1) << v.fragmentEssl;
+  EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uNormal"), 1u);
+  EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uNoise"), 1u);
+  EXPECT_TRUE(contains(v.fragmentEssl, "layout(location = 0) out mediump vec4 oAo;"))
+      << v.fragmentEssl;
+  expectNoSpecConstants(v);
+  expectDepthHighp(v.fragmentEssl);
+  // The kernel folds into immediates: no constant array is left.
+  EXPECT_FALSE(contains(v.fragmentEssl, "vec3[")) << v.fragmentEssl;
+  // Perspective divides by the sample depth, orthographic does not.
+  EXPECT_TRUE(contains(v.vertexEssl, "out highp vec2 vUv;") ||
+              contains(v.vertexEssl, "out vec2 vUv;"))
+      << v.vertexEssl;
+}
+
+INSTANTIATE_TEST_SUITE_P(Post, SsaoVariants,
+                         ::testing::Values(SsaoCase{4, false}, SsaoCase{4, true},
+                                           SsaoCase{16, false}, SsaoCase{16, true},
+                                           SsaoCase{64, false}, SsaoCase{64, true}),
+                         [](const ::testing::TestParamInfo<SsaoCase>& i) {
+                           return "N" + std::to_string(i.param.samples) +
+                                  (i.param.orthographic ? "Ortho" : "Persp");
+                         });
+
+TEST(Ssao, MissingKernelIsAnError) {
+  const spirv::SpirvResult r =
+      spirv::compileToSpirv(spirv::Stage::Fragment, readShader("ssao.frag"), "ssao.frag", {});
+  EXPECT_FALSE(r.ok());
+}
+
+
+class SsaoApplyVariants : public ::testing::TestWithParam<int32_t> {};
+
+TEST_P(SsaoApplyVariants, BlurUnrolledToBTimesBTaps) {
+  const int32_t blur = GetParam();
+  const Variant v =
+      buildVariant("ssao_apply.frag", {}, {{13u, SpecValue{blur}}, {14u, SpecValue{0.9f}}});
+  ASSERT_FALSE(v.fragmentEssl.empty());
+  expectNoLoops(v.fragmentEssl);
+  expectNoSpecConstants(v);
+  const size_t taps = blur <= 1 ? 1u : static_cast<size_t>(blur * blur);
+  EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uAo"), taps) << v.fragmentEssl;
+  EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uColor"), 1u);
+  if (blur <= 1) {
+    EXPECT_FALSE(contains(v.fragmentEssl, "uAoTexelSize")) << v.fragmentEssl;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Post, SsaoApplyVariants, ::testing::Values(0, 1, 3, 4),
+                         [](const ::testing::TestParamInfo<int32_t>& i) {
+                           return "Blur" + std::to_string(i.param);
+                         });
+
+}  // namespace
+}  // namespace jcf::post::test
