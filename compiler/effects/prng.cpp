@@ -16,8 +16,6 @@ uint32_t Pcg32::nextU32() {
   return (xorshifted >> rot) | (xorshifted << ((32u - rot) & 31u));
 }
 
-float Pcg32::nextFloat01() {
-  return static_cast<float>(nextU32() >> 8u) * (1.0f / 16777216.0f);
-}
+float Pcg32::nextFloat01() { return static_cast<float>(nextU32() >> 8u) * (1.0f / 16777216.0f); }
 
 }  // namespace jcf::effects

@@ -78,12 +78,24 @@ INSTANTIATE_TEST_SUITE_P(Post, SsaoVariants,
                                   (i.param.orthographic ? "Ortho" : "Persp");
                          });
 
+// Constant-array folding finding: the kernel array indexed by the unrolled induction variable
+// folds into immediate vec3 constants at every size tried (4 .. 256 samples), so no
+// `const vec3[]` survives in the ESSL (which would cost uniform/constant space on a phone).
+TEST(Ssao, KernelArrayFoldsEvenAt256Samples) {
+  for (uint32_t n : {128u, 256u}) {
+    const Variant v = buildVariant("ssao.frag", kernelDefines(n), {});
+    ASSERT_FALSE(v.fragmentEssl.empty());
+    EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uDepth"), n + 1) << n;
+    EXPECT_FALSE(contains(v.fragmentEssl, "vec3[")) << n;
+    EXPECT_FALSE(std::regex_search(v.fragmentEssl, std::regex(R"(\bfor\s*\()"))) << n;
+  }
+}
+
 TEST(Ssao, MissingKernelIsAnError) {
   const spirv::SpirvResult r =
       spirv::compileToSpirv(spirv::Stage::Fragment, readShader("ssao.frag"), "ssao.frag", {});
   EXPECT_FALSE(r.ok());
 }
-
 
 class SsaoApplyVariants : public ::testing::TestWithParam<int32_t> {};
 
