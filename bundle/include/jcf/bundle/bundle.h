@@ -14,10 +14,10 @@ inline constexpr std::array<char, 8> kMagic{'J', 'C', 'F', 'B', 'N', 'D', 'L', '
 inline constexpr std::uint32_t kFormatVersion = 1;
 
 enum class TargetFormat : std::uint32_t {
-  Rgba8 = 1,     // colour, 8-bit sRGB-encoded values stored linearly (no sRGB decode)
-  Rgba16F = 2,   // needs EXT_color_buffer_half_float to render to: not in core ES 3.0
-  Depth24 = 3,   // depth attachment, sampled as depth texture when a pass reads it
-  R8 = 4,        // single-channel (e.g. ambient occlusion)
+  Rgba8 = 1,    // colour, 8-bit sRGB-encoded values stored linearly (no sRGB decode)
+  Rgba16F = 2,  // needs EXT_color_buffer_half_float to render to: not in core ES 3.0
+  Depth24 = 3,  // depth attachment, sampled as depth texture when a pass reads it
+  R8 = 4,       // single-channel (e.g. ambient occlusion)
 };
 
 // A render target the runtime allocates. "output" is the default framebuffer / final image and
@@ -100,9 +100,9 @@ struct Program {
   std::vector<Attribute> attributes;
   std::vector<SamplerBinding> samplers;
   std::vector<UniformBlockBinding> uniformBlocks;
-  std::vector<UniformSlot> uniforms;   // every active plain uniform of both stages
-  std::vector<UniformValue> values;    // set once after linking
-  std::string variantKey;              // what it was specialized for, human-readable
+  std::vector<UniformSlot> uniforms;  // every active plain uniform of both stages
+  std::vector<UniformValue> values;   // set once after linking
+  std::string variantKey;             // what it was specialized for, human-readable
 };
 
 enum class LightKind : std::uint32_t { Point = 0, Directional = 1 };

@@ -1,0 +1,16 @@
+# jcf_bundle: the bundle file format shared by the offline compiler (writer) and the device
+# runtime (reader). C++20 standard library only; see docs/bundle.md.
+add_library(jcf_bundle STATIC
+  src/compare.cpp
+  src/crc32.cpp
+  src/decode.cpp
+  src/read.cpp
+  src/read_file.cpp
+  src/sha256.cpp
+  src/validate.cpp
+  src/write.cpp)
+target_include_directories(jcf_bundle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(jcf_bundle PUBLIC cxx_std_20)
+if(COMMAND jcf_project_warnings)
+  jcf_project_warnings(jcf_bundle)
+endif()
