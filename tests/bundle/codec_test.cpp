@@ -1,0 +1,146 @@
+// Round trip, determinism, golden header bytes, the comparison helper and file I/O.
+#include "jcf/bundle/codec.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "jcf/bundle/compare.h"
+#include "samples.h"
+#include "support.h"
+
+namespace {
+
+using namespace jcf::bundle;
+using jcf::bundle::testing::fullBundle;
+using jcf::bundle::testing::smallBundle;
+
+void expectRoundTrip(const Bundle& b) {
+  std::vector<std::uint8_t> bytes = writeBundle(b);
+  ASSERT_FALSE(bytes.empty());
+  ReadResult r = readBundle(bytes);
+  ASSERT_TRUE(r.bundle.has_value()) << r.error;
+  EXPECT_EQ(r.error, "");
+  std::optional<std::string> diff = firstDifference(b, *r.bundle);
+  EXPECT_FALSE(diff.has_value()) << *diff;
+}
+
+TEST(BundleCodec, RoundTripFullBundle) { expectRoundTrip(fullBundle()); }
+TEST(BundleCodec, RoundTripSmallBundle) { expectRoundTrip(smallBundle()); }
+TEST(BundleCodec, RoundTripDefaultBundle) { expectRoundTrip(Bundle{}); }
+
+TEST(BundleCodec, RoundTripKeepsFloatBitPatterns) {
+  Bundle b = smallBundle();
+  b.camera.fovDegrees = -0.0f;
+  b.camera.margin = std::numeric_limits<float>::quiet_NaN();
+  b.camera.background = {std::numeric_limits<float>::infinity(),
+                         std::numeric_limits<float>::denorm_min(), 1e-38f};
+  expectRoundTrip(b);
+}
+
+TEST(BundleCodec, FullBundleIsFullyPopulated) {
+  // Guards the round-trip test: each field differs from its default somewhere.
+  Bundle b = fullBundle();
+  Bundle d;
+  EXPECT_TRUE(firstDifference(b, d).has_value());
+  EXPECT_NE(b.camera.orthographic, d.camera.orthographic);
+  EXPECT_NE(b.camera.fovDegrees, d.camera.fovDegrees);
+  EXPECT_NE(b.camera.margin, d.camera.margin);
+  EXPECT_NE(b.camera.background, d.camera.background);
+  EXPECT_NE(b.camera.direction, d.camera.direction);
+  EXPECT_NE(b.camera.up, d.camera.up);
+  EXPECT_GE(b.passes.size(), 3u);
+  EXPECT_GE(b.programs.size(), 3u);
+  EXPECT_GE(b.targets.size(), 3u);
+  EXPECT_TRUE(b.programs[0].attributes.empty());  // empty vectors round-trip too
+  EXPECT_NE(b.programs[1].vertexSource.find("分子"), std::string::npos);
+}
+
+TEST(BundleCodec, FirstDifferenceFindsEachKindOfChange) {
+  const Bundle base = fullBundle();
+  auto differs = [&](auto mutate) {
+    Bundle b = base;
+    mutate(b);
+    return firstDifference(base, b);
+  };
+  EXPECT_EQ(differs([](Bundle& b) { b.camera.up[2] = 0.25f; }).value_or(""),
+            "camera.up[2]: 0.200000003 (0x3E4CCCCD) vs 0.25 (0x3E800000)");
+  EXPECT_EQ(differs([](Bundle& b) { b.programs[2].values[1].data[3] = 7; }).value_or(""),
+            "programs[2].values[1].data[3]: 0 (0x00000000) vs 7 (0x40E00000)");
+  EXPECT_EQ(differs([](Bundle& b) { b.passes[4].inputs.clear(); }).value_or(""),
+            "passes[4].inputs.size(): 1 vs 0");
+  EXPECT_EQ(differs([](Bundle& b) { b.passes[0].depthTest = false; }).value_or(""),
+            "passes[0].depthTest: true vs false");
+  EXPECT_EQ(differs([](Bundle& b) { b.noiseTexture[63] ^= 1; }).value_or("").substr(0, 16),
+            "noiseTexture[63]");
+  EXPECT_EQ(
+      differs([](Bundle& b) { b.lights[2].shadowStrength = 0.0f; }).value_or("").substr(0, 26),
+      "lights[2].shadowStrength: ");  // -0.0 vs 0.0 differ by bits
+  EXPECT_FALSE(differs([](Bundle&) {}).has_value());
+}
+
+TEST(BundleCodec, DeterministicBytes) {
+  EXPECT_EQ(writeBundle(fullBundle()), writeBundle(fullBundle()));
+  Bundle a = fullBundle();
+  std::vector<std::uint8_t> first = writeBundle(a);
+  ReadResult r = readBundle(first);
+  ASSERT_TRUE(r.bundle) << r.error;
+  EXPECT_EQ(writeBundle(*r.bundle), first);
+}
+
+TEST(BundleCodec, GoldenHeader) {
+  // magic | version 1 | header size 72 | 7 sections | flags 0 | version length 8 | "jcfc 1.0"
+  // | first 28 bytes of SHA-256("abc").
+  std::vector<std::uint8_t> bytes = writeBundle(smallBundle());
+  EXPECT_EQ(jcf::bundle::testing::hex(bytes, 64),
+            "4a4346424e444c00"
+            "01000000"
+            "48000000"
+            "07000000"
+            "00000000"
+            "08000000"
+            "6a63666320312e30"
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61");
+  // Section table: META first, at 72 + 7 * 16 = 184.
+  EXPECT_EQ(jcf::bundle::testing::hex(
+                std::vector<std::uint8_t>(bytes.begin() + 72, bytes.begin() + 80), 8),
+            "4d455441b8000000");
+}
+
+TEST(BundleCodec, SectionsAreAlignedAndPaddingIsZero) {
+  std::vector<std::uint8_t> bytes = writeBundle(fullBundle());
+  EXPECT_EQ(bytes.size() % 4, 0u);
+  for (const char* tag : {"META", "CAMR", "LGHT", "TRGT", "PROG", "PASS", "NOIS"}) {
+    auto s = jcf::bundle::testing::findSection(bytes, tag);
+    ASSERT_TRUE(s) << tag;
+    EXPECT_EQ(s->offset % 4, 0u) << tag;
+    for (std::size_t i = s->offset + s->size; i % 4 != 0; ++i) EXPECT_EQ(bytes[i], 0) << tag;
+  }
+}
+
+TEST(BundleCodec, ReadBundleFile) {
+  auto path = std::filesystem::temp_directory_path() / "jcf_bundle_test_roundtrip.jcfb";
+  std::vector<std::uint8_t> bytes = writeBundle(fullBundle());
+  {
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
+  }
+  ReadResult r = readBundleFile(path.string());
+  ASSERT_TRUE(r.bundle) << r.error;
+  EXPECT_FALSE(firstDifference(fullBundle(), *r.bundle).has_value());
+  std::filesystem::remove(path);
+
+  ReadResult missing = readBundleFile(path.string());
+  EXPECT_FALSE(missing.bundle);
+  EXPECT_NE(missing.error.find("cannot open"), std::string::npos) << missing.error;
+  EXPECT_NE(missing.error.find(path.string()), std::string::npos) << missing.error;
+}
+
+}  // namespace
