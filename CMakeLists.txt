@@ -24,6 +24,7 @@ include(cmake/Sanitizers.cmake)
 
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 
+add_subdirectory(bundle)
 add_subdirectory(compiler)
 
 option(JCF_BUILD_BENCH "Build the benchmarks" ON)

@@ -1,3 +1,11 @@
+# The offline compiler, one folder per stage of its pipeline:
+#   jcf (JSON -> validated model) -> plan (frame plan: passes, targets, program requests)
+#   -> variants (specialize uber-shaders via spirv) -> pipeline (bundle) -> cli (jcfc)
 add_subdirectory(jcf)
 add_subdirectory(spirv)
+add_subdirectory(effects)
+add_subdirectory(shaders)
+add_subdirectory(variants)
+add_subdirectory(plan)
+add_subdirectory(pipeline)
 add_subdirectory(cli)

@@ -19,3 +19,6 @@ add_test(NAME jcfc_cli
 
 add_subdirectory(fuzz)
 add_subdirectory(spirv)
+add_subdirectory(post)
+add_subdirectory(compiler)
+add_subdirectory(bundle)

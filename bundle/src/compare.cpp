@@ -98,6 +98,7 @@ std::optional<std::string> firstDifference(const Bundle& a, const Bundle& b) {
            d.field(p + ".name", x.name, y.name);
            d.field(p + ".format", x.format, y.format);
            d.field(p + ".sizeDivisor", x.sizeDivisor, y.sizeDivisor);
+           d.field(p + ".fixedSize", x.fixedSize, y.fixedSize);
          });
 
   d.list("passes", a.passes, b.passes, [&](const std::string& p, const Pass& x, const Pass& y) {

@@ -12,7 +12,7 @@ namespace {
 // Smallest encoding of each element (all strings empty, all vectors empty).
 constexpr std::size_t kMinString = 4;
 constexpr std::size_t kMinLight = 4 + 4 + 12 + 12 + 1 + 1 + 4;
-constexpr std::size_t kMinTarget = 4 + 4 + 4;
+constexpr std::size_t kMinTarget = 4 + 4 + 4 + 4;
 constexpr std::size_t kMinPassInput = 4 + 4;
 constexpr std::size_t kMinPass = 4 + 4 + 4 + 4 + 4 + 4 + 4 + 4 * 1 + 4 + 4;
 constexpr std::size_t kMinProgram = 4 * 4 + 5 * 4;
@@ -77,6 +77,7 @@ void decodeTargets(SectionReader& r, std::vector<Target>& targets) {
     SectionReader::Scope named(r, "'" + t.name + "'");
     t.format = r.enumeration<TargetFormat>("format", "TargetFormat", 1, 4);
     t.sizeDivisor = r.u32("sizeDivisor");
+    t.fixedSize = r.u32("fixedSize");
   }
   r.expectEnd();
 }

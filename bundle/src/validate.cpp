@@ -61,6 +61,7 @@ std::string validateBundle(const Bundle& b) {
     if (!targets.insert(t.name).second) return where + ": duplicate target name";
     if (!inRange(t.format, 1, 4)) return where + ": bad TargetFormat";
     if (t.sizeDivisor == 0) return where + ": sizeDivisor must be at least 1";
+    if (t.fixedSize > 16384) return where + ": fixedSize over 16384";
   }
 
   std::set<std::string> programs;

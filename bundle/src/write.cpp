@@ -55,6 +55,7 @@ void writeTargets(ByteWriter& w, const std::vector<Target>& targets) {
     w.str(t.name);
     w.u32(static_cast<std::uint32_t>(t.format));
     w.u32(t.sizeDivisor);
+    w.u32(t.fixedSize);
   }
 }
 

@@ -7,6 +7,8 @@ std::string usageText() {
 
 Usage:
   jcfc check [--json] [--summary] [--warnings-as-errors] FILE...
+  jcfc compile CONFIG -o OUT.bundle
+  jcfc inspect [--json] [--source PROGRAM] BUNDLE
   jcfc --help | help
   jcfc --version
 
@@ -19,6 +21,15 @@ Commands:
             --summary              for each valid file, print what it configures with every
                                    default filled in (text; with --json, the full model)
             --warnings-as-errors   a file with warnings is invalid
+  compile   Validate CONFIG, plan the frame (only the passes, targets and programs it needs),
+            specialize the uber-shaders into GLSL ES 3.00 variants and write the bundle
+            (docs/bundle.md). Prints the passes, programs and what was skipped. The bundle is
+            written atomically: on any error no output file is left behind.
+            -o OUT.bundle          where to write the bundle (required)
+  inspect   Print what a bundle holds: targets, passes, programs (like Filament's matinfo).
+            --json                 the same as JSON (passes, programs with both stages'
+                                   source, targets, camera, lights; see docs/bundle.md)
+            --source PROGRAM       print one program's GLSL ES 3.00 vertex and fragment source
 
 Exit status:
   0  every file is valid (warnings allowed)
@@ -63,6 +74,56 @@ ArgsResult parseArgs(const std::vector<std::string>& argv) {
     }
     if (args.check.files.empty()) {
       result.error = "check needs at least one FILE";
+      return result;
+    }
+  } else if (command == "compile") {
+    args.command = Command::Compile;
+    for (std::size_t i = 1; i < argv.size(); ++i) {
+      const std::string& a = argv[i];
+      if (a == "-o" || a == "--output") {
+        if (i + 1 == argv.size()) {
+          result.error = a + " needs a file name";
+          return result;
+        }
+        args.compile.output = argv[++i];
+      } else if (a.size() > 1 && a[0] == '-') {
+        result.error = "unknown option '" + a + "' for compile";
+        return result;
+      } else if (args.compile.config.empty()) {
+        args.compile.config = a;
+      } else {
+        result.error = "compile takes one CONFIG, got a second: '" + a + "'";
+        return result;
+      }
+    }
+    if (args.compile.config.empty() || args.compile.output.empty()) {
+      result.error = "compile needs CONFIG and -o OUT.bundle";
+      return result;
+    }
+  } else if (command == "inspect") {
+    args.command = Command::Inspect;
+    for (std::size_t i = 1; i < argv.size(); ++i) {
+      const std::string& a = argv[i];
+      if (a == "--json") {
+        args.inspect.json = true;
+      } else if (a == "--source") {
+        if (i + 1 == argv.size()) {
+          result.error = "--source needs a PROGRAM name";
+          return result;
+        }
+        args.inspect.sourceOf = argv[++i];
+      } else if (a.size() > 1 && a[0] == '-') {
+        result.error = "unknown option '" + a + "' for inspect";
+        return result;
+      } else if (args.inspect.bundle.empty()) {
+        args.inspect.bundle = a;
+      } else {
+        result.error = "inspect takes one BUNDLE";
+        return result;
+      }
+    }
+    if (args.inspect.bundle.empty()) {
+      result.error = "inspect needs a BUNDLE";
       return result;
     }
   } else {

@@ -5,9 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "cli/compile_command.h"
+#include "cli/inspect_command.h"
+
 namespace jcf::cli {
 
-enum class Command { Help, Version, Check };
+enum class Command { Help, Version, Check, Compile, Inspect };
 
 struct CheckOptions {
   std::vector<std::string> files;
@@ -19,6 +22,8 @@ struct CheckOptions {
 struct Args {
   Command command = Command::Help;
   CheckOptions check;
+  CompileOptions compile;
+  InspectOptions inspect;
 };
 
 struct ArgsResult {

@@ -1,5 +1,5 @@
-// jcfc: reads a JCF and (so far) validates it. The pipeline reads top to bottom:
-// args -> input (JSON with positions) -> validated model -> output.
+// jcfc: the JCF compiler. Its pipeline reads top to bottom: args -> input (JSON with
+// positions) -> validated model -> frame plan -> specialized variants -> bundle.
 #include <iostream>
 #include <string>
 #include <vector>
@@ -27,6 +27,10 @@ int main(int argc, char** argv) {
       return 0;
     case jcf::cli::Command::Check:
       return jcf::cli::runCheck(parsed.args->check, std::cout);
+    case jcf::cli::Command::Compile:
+      return jcf::cli::runCompile(parsed.args->compile, std::cout, std::cerr);
+    case jcf::cli::Command::Inspect:
+      return jcf::cli::runInspect(parsed.args->inspect, std::cout, std::cerr);
   }
   return 2;
 }

@@ -26,6 +26,7 @@ struct Target {
   std::string name;
   TargetFormat format = TargetFormat::Rgba8;
   std::uint32_t sizeDivisor = 1;  // 1 = output resolution, 2 = half in each axis, ...
+  std::uint32_t fixedSize = 0;    // > 0: a square fixedSize x fixedSize target (shadow maps)
 };
 
 enum class PassKind : std::uint32_t {

@@ -1,0 +1,214 @@
+#include <algorithm>
+
+#include "plan/frame_plan.h"
+#include "plan/post_effects.h"
+#include "plan/surface_constants.h"
+
+namespace jcf::plan {
+namespace {
+
+using bundle::CullMode;
+using bundle::Pass;
+using bundle::PassKind;
+using bundle::Target;
+using bundle::TargetFormat;
+
+std::string vertexShaderFor(std::string_view object) {
+  return object == "connector" ? "surface/connector.vert" : "surface/atom.vert";
+}
+
+std::string describeLights(const Config& config) {
+  std::string out;
+  for (std::size_t i = 0; i < config.lights.size(); ++i) {
+    const Light& l = config.lights[i];
+    out += " L" + std::to_string(i) + "=" + std::string(toString(l.type)) +
+           (l.movable ? "/movable" : "/baked");
+    if (l.shadow != ShadowType::None) out += "/shadow-" + std::string(toString(l.shadow));
+  }
+  return out;
+}
+
+class Planner {
+ public:
+  explicit Planner(const Config& config) : config_(config) {}
+
+  FramePlan run() {
+    for (const auto& s : config_.shaders)
+      if (!s.used)
+        plan_.skipped.push_back("shader \"" + s.name + "\" (" + std::string(toString(s.kind)) +
+                                ") is never used: not compiled");
+    planShadows();
+    planSurfaces();
+    planPostEffects(config_, sceneColor_, sceneDepth_, normalTarget_, plan_);
+    return std::move(plan_);
+  }
+
+ private:
+  bool anyPost() const { return !config_.mapping.post_effects.empty(); }
+
+  bool postNeedsNormals() const {
+    for (const auto& name : config_.mapping.post_effects)
+      if (config_.findShader(name)->kind == ShaderKind::SsaoPost) return true;
+    return false;
+  }
+
+  void addProgram(variants::ProgramRequest request) {
+    for (const auto& p : plan_.programs)
+      if (p.name == request.name) return;
+    plan_.programs.push_back(std::move(request));
+  }
+
+  // One depth-only pass per shadow-casting light and drawn object, before everything else.
+  void planShadows() {
+    bool any = false;
+    for (std::size_t slot = 0; slot < config_.lights.size(); ++slot) {
+      const Light& light = config_.lights[slot];
+      if (light.shadow == ShadowType::None) continue;
+      any = true;
+      std::string target = "shadow" + std::to_string(slot);
+      plan_.targets.push_back({target, TargetFormat::Depth24, 1, kShadowMapSize});
+      bool orthographic = light.type == LightType::Directional;
+      bool first = true;
+      for (const auto& m : config_.mapping.objects) {
+        std::string program = m.object + (orthographic ? ".shadow.ortho" : ".shadow.persp");
+        addProgram({program,
+                    vertexShaderFor(m.object),
+                    "surface/surface.frag",
+                    shadowConstants(m.object, orthographic),
+                    {},
+                    {},
+                    {"uModelView", "uProj"},
+                    m.object + " depth only, " + (orthographic ? "orthographic" : "perspective") +
+                        " light"});
+        Pass pass;
+        pass.name = target + "." + m.object;
+        pass.kind = PassKind::Shadow;
+        pass.program = program;
+        pass.object = m.object;
+        pass.depthTarget = target;
+        pass.clearDepth = first;
+        pass.cull = m.object == "connector" ? CullMode::Back : CullMode::None;
+        pass.lightSlot = static_cast<std::int32_t>(slot);
+        plan_.passes.push_back(pass);
+        first = false;
+      }
+    }
+    if (!any) plan_.skipped.push_back("no light casts a shadow: no shadow maps, no shadow code");
+  }
+
+  void planSurfaces() {
+    bool post = anyPost();
+    bool normals = post && postNeedsNormals();
+    if (post) {
+      sceneColor_ = "scene.color";
+      sceneDepth_ = "scene.depth";
+      plan_.targets.push_back({sceneColor_, TargetFormat::Rgba8, 1, 0});
+      plan_.targets.push_back({sceneDepth_, TargetFormat::Depth24, 1, 0});
+      if (normals) {
+        normalTarget_ = "scene.normal";
+        plan_.targets.push_back({normalTarget_, TargetFormat::Rgba8, 1, 0});
+      } else {
+        plan_.skipped.push_back("no post effect reads normals: no normal buffer");
+      }
+    } else {
+      sceneColor_ = sceneDepth_ = "output";
+      plan_.skipped.push_back(
+          "no post effects: surfaces draw straight into the output, no extra render targets");
+    }
+    bool first = true;
+    for (const auto& m : config_.mapping.objects) {
+      const ShaderDef& shader = *config_.findShader(m.shader);
+      std::string program = m.object + "." + shader.name;
+      addProgram({program,
+                  vertexShaderFor(m.object),
+                  "surface/surface.frag",
+                  surfaceConstants(config_, m.object, shader, SurfacePassMode::Colour, normals),
+                  {},
+                  {},
+                  frameUniforms(),
+                  surfaceKey(m.object, shader, normals)});
+      Pass pass;
+      pass.name = m.object;
+      pass.kind = PassKind::Surface;
+      pass.program = program;
+      pass.object = m.object;
+      pass.colorTargets = {sceneColor_};
+      if (normals) pass.colorTargets.push_back(normalTarget_);
+      pass.depthTarget = sceneDepth_;
+      pass.clearColor = pass.clearDepth = first;
+      pass.cull = m.object == "connector" ? CullMode::Back : CullMode::None;
+      addShadowInputs(pass);
+      plan_.passes.push_back(pass);
+      first = false;
+      planHull(m.object, shader);
+    }
+  }
+
+  void addShadowInputs(Pass& pass) const {
+    for (std::size_t slot = 0; slot < config_.lights.size(); ++slot)
+      if (config_.lights[slot].shadow != ShadowType::None)
+        pass.inputs.push_back(
+            {"uShadowMap" + std::to_string(slot), "shadow" + std::to_string(slot)});
+  }
+
+  // The inverted hull: the object's enlarged back faces in the outline colour, depth-tested
+  // against the surfaces so only the rim shows.
+  void planHull(const std::string& object, const ShaderDef& shader) {
+    if (shader.kind != ShaderKind::Toon) return;
+    const auto& toon = std::get<ToonProperties>(shader.properties);
+    if (toon.hull_size == 0.0) {
+      plan_.skipped.push_back("\"" + shader.name + "\" hull_size 0: no hull pass for " + object);
+      return;
+    }
+    std::string program = object + "." + shader.name + ".hull";
+    addProgram({program,
+                vertexShaderFor(object),
+                "surface/surface.frag",
+                surfaceConstants(config_, object, shader, SurfacePassMode::Hull, false),
+                {},
+                {},
+                {"uModelView", "uProj"},
+                object + " inverted hull, size " + std::to_string(toon.hull_size)});
+    Pass pass;
+    pass.name = object + ".hull";
+    pass.kind = PassKind::Hull;
+    pass.program = program;
+    pass.object = object;
+    pass.colorTargets = {sceneColor_};
+    pass.depthTarget = sceneDepth_;
+    // Front faces culled, back faces drawn (the paper's hull method); sphere impostor quads
+    // face the camera, so for atoms the "back face" is chosen in the fragment shader instead.
+    pass.cull = object == "connector" ? CullMode::Front : CullMode::None;
+    plan_.passes.push_back(pass);
+  }
+
+  std::vector<std::string> frameUniforms() const {
+    std::vector<std::string> u{"uModelView", "uProj", "uFrame"};
+    for (std::size_t slot = 0; slot < config_.lights.size(); ++slot) {
+      if (config_.lights[slot].movable) {
+        u.push_back("uLight" + std::to_string(slot) + "Position");
+        u.push_back("uLight" + std::to_string(slot) + "Color");
+      }
+      if (config_.lights[slot].shadow != ShadowType::None)
+        u.push_back("uShadowMatrix" + std::to_string(slot));
+    }
+    return u;
+  }
+
+  std::string surfaceKey(const std::string& object, const ShaderDef& shader, bool normals) const {
+    std::string key = object + " " + std::string(toString(shader.kind)) + " \"" + shader.name +
+                      "\"" + (config_.camera.orthographic ? " ortho" : " persp");
+    if (normals) key += " +normals";
+    return key + describeLights(config_);
+  }
+
+  const Config& config_;
+  FramePlan plan_;
+  std::string sceneColor_, sceneDepth_, normalTarget_;
+};
+
+}  // namespace
+
+FramePlan planFrame(const Config& config) { return Planner(config).run(); }
+
+}  // namespace jcf::plan

@@ -1,0 +1,142 @@
+#include "variants/program_builder.h"
+
+#include <algorithm>
+#include <set>
+
+#include "jcf/spirv/check_essl.hpp"
+#include "jcf/spirv/compile.hpp"
+#include "jcf/spirv/emit.hpp"
+#include "jcf/spirv/inspect.hpp"
+#include "jcf/spirv/interface.hpp"
+#include "jcf/spirv/reflect.hpp"
+#include "jcf/spirv/specialize.hpp"
+#include "shaders/embedded_shaders.h"
+
+namespace jcf::variants {
+namespace {
+
+using spirv::Diagnostic;
+using spirv::Severity;
+using spirv::Stage;
+
+Diagnostic error(const std::string& file, std::string message) {
+  return {Severity::Error, file, 0, 0, std::move(message)};
+}
+
+void append(std::vector<Diagnostic>& to, const std::vector<Diagnostic>& from,
+            const std::string& context) {
+  for (Diagnostic d : from) {
+    if (d.file.empty()) d.file = context;
+    to.push_back(std::move(d));
+  }
+}
+
+// The constants of `all` that this stage declares.
+std::map<std::uint32_t, spirv::SpecValue> constantsFor(
+    const spirv::Words& words, const std::map<std::uint32_t, spirv::SpecValue>& all) {
+  std::map<std::uint32_t, spirv::SpecValue> out;
+  for (const auto& info : spirv::listSpecConstants(words))
+    if (auto it = all.find(info.specId); it != all.end()) out.emplace(*it);
+  return out;
+}
+
+}  // namespace
+
+spirv::SpirvResult ProgramBuilder::compiled(Stage stage, const std::string& path,
+                                            const spirv::Defines& defines) {
+  auto key = std::make_tuple(static_cast<int>(stage), path, defines);
+  if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+  spirv::SpirvResult result;
+  if (auto source = shaders::findShaderSource(path))
+    result = spirv::compileToSpirv(stage, *source, "shader_src/" + path, defines);
+  else
+    result.diagnostics.push_back(error(path, "no uber-shader named " + path + " in shader_src/"));
+  return cache_.emplace(key, std::move(result)).first->second;
+}
+
+spirv::Result<BuiltProgram> ProgramBuilder::build(const ProgramRequest& request) {
+  spirv::Result<BuiltProgram> out;
+  auto& diags = out.diagnostics;
+  const std::string context = "program " + request.name;
+
+  spirv::SpirvResult vs = compiled(Stage::Vertex, request.vertexShader, request.defines);
+  spirv::SpirvResult fs = compiled(Stage::Fragment, request.fragmentShader, request.defines);
+  append(diags, vs.diagnostics, request.vertexShader);
+  append(diags, fs.diagnostics, request.fragmentShader);
+  if (!vs.ok() || !fs.ok()) return out;
+
+  // Every constant the request sets must exist in at least one stage: a typo in an id would
+  // otherwise silently leave the uber-shader's default in place.
+  std::set<std::uint32_t> declared;
+  for (const auto* words : {&vs.value, &fs.value})
+    for (const auto& info : spirv::listSpecConstants(*words)) declared.insert(info.specId);
+  for (const auto& [id, value] : request.constants)
+    if (!declared.count(id))
+      diags.push_back(error(context, "constant_id " + std::to_string(id) +
+                                         " is declared by neither " + request.vertexShader +
+                                         " nor " + request.fragmentShader));
+  if (!out.ok()) return out;
+
+  spirv::SpirvResult fsSpecialized =
+      spirv::specialize(fs.value, constantsFor(fs.value, request.constants));
+  spirv::SpirvResult vsSpecialized =
+      spirv::specialize(vs.value, constantsFor(vs.value, request.constants));
+  append(diags, fsSpecialized.diagnostics, request.fragmentShader);
+  append(diags, vsSpecialized.diagnostics, request.vertexShader);
+  if (!out.ok()) return out;
+
+  spirv::SpirvResult vsPruned =
+      spirv::removeUnusedVertexOutputs(vsSpecialized.value, fsSpecialized.value);
+  append(diags, vsPruned.diagnostics, request.vertexShader);
+  if (!out.ok()) return out;
+  append(diags, spirv::checkStageInterfaces(vsPruned.value, fsSpecialized.value), context);
+  if (!out.ok()) return out;
+
+  spirv::TextResult vsText = spirv::emitEssl300(vsPruned.value, Stage::Vertex);
+  spirv::TextResult fsText = spirv::emitEssl300(fsSpecialized.value, Stage::Fragment);
+  append(diags, vsText.diagnostics, request.vertexShader);
+  append(diags, fsText.diagnostics, request.fragmentShader);
+  if (!out.ok()) return out;
+  append(diags, spirv::checkEssl300(Stage::Vertex, vsText.value, request.name + ".vert"), context);
+  append(diags, spirv::checkEssl300(Stage::Fragment, fsText.value, request.name + ".frag"),
+         context);
+  if (!out.ok()) return out;
+
+  auto vsReflection = spirv::reflect(vsPruned.value);
+  auto fsReflection = spirv::reflect(fsSpecialized.value);
+  append(diags, vsReflection.diagnostics, request.vertexShader);
+  append(diags, fsReflection.diagnostics, request.fragmentShader);
+  if (!out.ok()) return out;
+
+  bundle::Program& program = out.value.program;
+  program.name = request.name;
+  program.variantKey = request.variantKey;
+  program.vertexSource = std::move(vsText.value);
+  program.fragmentSource = std::move(fsText.value);
+  for (const auto& input : vsReflection.value.inputs)
+    program.attributes.push_back({input.name, input.location, input.type});
+  // Samplers get consecutive units in name order (deterministic); both stages share them.
+  std::set<std::string> samplerNames;
+  for (const auto* r : {&vsReflection.value, &fsReflection.value})
+    for (const auto& s : r->samplers) samplerNames.insert(s.name);
+  std::uint32_t unit = 0;
+  for (const auto& name : samplerNames) program.samplers.push_back({name, unit++});
+  std::map<std::string, bundle::UniformBlockBinding> blocks;
+  for (const auto* r : {&vsReflection.value, &fsReflection.value})
+    for (const auto& b : r->uniformBlocks) blocks[b.name] = {b.name, 0, b.size};
+  std::uint32_t binding = 0;
+  for (auto& [name, block] : blocks) {
+    block.binding = binding++;
+    program.uniformBlocks.push_back(block);
+  }
+  std::map<std::string, bundle::UniformSlot> uniforms;
+  for (const auto* r : {&vsReflection.value, &fsReflection.value})
+    for (const auto& u : r->uniforms) uniforms[u.name] = {u.name, u.type, u.arraySize};
+  for (auto& [name, slot] : uniforms) program.uniforms.push_back(slot);
+  program.values = request.values;
+  out.value.vertexSpirv = std::move(vsPruned.value);
+  out.value.fragmentSpirv = std::move(fsSpecialized.value);
+  return out;
+}
+
+}  // namespace jcf::variants

@@ -1,0 +1,43 @@
+#version 310 es
+// Bonds as ray-cast capped-cylinder impostors: one box per instance around the cylinder;
+// surface.frag intersects the view ray with the cylinder and writes the exact depth. Each half
+// of the bond takes the colour of the atom at its end.
+
+layout(constant_id = 3) const int PASS_MODE = 0;  // 0 colour, 1 hull outline, 2 depth only
+layout(constant_id = 28) const float HULL_SIZE = 0.0;
+
+layout(location = 0) in highp vec3 aCorner;   // per vertex: box corner in [-1, 1]^3
+layout(location = 1) in highp vec4 aEndA;     // per instance: end A (model space), radius
+layout(location = 2) in highp vec3 aEndB;     // per instance: end B (model space)
+layout(location = 3) in mediump vec4 aColor;  // per instance: sRGB colour of end A
+layout(location = 4) in mediump vec4 aColorB; // per instance: sRGB colour of end B
+
+uniform highp mat4 uModelView;
+uniform highp mat4 uProj;
+
+layout(location = 0) out highp vec3 vViewPos;
+layout(location = 1) out highp vec4 vPrimitiveA;  // end A (view space), radius
+layout(location = 2) out highp vec3 vPrimitiveB;  // end B (view space)
+layout(location = 3) out mediump vec3 vColorA;
+layout(location = 4) out mediump vec3 vColorB;
+
+void main() {
+  highp vec3 a = (uModelView * vec4(aEndA.xyz, 1.0)).xyz;
+  highp vec3 b = (uModelView * vec4(aEndB, 1.0)).xyz;
+  highp float grow = PASS_MODE == 1 ? HULL_SIZE * aEndA.w : 0.0;
+  highp float radius = aEndA.w + grow;
+  highp vec3 axis = b - a;
+  highp float len = max(length(axis), 1e-6);
+  highp vec3 u = axis / len;
+  highp vec3 helper = abs(u.y) < 0.99 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
+  highp vec3 v = normalize(cross(helper, u));
+  highp vec3 w = cross(u, v);
+  highp vec3 position = 0.5 * (a + b) + u * (aCorner.x * (0.5 * len + grow)) +
+                        (v * aCorner.y + w * aCorner.z) * radius;
+  vViewPos = position;
+  vPrimitiveA = vec4(a - u * grow, radius);
+  vPrimitiveB = b + u * grow;
+  vColorA = aColor.rgb * aColor.rgb;
+  vColorB = aColorB.rgb * aColorB.rgb;
+  gl_Position = uProj * vec4(position, 1.0);
+}

@@ -1,0 +1,267 @@
+#version 310 es
+// The surface uber-shader of every scene object: ray-cast impostor (sphere or capped
+// cylinder) + shading model (basic PBR or toon, Equation 2 of the paper) + outlines + up to
+// four light slots with optional shadow maps. Every JCF decision is a specialization constant;
+// after specialization only the chosen path is left. Ids: shader_src/README.md.
+
+precision highp float;
+
+// -- what is drawn --------------------------------------------------------------------------
+layout(constant_id = 0) const bool ORTHOGRAPHIC = false;
+layout(constant_id = 1) const int OBJECT_KIND = 0;   // 0 sphere (atom), 1 cylinder (connector)
+layout(constant_id = 2) const int SHADING = 0;       // 0 basic, 1 toon
+layout(constant_id = 3) const int PASS_MODE = 0;     // 0 colour, 1 hull outline, 2 depth only
+layout(constant_id = 4) const bool WRITE_NORMAL = false;  // second output for SSAO
+// -- basic ----------------------------------------------------------------------------------
+layout(constant_id = 10) const float SMOOTHNESS = 0.5;
+layout(constant_id = 11) const float METALLIC = 0.0;
+layout(constant_id = 12) const bool ALBEDO_OVERRIDE = false;
+layout(constant_id = 13) const float ALBEDO_R = 1.0;  // linear
+layout(constant_id = 14) const float ALBEDO_G = 1.0;
+layout(constant_id = 15) const float ALBEDO_B = 1.0;
+layout(constant_id = 16) const float AMBIENT = 0.15;
+// -- toon: Equation 2 = NORM/s * floor(s/NORM * max(scale*n.l + bias, 0)^exponent) ------------
+layout(constant_id = 20) const float TOON_SCALE = 0.5;
+layout(constant_id = 21) const float TOON_BIAS = 0.5;
+layout(constant_id = 22) const float TOON_EXPONENT = 1.0;
+layout(constant_id = 23) const float TOON_STEPS_OVER_NORM = 4.0;  // s / (scale+bias)^exponent
+layout(constant_id = 24) const float TOON_NORM_OVER_STEPS = 0.25; // (scale+bias)^exponent / s
+layout(constant_id = 25) const float OUTLINE_BIAS = 0.0;           // 0 = no n.v outline
+layout(constant_id = 26) const float OUTLINE_R = 0.0;              // linear
+layout(constant_id = 27) const float OUTLINE_G = 0.0;
+layout(constant_id = 29) const float OUTLINE_B = 0.0;
+// -- light slots: SOURCE 0 off, 1 baked constants, 2 uniforms (movable) ----------------------
+//    TYPE 0 point, 1 directional; SHADOW 0 none, 1 hard, 2 soft
+layout(constant_id = 40) const int L0_SOURCE = 0;
+layout(constant_id = 41) const int L0_TYPE = 1;
+layout(constant_id = 42) const float L0_X = 0.0;
+layout(constant_id = 43) const float L0_Y = 0.0;
+layout(constant_id = 44) const float L0_Z = 1.0;
+layout(constant_id = 45) const float L0_R = 1.0;
+layout(constant_id = 46) const float L0_G = 1.0;
+layout(constant_id = 47) const float L0_B = 1.0;
+layout(constant_id = 48) const int L0_SHADOW = 0;
+layout(constant_id = 49) const float L0_STRENGTH = 1.0;
+layout(constant_id = 50) const int L1_SOURCE = 0;
+layout(constant_id = 51) const int L1_TYPE = 1;
+layout(constant_id = 52) const float L1_X = 0.0;
+layout(constant_id = 53) const float L1_Y = 0.0;
+layout(constant_id = 54) const float L1_Z = 1.0;
+layout(constant_id = 55) const float L1_R = 1.0;
+layout(constant_id = 56) const float L1_G = 1.0;
+layout(constant_id = 57) const float L1_B = 1.0;
+layout(constant_id = 58) const int L1_SHADOW = 0;
+layout(constant_id = 59) const float L1_STRENGTH = 1.0;
+layout(constant_id = 60) const int L2_SOURCE = 0;
+layout(constant_id = 61) const int L2_TYPE = 1;
+layout(constant_id = 62) const float L2_X = 0.0;
+layout(constant_id = 63) const float L2_Y = 0.0;
+layout(constant_id = 64) const float L2_Z = 1.0;
+layout(constant_id = 65) const float L2_R = 1.0;
+layout(constant_id = 66) const float L2_G = 1.0;
+layout(constant_id = 67) const float L2_B = 1.0;
+layout(constant_id = 68) const int L2_SHADOW = 0;
+layout(constant_id = 69) const float L2_STRENGTH = 1.0;
+layout(constant_id = 70) const int L3_SOURCE = 0;
+layout(constant_id = 71) const int L3_TYPE = 1;
+layout(constant_id = 72) const float L3_X = 0.0;
+layout(constant_id = 73) const float L3_Y = 0.0;
+layout(constant_id = 74) const float L3_Z = 1.0;
+layout(constant_id = 75) const float L3_R = 1.0;
+layout(constant_id = 76) const float L3_G = 1.0;
+layout(constant_id = 77) const float L3_B = 1.0;
+layout(constant_id = 78) const int L3_SHADOW = 0;
+layout(constant_id = 79) const float L3_STRENGTH = 1.0;
+layout(constant_id = 80) const float SHADOW_TEXEL = 1.0 / 1024.0;
+
+layout(location = 0) in highp vec3 vViewPos;
+layout(location = 1) in highp vec4 vPrimitiveA;  // sphere: centre, radius; cylinder: end A, radius
+layout(location = 2) in highp vec3 vPrimitiveB;  // cylinder: end B
+layout(location = 3) in mediump vec3 vColorA;
+layout(location = 4) in mediump vec3 vColorB;
+
+uniform highp mat4 uProj;
+uniform highp vec4 uFrame;  // molecule centre in view space, bounding radius (light units)
+// Movable light slots (SOURCE 2): position or direction in bounding radii, colour x intensity.
+uniform highp vec3 uLight0Position;
+uniform mediump vec3 uLight0Color;
+uniform highp vec3 uLight1Position;
+uniform mediump vec3 uLight1Color;
+uniform highp vec3 uLight2Position;
+uniform mediump vec3 uLight2Color;
+uniform highp vec3 uLight3Position;
+uniform mediump vec3 uLight3Color;
+// Shadow-casting slots: view space -> shadow-map texture space [0,1]^3.
+uniform highp mat4 uShadowMatrix0;
+uniform highp mat4 uShadowMatrix1;
+uniform highp mat4 uShadowMatrix2;
+uniform highp mat4 uShadowMatrix3;
+uniform highp sampler2DShadow uShadowMap0;
+uniform highp sampler2DShadow uShadowMap1;
+uniform highp sampler2DShadow uShadowMap2;
+uniform highp sampler2DShadow uShadowMap3;
+
+layout(location = 0) out mediump vec4 oColor;
+layout(location = 1) out mediump vec4 oNormal;  // view-space normal * 0.5 + 0.5 (SSAO input)
+
+struct Hit {
+  highp float t;
+  highp vec3 normal;
+  mediump float endB;  // cylinders: 1 on the half towards end B
+};
+
+// Ray from the impostor's own surface (not the eye): keeps |origin - centre| about one radius,
+// so the quadratic does not cancel catastrophically for molecules far from the camera.
+bool raySphere(highp vec3 ro, highp vec3 rd, bool farSide, out Hit hit) {
+  highp vec3 oc = ro - vPrimitiveA.xyz;
+  highp float b = dot(oc, rd);
+  highp float c = dot(oc, oc) - vPrimitiveA.w * vPrimitiveA.w;
+  highp float h = b * b - c;
+  if (h < 0.0) return false;
+  h = sqrt(h);
+  hit.t = farSide ? -b + h : -b - h;
+  hit.normal = (oc + rd * hit.t) / vPrimitiveA.w;
+  hit.endB = 0.0;
+  return true;
+}
+
+bool rayCylinder(highp vec3 ro, highp vec3 rd, bool farSide, out Hit hit) {
+  highp vec3 a = vPrimitiveA.xyz;
+  highp float r = vPrimitiveA.w;
+  highp vec3 ba = vPrimitiveB - a;
+  highp vec3 oc = ro - a;
+  highp float baba = dot(ba, ba);
+  highp float bard = dot(ba, rd);
+  highp float baoc = dot(ba, oc);
+  highp float k2 = baba - bard * bard;
+  highp float k1 = baba * dot(oc, rd) - baoc * bard;
+  highp float k0 = baba * dot(oc, oc) - baoc * baoc - r * r * baba;
+  highp float h = k1 * k1 - k2 * k0;
+  if (h < 0.0) return false;
+  h = sqrt(h);
+  highp float t = (-k1 + (farSide ? h : -h)) / k2;
+  highp float y = baoc + t * bard;
+  if (y > 0.0 && y < baba) {
+    hit.t = t;
+    hit.normal = (oc + t * rd - ba * (y / baba)) / r;
+    hit.endB = step(0.5 * baba, y);
+    return true;
+  }
+  // Caps: the plane at the end the body hit overshot.
+  highp float capY = y < 0.0 ? 0.0 : baba;
+  t = (capY - baoc) / bard;
+  if (abs(k1 + k2 * t) < h) {
+    hit.t = t;
+    hit.normal = ba * (sign(y) * inversesqrt(baba));
+    hit.endB = y < 0.0 ? 0.0 : 1.0;
+    return true;
+  }
+  return false;
+}
+
+mediump float shadowVisibility(int mode, highp sampler2DShadow map, highp mat4 toShadow,
+                               highp vec3 p) {
+  highp vec4 s = toShadow * vec4(p, 1.0);
+  highp vec3 coord = s.xyz / s.w;
+  if (mode == 1) return texture(map, coord);
+  // Soft: four bilinear comparisons (each a hardware 2x2 PCF) = a 4x4 filtered footprint.
+  mediump float sum = 0.0;
+  sum += texture(map, coord + vec3(-SHADOW_TEXEL, -SHADOW_TEXEL, 0.0));
+  sum += texture(map, coord + vec3(SHADOW_TEXEL, -SHADOW_TEXEL, 0.0));
+  sum += texture(map, coord + vec3(-SHADOW_TEXEL, SHADOW_TEXEL, 0.0));
+  sum += texture(map, coord + vec3(SHADOW_TEXEL, SHADOW_TEXEL, 0.0));
+  return 0.25 * sum;
+}
+
+// Equation 2 of the paper, with the base clamped (pow of a negative number is undefined).
+mediump float toonBand(mediump float nDotL) {
+  mediump float base = max(TOON_SCALE * nDotL + TOON_BIAS, 0.0);
+  mediump float shaped = TOON_EXPONENT == 1.0 ? base : pow(base, TOON_EXPONENT);
+  return TOON_NORM_OVER_STEPS * floor(TOON_STEPS_OVER_NORM * shaped);
+}
+
+const float PI = 3.14159265;
+
+// Unity-Standard-like metallic/smoothness GGX with height-correlated Smith visibility.
+mediump vec3 basicBrdf(mediump vec3 albedo, highp vec3 n, highp vec3 v, highp vec3 l) {
+  mediump float perceptual = 1.0 - SMOOTHNESS;
+  mediump float alpha = max(perceptual * perceptual, 0.002);
+  mediump float alpha2 = alpha * alpha;
+  highp vec3 h = normalize(l + v);
+  mediump float nDotL = max(dot(n, l), 0.0);
+  mediump float nDotV = max(dot(n, v), 1e-4);
+  mediump float nDotH = max(dot(n, h), 0.0);
+  mediump float lDotH = max(dot(l, h), 0.0);
+  mediump float d = nDotH * nDotH * (alpha2 - 1.0) + 1.0;
+  mediump float distribution = alpha2 / (PI * d * d);
+  mediump float visibility =
+      0.5 / (nDotL * sqrt(nDotV * nDotV * (1.0 - alpha2) + alpha2) +
+             nDotV * sqrt(nDotL * nDotL * (1.0 - alpha2) + alpha2) + 1e-5);
+  mediump vec3 f0 = mix(vec3(0.04), albedo, METALLIC);
+  mediump float x = 1.0 - lDotH;
+  mediump vec3 fresnel = f0 + (1.0 - f0) * (x * x * x * x * x);
+  mediump vec3 diffuse = albedo * (1.0 - METALLIC);
+  return (diffuse + PI * distribution * visibility * fresnel) * nDotL;
+}
+
+mediump vec3 shade(mediump vec3 albedo, highp vec3 n, highp vec3 v, highp vec3 l) {
+  if (SHADING == 1) return albedo * toonBand(dot(n, l));
+  return basicBrdf(albedo, n, v, l);
+}
+
+mediump vec3 lightSlot(int source, int type, highp vec3 baked, mediump vec3 bakedColor,
+                       highp vec3 movable, mediump vec3 movableColor, int shadowMode,
+                       float strength, highp sampler2DShadow map, highp mat4 toShadow,
+                       mediump vec3 albedo, highp vec3 p, highp vec3 n, highp vec3 v) {
+  if (source == 0) return vec3(0.0);
+  highp vec3 where = source == 1 ? baked : movable;
+  mediump vec3 color = source == 1 ? bakedColor : movableColor;
+  // Baked directions arrive normalized; movable ones may not be.
+  highp vec3 l = type == 1 ? (source == 1 ? where : normalize(where))
+                          : normalize(uFrame.xyz + where * uFrame.w - p);
+  mediump vec3 lit = shade(albedo, n, v, l) * color;
+  if (shadowMode != 0) lit *= 1.0 - strength * (1.0 - shadowVisibility(shadowMode, map, toShadow, p));
+  return lit;
+}
+
+void main() {
+  highp vec3 ro = vViewPos;
+  highp vec3 rd = ORTHOGRAPHIC ? vec3(0.0, 0.0, -1.0) : normalize(vViewPos);
+  bool farSide = PASS_MODE == 1;  // the hull outline is the enlarged object's back face
+  Hit hit;
+  bool found = OBJECT_KIND == 0 ? raySphere(ro, rd, farSide, hit) : rayCylinder(ro, rd, farSide, hit);
+  if (!found) discard;
+  highp vec3 p = ro + rd * hit.t;
+  highp vec4 clip = uProj * vec4(p, 1.0);
+  gl_FragDepth = 0.5 * (clip.z / clip.w) + 0.5;
+  if (PASS_MODE == 2) {
+    oColor = vec4(0.0);
+    return;
+  }
+  if (PASS_MODE == 1) {
+    oColor = vec4(sqrt(vec3(OUTLINE_R, OUTLINE_G, OUTLINE_B)), 1.0);
+    return;
+  }
+  highp vec3 n = normalize(hit.normal);
+  highp vec3 v = -rd;
+  mediump vec3 albedo = ALBEDO_OVERRIDE ? vec3(ALBEDO_R, ALBEDO_G, ALBEDO_B)
+                        : OBJECT_KIND == 1 ? mix(vColorA, vColorB, hit.endB)
+                                           : vColorA;
+  mediump vec3 color = AMBIENT * albedo;
+  color += lightSlot(L0_SOURCE, L0_TYPE, vec3(L0_X, L0_Y, L0_Z), vec3(L0_R, L0_G, L0_B),
+                     uLight0Position, uLight0Color, L0_SHADOW, L0_STRENGTH, uShadowMap0,
+                     uShadowMatrix0, albedo, p, n, v);
+  color += lightSlot(L1_SOURCE, L1_TYPE, vec3(L1_X, L1_Y, L1_Z), vec3(L1_R, L1_G, L1_B),
+                     uLight1Position, uLight1Color, L1_SHADOW, L1_STRENGTH, uShadowMap1,
+                     uShadowMatrix1, albedo, p, n, v);
+  color += lightSlot(L2_SOURCE, L2_TYPE, vec3(L2_X, L2_Y, L2_Z), vec3(L2_R, L2_G, L2_B),
+                     uLight2Position, uLight2Color, L2_SHADOW, L2_STRENGTH, uShadowMap2,
+                     uShadowMatrix2, albedo, p, n, v);
+  color += lightSlot(L3_SOURCE, L3_TYPE, vec3(L3_X, L3_Y, L3_Z), vec3(L3_R, L3_G, L3_B),
+                     uLight3Position, uLight3Color, L3_SHADOW, L3_STRENGTH, uShadowMap3,
+                     uShadowMatrix3, albedo, p, n, v);
+  if (SHADING == 1 && OUTLINE_BIAS > 0.0 && dot(n, v) < OUTLINE_BIAS)
+    color = vec3(OUTLINE_R, OUTLINE_G, OUTLINE_B);
+  oColor = vec4(sqrt(max(color, vec3(0.0))), 1.0);  // linear -> display (gamma 2)
+  if (WRITE_NORMAL) oNormal = vec4(n * 0.5 + 0.5, 1.0);
+}
