@@ -112,17 +112,18 @@ struct Hit {
 
 // Ray from the impostor's own surface (not the eye): keeps |origin - centre| about one radius,
 // so the quadratic does not cancel catastrophically for molecules far from the camera.
+// Single-exit functions throughout: early returns become do/while(false) after inlining
+// (SPIRV-Tools merge-return), which some mobile drivers handle badly (Filament's notes).
 bool raySphere(highp vec3 ro, highp vec3 rd, bool farSide, out Hit hit) {
   highp vec3 oc = ro - vPrimitiveA.xyz;
   highp float b = dot(oc, rd);
   highp float c = dot(oc, oc) - vPrimitiveA.w * vPrimitiveA.w;
   highp float h = b * b - c;
-  if (h < 0.0) return false;
-  h = sqrt(h);
-  hit.t = farSide ? -b + h : -b - h;
+  highp float root = sqrt(max(h, 0.0));
+  hit.t = farSide ? -b + root : -b - root;
   hit.normal = (oc + rd * hit.t) / vPrimitiveA.w;
   hit.endB = 0.0;
-  return true;
+  return h >= 0.0;
 }
 
 bool rayCylinder(highp vec3 ro, highp vec3 rd, bool farSide, out Hit hit) {
@@ -137,40 +138,34 @@ bool rayCylinder(highp vec3 ro, highp vec3 rd, bool farSide, out Hit hit) {
   highp float k1 = baba * dot(oc, rd) - baoc * bard;
   highp float k0 = baba * dot(oc, oc) - baoc * baoc - r * r * baba;
   highp float h = k1 * k1 - k2 * k0;
-  if (h < 0.0) return false;
-  h = sqrt(h);
-  highp float t = (-k1 + (farSide ? h : -h)) / k2;
+  highp float root = sqrt(max(h, 0.0));
+  highp float t = (-k1 + (farSide ? root : -root)) / k2;
   highp float y = baoc + t * bard;
-  if (y > 0.0 && y < baba) {
-    hit.t = t;
-    hit.normal = (oc + t * rd - ba * (y / baba)) / r;
-    hit.endB = step(0.5 * baba, y);
-    return true;
-  }
-  // Caps: the plane at the end the body hit overshot.
-  highp float capY = y < 0.0 ? 0.0 : baba;
-  t = (capY - baoc) / bard;
-  if (abs(k1 + k2 * t) < h) {
-    hit.t = t;
-    hit.normal = ba * (sign(y) * inversesqrt(baba));
-    hit.endB = y < 0.0 ? 0.0 : 1.0;
-    return true;
-  }
-  return false;
+  bool body = y > 0.0 && y < baba;
+  // Otherwise the cap at the end that the body hit overshot.
+  highp float capT = ((y < 0.0 ? 0.0 : baba) - baoc) / bard;
+  bool cap = !body && abs(k1 + k2 * capT) < root;
+  hit.t = body ? t : capT;
+  hit.normal = body ? (oc + t * rd - ba * (y / baba)) / r : ba * (sign(y) * inversesqrt(baba));
+  hit.endB = body ? step(0.5 * baba, y) : (y < 0.0 ? 0.0 : 1.0);
+  return h >= 0.0 && (body || cap);
 }
 
 mediump float shadowVisibility(int mode, highp sampler2DShadow map, highp mat4 toShadow,
                                highp vec3 p) {
   highp vec4 s = toShadow * vec4(p, 1.0);
   highp vec3 coord = s.xyz / s.w;
-  if (mode == 1) return texture(map, coord);
-  // Soft: four bilinear comparisons (each a hardware 2x2 PCF) = a 4x4 filtered footprint.
-  mediump float sum = 0.0;
-  sum += texture(map, coord + vec3(-SHADOW_TEXEL, -SHADOW_TEXEL, 0.0));
-  sum += texture(map, coord + vec3(SHADOW_TEXEL, -SHADOW_TEXEL, 0.0));
-  sum += texture(map, coord + vec3(-SHADOW_TEXEL, SHADOW_TEXEL, 0.0));
-  sum += texture(map, coord + vec3(SHADOW_TEXEL, SHADOW_TEXEL, 0.0));
-  return 0.25 * sum;
+  mediump float visible;
+  if (mode == 1) {
+    visible = texture(map, coord);
+  } else {
+    // Soft: four bilinear comparisons (each a hardware 2x2 PCF) = a 4x4 filtered footprint.
+    visible = 0.25 * (texture(map, coord + vec3(-SHADOW_TEXEL, -SHADOW_TEXEL, 0.0)) +
+                      texture(map, coord + vec3(SHADOW_TEXEL, -SHADOW_TEXEL, 0.0)) +
+                      texture(map, coord + vec3(-SHADOW_TEXEL, SHADOW_TEXEL, 0.0)) +
+                      texture(map, coord + vec3(SHADOW_TEXEL, SHADOW_TEXEL, 0.0)));
+  }
+  return visible;
 }
 
 // Equation 2 of the paper, with the base clamped (pow of a negative number is undefined).
@@ -205,21 +200,21 @@ mediump vec3 basicBrdf(mediump vec3 albedo, highp vec3 n, highp vec3 v, highp ve
 }
 
 mediump vec3 shade(mediump vec3 albedo, highp vec3 n, highp vec3 v, highp vec3 l) {
-  if (SHADING == 1) return albedo * toonBand(dot(n, l));
-  return basicBrdf(albedo, n, v, l);
+  return SHADING == 1 ? albedo * toonBand(dot(n, l)) : basicBrdf(albedo, n, v, l);
 }
 
 mediump vec3 lightSlot(int source, int type, highp vec3 baked, mediump vec3 bakedColor,
                        highp vec3 movable, mediump vec3 movableColor, int shadowMode,
                        float strength, highp sampler2DShadow map, highp mat4 toShadow,
                        mediump vec3 albedo, highp vec3 p, highp vec3 n, highp vec3 v) {
-  if (source == 0) return vec3(0.0);
+  mediump vec3 lit = vec3(0.0);
+  if (source == 0) return lit;  // folded away: source is a constant
   highp vec3 where = source == 1 ? baked : movable;
   mediump vec3 color = source == 1 ? bakedColor : movableColor;
   // Baked directions arrive normalized; movable ones may not be.
   highp vec3 l = type == 1 ? (source == 1 ? where : normalize(where))
                           : normalize(uFrame.xyz + where * uFrame.w - p);
-  mediump vec3 lit = shade(albedo, n, v, l) * color;
+  lit = shade(albedo, n, v, l) * color;
   if (shadowMode != 0) lit *= 1.0 - strength * (1.0 - shadowVisibility(shadowMode, map, toShadow, p));
   return lit;
 }
@@ -236,32 +231,30 @@ void main() {
   gl_FragDepth = 0.5 * (clip.z / clip.w) + 0.5;
   if (PASS_MODE == 2) {
     oColor = vec4(0.0);
-    return;
-  }
-  if (PASS_MODE == 1) {
+  } else if (PASS_MODE == 1) {
     oColor = vec4(sqrt(vec3(OUTLINE_R, OUTLINE_G, OUTLINE_B)), 1.0);
-    return;
+  } else {
+    highp vec3 n = normalize(hit.normal);
+    highp vec3 v = -rd;
+    mediump vec3 albedo = ALBEDO_OVERRIDE ? vec3(ALBEDO_R, ALBEDO_G, ALBEDO_B)
+                          : OBJECT_KIND == 1 ? mix(vColorA, vColorB, hit.endB)
+                                             : vColorA;
+    mediump vec3 color = AMBIENT * albedo;
+    color += lightSlot(L0_SOURCE, L0_TYPE, vec3(L0_X, L0_Y, L0_Z), vec3(L0_R, L0_G, L0_B),
+                       uLight0Position, uLight0Color, L0_SHADOW, L0_STRENGTH, uShadowMap0,
+                       uShadowMatrix0, albedo, p, n, v);
+    color += lightSlot(L1_SOURCE, L1_TYPE, vec3(L1_X, L1_Y, L1_Z), vec3(L1_R, L1_G, L1_B),
+                       uLight1Position, uLight1Color, L1_SHADOW, L1_STRENGTH, uShadowMap1,
+                       uShadowMatrix1, albedo, p, n, v);
+    color += lightSlot(L2_SOURCE, L2_TYPE, vec3(L2_X, L2_Y, L2_Z), vec3(L2_R, L2_G, L2_B),
+                       uLight2Position, uLight2Color, L2_SHADOW, L2_STRENGTH, uShadowMap2,
+                       uShadowMatrix2, albedo, p, n, v);
+    color += lightSlot(L3_SOURCE, L3_TYPE, vec3(L3_X, L3_Y, L3_Z), vec3(L3_R, L3_G, L3_B),
+                       uLight3Position, uLight3Color, L3_SHADOW, L3_STRENGTH, uShadowMap3,
+                       uShadowMatrix3, albedo, p, n, v);
+    if (SHADING == 1 && OUTLINE_BIAS > 0.0 && dot(n, v) < OUTLINE_BIAS)
+      color = vec3(OUTLINE_R, OUTLINE_G, OUTLINE_B);
+    oColor = vec4(sqrt(max(color, vec3(0.0))), 1.0);  // linear -> display (gamma 2)
+    if (WRITE_NORMAL) oNormal = vec4(n * 0.5 + 0.5, 1.0);
   }
-  highp vec3 n = normalize(hit.normal);
-  highp vec3 v = -rd;
-  mediump vec3 albedo = ALBEDO_OVERRIDE ? vec3(ALBEDO_R, ALBEDO_G, ALBEDO_B)
-                        : OBJECT_KIND == 1 ? mix(vColorA, vColorB, hit.endB)
-                                           : vColorA;
-  mediump vec3 color = AMBIENT * albedo;
-  color += lightSlot(L0_SOURCE, L0_TYPE, vec3(L0_X, L0_Y, L0_Z), vec3(L0_R, L0_G, L0_B),
-                     uLight0Position, uLight0Color, L0_SHADOW, L0_STRENGTH, uShadowMap0,
-                     uShadowMatrix0, albedo, p, n, v);
-  color += lightSlot(L1_SOURCE, L1_TYPE, vec3(L1_X, L1_Y, L1_Z), vec3(L1_R, L1_G, L1_B),
-                     uLight1Position, uLight1Color, L1_SHADOW, L1_STRENGTH, uShadowMap1,
-                     uShadowMatrix1, albedo, p, n, v);
-  color += lightSlot(L2_SOURCE, L2_TYPE, vec3(L2_X, L2_Y, L2_Z), vec3(L2_R, L2_G, L2_B),
-                     uLight2Position, uLight2Color, L2_SHADOW, L2_STRENGTH, uShadowMap2,
-                     uShadowMatrix2, albedo, p, n, v);
-  color += lightSlot(L3_SOURCE, L3_TYPE, vec3(L3_X, L3_Y, L3_Z), vec3(L3_R, L3_G, L3_B),
-                     uLight3Position, uLight3Color, L3_SHADOW, L3_STRENGTH, uShadowMap3,
-                     uShadowMatrix3, albedo, p, n, v);
-  if (SHADING == 1 && OUTLINE_BIAS > 0.0 && dot(n, v) < OUTLINE_BIAS)
-    color = vec3(OUTLINE_R, OUTLINE_G, OUTLINE_B);
-  oColor = vec4(sqrt(max(color, vec3(0.0))), 1.0);  // linear -> display (gamma 2)
-  if (WRITE_NORMAL) oNormal = vec4(n * 0.5 + 0.5, 1.0);
 }

@@ -1,0 +1,143 @@
+// The frame plan leaves out everything the JCF does not call for (issue: "skip what the scene
+// does not need"), checked on the bundles of the paper's configs and small variations.
+#include <gtest/gtest.h>
+
+#include "compile_test_support.h"
+#include "jcf/bundle/validate.h"
+
+namespace jcf::testing {
+namespace {
+
+std::vector<std::string> passNames(const bundle::Bundle& b) {
+  std::vector<std::string> names;
+  for (const auto& p : b.passes) names.push_back(p.name);
+  return names;
+}
+
+TEST(FramePlan, PaperConfigsCompileToValidBundles) {
+  for (const char* name : {"advertisement", "education", "scientific", "future"}) {
+    auto out = compilePaperConfig(name);
+    ASSERT_TRUE(out.ok()) << name;
+    EXPECT_EQ(bundle::validateBundle(out.bundle), "") << name;
+  }
+}
+
+TEST(FramePlan, ScientificIsOneSurfacePassPerObjectStraightIntoTheOutput) {
+  auto b = compilePaperConfig("scientific").bundle;
+  EXPECT_EQ(passNames(b), (std::vector<std::string>{"atom", "connector"}));
+  EXPECT_TRUE(b.targets.empty());
+  for (const auto& pass : b.passes) {
+    EXPECT_EQ(pass.colorTargets, (std::vector<std::string>{"output"}));
+    EXPECT_EQ(pass.depthTarget, "output");
+    EXPECT_TRUE(pass.inputs.empty());
+  }
+  for (const auto& p : b.programs) EXPECT_EQ(countOf(p.fragmentSource, "oNormal ="), 0u) << p.name;
+}
+
+TEST(FramePlan, UnusedShaderIsNotCompiledAndTheReportSaysSo) {
+  auto out = compilePaperConfig("education");
+  for (const auto& p : out.bundle.programs) EXPECT_EQ(p.name.find("toon"), std::string::npos);
+  bool said = false;
+  for (const auto& s : out.plan.skipped) said = said || s.find("\"toon\"") != std::string::npos;
+  EXPECT_TRUE(said);
+}
+
+TEST(FramePlan, HullPassOnlyWhenHullSizeIsPositive) {
+  auto education = compilePaperConfig("education").bundle;
+  const bundle::Pass* atomHull = findPass(education, "atom.hull");
+  const bundle::Pass* connectorHull = findPass(education, "connector.hull");
+  ASSERT_NE(atomHull, nullptr);
+  ASSERT_NE(connectorHull, nullptr);
+  EXPECT_EQ(connectorHull->cull, bundle::CullMode::Front);  // front faces culled
+  auto future = compilePaperConfig("future").bundle;
+  for (const auto& pass : future.passes) EXPECT_NE(pass.kind, bundle::PassKind::Hull) << pass.name;
+}
+
+TEST(FramePlan, PostEffectsRunInTheOrderListed) {
+  auto b = compilePaperConfig("advertisement").bundle;
+  auto names = passNames(b);
+  auto at = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) - names.begin(); };
+  EXPECT_LT(at("dof.compose"), at("ssao.occlusion"));
+  const bundle::Pass* compose = findPass(b, "dof.compose");
+  const bundle::Pass* apply = findPass(b, "ssao.apply");
+  ASSERT_TRUE(compose && apply);
+  EXPECT_EQ(apply->colorTargets, (std::vector<std::string>{"output"}));
+  ASSERT_EQ(compose->colorTargets.size(), 1u);
+  bool applyReadsDof = false;
+  for (const auto& in : apply->inputs) applyReadsDof |= in.target == compose->colorTargets[0];
+  EXPECT_TRUE(applyReadsDof) << "ssao must shade the DoF result";
+}
+
+TEST(FramePlan, NormalBufferOnlyWhenAPostEffectReadsIt) {
+  auto ad = compilePaperConfig("advertisement").bundle;
+  EXPECT_TRUE(hasTarget(ad, "scene.normal"));
+  EXPECT_EQ(findPass(ad, "atom")->colorTargets.size(), 2u);
+  EXPECT_EQ(countOf(findProgram(ad, "atom.advert")->fragmentSource, "oNormal ="), 1u);
+  auto future = compilePaperConfig("future").bundle;  // DoF only: depth, no normals
+  EXPECT_FALSE(hasTarget(future, "scene.normal"));
+  EXPECT_TRUE(hasTarget(future, "scene.depth"));
+  for (const auto& p : future.programs) EXPECT_EQ(countOf(p.fragmentSource, "oNormal ="), 0u);
+}
+
+TEST(FramePlan, ZeroWidthNearRangeHasNoNearLayer) {
+  auto b = compilePaperConfig("future").bundle;  // layers [[0, 0, 0.7, 0.9]]
+  for (const auto& t : b.targets) EXPECT_EQ(t.name.find("near"), std::string::npos) << t.name;
+  for (const auto& p : b.programs) {
+    EXPECT_EQ(countOf(p.fragmentSource, "sampler2D uNear;"), 0u) << p.name;
+    EXPECT_EQ(countOf(p.fragmentSource, "oNear"), 0u) << p.name;
+  }
+  // With a near range, the near layer exists.
+  auto withNear = compileText(singleShaderConfig(
+      R"("shader": "basic")", R"(, {"name": "d", "shader": "dofPost", "properties": {"layers": [0.1, 0.2, 0.6, 0.8]}})",
+      R"(["d"])"));
+  EXPECT_TRUE(hasTarget(withNear.bundle, "d.near"));
+  EXPECT_EQ(countOf(findProgram(withNear.bundle, "d.compose")->fragmentSource, "sampler2D uNear;"), 1u);
+}
+
+TEST(FramePlan, DofWithEverythingInFocusIsSkipped) {
+  auto out = compileText(singleShaderConfig(
+      R"("shader": "basic")", R"(, {"name": "d", "shader": "dofPost", "properties": {"layers": [0, 0, 1, 1]}})",
+      R"(["d"])"));
+  EXPECT_EQ(findPass(out.bundle, "d.separate"), nullptr);
+  ASSERT_NE(findPass(out.bundle, "copy"), nullptr);  // the scene still reaches the output
+}
+
+TEST(FramePlan, ShadowMapsOnlyForShadowCastingLights) {
+  auto future = compilePaperConfig("future").bundle;  // light 0 casts a hard shadow
+  EXPECT_TRUE(hasTarget(future, "shadow0"));
+  EXPECT_FALSE(hasTarget(future, "shadow1"));
+  EXPECT_EQ(findPass(future, "shadow0.atom")->lightSlot, 0);
+  auto education = compilePaperConfig("education").bundle;
+  for (const auto& p : education.programs) EXPECT_EQ(countOf(p.fragmentSource, "uShadowMap"), 0u);
+}
+
+TEST(FramePlan, IdenticalVariantsAreStoredOnce) {
+  auto out = compileText(singleShaderConfig(
+      R"("shader": "basic")",
+      R"(, {"name": "ao1", "shader": "ssaoPost"}, {"name": "ao2", "shader": "ssaoPost"})",
+      R"(["ao1", "ao2"])"));
+  ASSERT_TRUE(out.ok());
+  EXPECT_NE(findProgram(out.bundle, "ao1.occlusion"), nullptr);
+  EXPECT_EQ(findProgram(out.bundle, "ao2.occlusion"), nullptr);
+  EXPECT_EQ(findPass(out.bundle, "ao2.occlusion")->program, "ao1.occlusion");
+  EXPECT_EQ(bundle::validateBundle(out.bundle), "");
+}
+
+TEST(FramePlan, MovableLightsStayUniformsBakedLightsDoNot) {
+  auto b = compilePaperConfig("future").bundle;  // light 0 baked, light 1 movable
+  const bundle::Program* atom = findProgram(b, "atom.future");
+  ASSERT_NE(atom, nullptr);
+  auto hasUniform = [&](const std::string& n) {
+    for (const auto& u : atom->uniforms)
+      if (u.name == n) return true;
+    return false;
+  };
+  EXPECT_TRUE(hasUniform("uLight1Position"));
+  EXPECT_TRUE(hasUniform("uLight1Color"));
+  EXPECT_FALSE(hasUniform("uLight0Position"));
+  EXPECT_FALSE(hasUniform("uLight0Color"));
+  ASSERT_EQ(b.lights.size(), 2u);  // the movable one and the shadow caster
+}
+
+}  // namespace
+}  // namespace jcf::testing
