@@ -17,6 +17,11 @@ gtest_discover_tests(jcf_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME jcfc_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_cli_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
 
+add_test(NAME generated_up_to_date
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/generated_up_to_date.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
+add_test(NAME jcfc_compile_cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_compile_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
+
 add_subdirectory(fuzz)
 add_subdirectory(spirv)
 add_subdirectory(post)

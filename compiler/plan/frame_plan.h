@@ -22,4 +22,7 @@ struct FramePlan {
 
 FramePlan planFrame(const Config& config);
 
+// Shortest decimal text that reads back as `v` (for variant keys and notes).
+std::string shortestNumber(double v);
+
 }  // namespace jcf::plan

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <charconv>
 
 #include "plan/frame_plan.h"
 #include "plan/post_effects.h"
@@ -168,7 +169,7 @@ class Planner {
                 {},
                 {},
                 {"uModelView", "uProj"},
-                object + " inverted hull, size " + std::to_string(toon.hull_size)});
+                object + " inverted hull, size " + shortestNumber(toon.hull_size)});
     Pass pass;
     pass.name = object + ".hull";
     pass.kind = PassKind::Hull;
@@ -210,5 +211,11 @@ class Planner {
 }  // namespace
 
 FramePlan planFrame(const Config& config) { return Planner(config).run(); }
+
+std::string shortestNumber(double v) {
+  char buffer[32];
+  auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, result.ptr);
+}
 
 }  // namespace jcf::plan

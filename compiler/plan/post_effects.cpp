@@ -140,8 +140,8 @@ class PostPlanner {
                            {"DOF_HAS_FAR", hasFar ? "1" : "0"}};
     std::map<std::uint32_t, spirv::SpecValue> borders{{0, config_.camera.orthographic}};
     std::vector<std::string> layers, blurred;
-    std::string key = "dof [" + std::to_string(d.layers[0]) + ", " + std::to_string(d.layers[1]) +
-                      ", " + std::to_string(d.layers[2]) + ", " + std::to_string(d.layers[3]) + "]";
+    std::string key = "dof [" + shortestNumber(d.layers[0]) + ", " + shortestNumber(d.layers[1]) +
+                      ", " + shortestNumber(d.layers[2]) + ", " + shortestNumber(d.layers[3]) + "]";
     auto taps = [divisor](double sigma) {
       return effects::glslTapList(effects::gaussianTaps(static_cast<float>(sigma / divisor), true));
     };

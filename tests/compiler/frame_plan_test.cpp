@@ -56,7 +56,9 @@ TEST(FramePlan, HullPassOnlyWhenHullSizeIsPositive) {
 TEST(FramePlan, PostEffectsRunInTheOrderListed) {
   auto b = compilePaperConfig("advertisement").bundle;
   auto names = passNames(b);
-  auto at = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) - names.begin(); };
+  auto at = [&](const std::string& n) {
+    return std::find(names.begin(), names.end(), n) - names.begin();
+  };
   EXPECT_LT(at("dof.compose"), at("ssao.occlusion"));
   const bundle::Pass* compose = findPass(b, "dof.compose");
   const bundle::Pass* apply = findPass(b, "ssao.apply");
@@ -88,15 +90,18 @@ TEST(FramePlan, ZeroWidthNearRangeHasNoNearLayer) {
   }
   // With a near range, the near layer exists.
   auto withNear = compileText(singleShaderConfig(
-      R"("shader": "basic")", R"(, {"name": "d", "shader": "dofPost", "properties": {"layers": [0.1, 0.2, 0.6, 0.8]}})",
+      R"("shader": "basic")",
+      R"(, {"name": "d", "shader": "dofPost", "properties": {"layers": [0.1, 0.2, 0.6, 0.8]}})",
       R"(["d"])"));
   EXPECT_TRUE(hasTarget(withNear.bundle, "d.near"));
-  EXPECT_EQ(countOf(findProgram(withNear.bundle, "d.compose")->fragmentSource, "sampler2D uNear;"), 1u);
+  EXPECT_EQ(countOf(findProgram(withNear.bundle, "d.compose")->fragmentSource, "sampler2D uNear;"),
+            1u);
 }
 
 TEST(FramePlan, DofWithEverythingInFocusIsSkipped) {
   auto out = compileText(singleShaderConfig(
-      R"("shader": "basic")", R"(, {"name": "d", "shader": "dofPost", "properties": {"layers": [0, 0, 1, 1]}})",
+      R"("shader": "basic")",
+      R"(, {"name": "d", "shader": "dofPost", "properties": {"layers": [0, 0, 1, 1]}})",
       R"(["d"])"));
   EXPECT_EQ(findPass(out.bundle, "d.separate"), nullptr);
   ASSERT_NE(findPass(out.bundle, "copy"), nullptr);  // the scene still reaches the output

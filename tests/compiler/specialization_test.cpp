@@ -29,7 +29,8 @@ TEST(Specialization, ExponentOneHasNoPow) {
 }
 
 TEST(Specialization, StepsAreFoldedIntoConstants) {
-  auto out = compileText(singleShaderConfig(toonShader(R"("steps": 4, "scale": 0.5, "bias": 0.5)")));
+  auto out =
+      compileText(singleShaderConfig(toonShader(R"("steps": 4, "scale": 0.5, "bias": 0.5)")));
   const std::string& fs = atomFragment(out);
   // s / (a+b)^g = 4 and (a+b)^g / s = 0.25 appear as literals around the floor.
   EXPECT_NE(fs.find("0.25 * floor(4.0 *"), std::string::npos) << fs;
@@ -38,8 +39,10 @@ TEST(Specialization, StepsAreFoldedIntoConstants) {
 }
 
 TEST(Specialization, OutlineThresholdZeroHasNoOutlineCode) {
-  auto off = compileText(singleShaderConfig(toonShader(R"("outline_bias": 0, "color": [255, 0, 0])")));
-  auto on = compileText(singleShaderConfig(toonShader(R"("outline_bias": 0.3, "color": [255, 0, 0])")));
+  auto off =
+      compileText(singleShaderConfig(toonShader(R"("outline_bias": 0, "color": [255, 0, 0])")));
+  auto on =
+      compileText(singleShaderConfig(toonShader(R"("outline_bias": 0.3, "color": [255, 0, 0])")));
   // The threshold and the outline colour (linear red = 1, 0, 0) appear only with the outline.
   EXPECT_EQ(countOf(atomFragment(off), "0.300000011920928955078125"), 0u);
   EXPECT_EQ(countOf(atomFragment(on), "0.300000011920928955078125"), 1u);
@@ -62,11 +65,11 @@ TEST(Specialization, NoLoopsNoSpecConstantsLeftInAnyVariant) {
 
 TEST(Specialization, SsaoLoopIsUnrolledToExactlyNSamples) {
   for (int samples : {4, 16, 32}) {
-    auto out = compileText(singleShaderConfig(
-        R"("shader": "basic")",
-        R"(, {"name": "ao", "shader": "ssaoPost", "properties": {"samples": )" +
-            std::to_string(samples) + "}}",
-        R"(["ao"])"));
+    auto out = compileText(
+        singleShaderConfig(R"("shader": "basic")",
+                           R"(, {"name": "ao", "shader": "ssaoPost", "properties": {"samples": )" +
+                               std::to_string(samples) + "}}",
+                           R"(["ao"])"));
     const bundle::Program* p = findProgram(out.bundle, "ao.occlusion");
     ASSERT_NE(p, nullptr);
     // N kernel samples + the centre pixel's own depth.

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# jcfc compile / inspect as a build system and a person use them.
+set -u
+jcfc=$1 root=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail=0
+check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
+
+"$jcfc" compile "$root/configs/advertisement.json" -o "$work/ad.bundle" >"$work/out.txt" 2>&1
+check "compile exits 0" "[[ $? -eq 0 ]]"
+check "compile prints passes" "grep -q 'pass ssao.apply' '$work/out.txt'"
+check "compile prints what it skipped" "grep -q 'skipped:.*near layer' '$work/out.txt'"
+check "no temporary left behind" "[[ ! -e '$work/ad.bundle.tmp' ]]"
+
+"$jcfc" compile "$root/tests/jcf/bad/out_of_range.json" -o "$work/bad.bundle" >"$work/err.txt" 2>&1
+check "invalid config exits 1" "[[ $? -eq 1 ]]"
+check "invalid config writes no bundle" "[[ ! -e '$work/bad.bundle' ]]"
+check "invalid config shows diagnostics" "grep -q 'out_of_range.json:6:32: error' '$work/err.txt'"
+
+"$jcfc" compile "$root/configs/future.json" >/dev/null 2>&1
+check "compile without -o is a usage error" "[[ $? -eq 2 ]]"
+
+"$jcfc" inspect --json "$work/ad.bundle" >"$work/ad.json"
+check "inspect --json exits 0" "[[ $? -eq 0 ]]"
+python3 - "$work/ad.json" <<'PY' && echo "ok: inspect --json has the documented fields" || fail=1
+import json, sys
+d = json.load(open(sys.argv[1]))
+for key in ("passes", "programs", "targets", "camera", "lights", "source", "compiler"):
+    assert key in d, key
+p = d["passes"][0]
+assert {"name", "program", "colorTargets", "depthTarget", "inputs"} <= set(p), p
+prog = d["programs"][0]
+assert prog["vertexSource"].startswith("#version 300 es") and prog["fragmentSource"].startswith("#version 300 es")
+names = {p["name"] for p in d["programs"]}
+assert all(p["program"] in names for p in d["passes"])
+PY
+"$jcfc" inspect --source atom.advert "$work/ad.bundle" >"$work/src.txt"
+check "inspect --source prints both stages" "[[ \$(grep -c '#version 300 es' '$work/src.txt') -eq 2 ]]"
+"$jcfc" inspect --source nosuch "$work/ad.bundle" >/dev/null 2>&1
+check "inspect --source unknown program exits 1" "[[ $? -eq 1 ]]"
+
+head -c 200 "$work/ad.bundle" >"$work/truncated.bundle"
+"$jcfc" inspect "$work/truncated.bundle" >/dev/null 2>"$work/trunc.txt"
+check "truncated bundle exits 1" "[[ $? -eq 1 ]]"
+check "truncated bundle says why" "grep -qi 'truncated\|past the end\|needs' '$work/trunc.txt'"
+exit $fail
