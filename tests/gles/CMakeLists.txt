@@ -1,0 +1,19 @@
+# Tests of the headless GLES layer against the real driver (Mesa llvmpipe here), no mocks.
+if(NOT TARGET GTest::gtest_main)
+  find_package(GTest REQUIRED)
+endif()
+include(GoogleTest)
+
+add_executable(gles_tests
+  context_test.cpp
+  program_test.cpp
+  render_test.cpp
+  depth_test.cpp
+  binding_mrt_test.cpp
+  limits_test.cpp
+)
+target_link_libraries(gles_tests PRIVATE jcf_gles GTest::gtest_main)
+if(COMMAND jcf_project_warnings)
+  jcf_project_warnings(gles_tests)
+endif()
+gtest_discover_tests(gles_tests DISCOVERY_TIMEOUT 60)
