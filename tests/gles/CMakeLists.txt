@@ -11,6 +11,7 @@ add_executable(gles_tests
   depth_test.cpp
   binding_mrt_test.cpp
   limits_test.cpp
+  gles_environment.cpp
 )
 target_link_libraries(gles_tests PRIVATE jcf_gles GTest::gtest_main)
 if(COMMAND jcf_project_warnings)

@@ -1,0 +1,43 @@
+// Keeps one EGL display initialized for the whole test process, as an application does.
+//
+// Why: each HeadlessContext that drops the display's last reference calls eglTerminate, and
+// Mesa then dlcloses its driver (swrast_dri.so); the next test loads it again. Under
+// LeakSanitizer every reload showed "Indirect leak of 56 byte(s) ... calloc ... <unknown
+// module>": allocations made by the unloaded swrast_dri.so (offsets 0xb8edaf/0xb8edd3 in its
+// mapping, checked with LD_DEBUG=files) that only its static data pointed to. With the driver
+// kept mapped (LD_PRELOAD=.../swrast_dri.so) there is no leak at all, and since the frames
+// belong to no module by report time, no LSan suppression (leak:swrast_dri.so, leak:libgallium)
+// can match them. The same two calloc blocks are reported when the driver is unloaded once,
+// after all tests, before LeakSanitizer's exit check. So this environment creates one context
+// before the tests and never destroys it: the driver is loaded once and stays mapped until
+// exit (the context stays reachable through a global pointer, so it is not itself a leak).
+// The tests still create and destroy their own contexts on the shared display.
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <string>
+
+#include "jcf/gles/headless_context.h"
+
+namespace {
+
+class KeepDisplayInitialized : public ::testing::Environment {
+ public:
+  void SetUp() override {
+    std::string error;
+    if (keeper == nullptr) {
+      // No context is not fatal here: every test then fails with its own error message.
+      keeper =
+          new std::optional<jcf::gles::HeadlessContext>(jcf::gles::HeadlessContext::create(error));
+    }
+  }
+
+ private:
+  // Deliberately never deleted (see above).
+  static inline std::optional<jcf::gles::HeadlessContext>* keeper = nullptr;
+};
+
+[[maybe_unused]] ::testing::Environment* const kEnvironment =
+    ::testing::AddGlobalTestEnvironment(new KeepDisplayInitialized);
+
+}  // namespace
