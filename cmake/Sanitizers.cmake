@@ -1,8 +1,10 @@
 # One extra build directory runs the whole suite under ASan + UBSan (scripts/test).
 # With JCF_FUZZ the same clang build also instruments our libraries for libFuzzer coverage.
 if(JCF_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g -O1)
+  # -fno-sanitize=vptr: UBSan's vptr check needs the typeinfo of every polymorphic class it
+  # sees, and Debian builds glslang without RTTI (undefined `typeinfo for glslang::TShader`).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(JCF_FUZZ)
