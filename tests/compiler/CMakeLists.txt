@@ -5,7 +5,7 @@ jcf_project_warnings(compiler_tests)
 gtest_discover_tests(compiler_tests DISCOVERY_TIMEOUT 120)
 
 # Every variant of every config compiled and linked by a real GLES 3 driver (Mesa llvmpipe).
-add_executable(gles_link_tests compile_test_support.cpp gles_link_test.cpp
+add_executable(gles_link_tests compile_test_support.cpp gles_link_test.cpp impostor_render_test.cpp
                                ${PROJECT_SOURCE_DIR}/tests/gles/gles_environment.cpp)
 target_link_libraries(gles_link_tests PRIVATE jcf_pipeline jcf_bundle jcf_gles GTest::gtest_main)
 target_compile_definitions(gles_link_tests PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,9 +1,8 @@
 // Every emitted variant of every config compiles and links in a real OpenGL ES 3 driver
 // (Mesa llvmpipe through EGL surfaceless), and the bundle's reflection matches what the
 // driver reports: attribute locations, samplers bound by name, the uniforms it lists.
-#include <gtest/gtest.h>
-
 #include <GLES3/gl3.h>
+#include <gtest/gtest.h>
 
 #include <set>
 
