@@ -1,0 +1,58 @@
+#pragma once
+// Budget verdicts: one program against a profile's per-stage limits, and a frame plan (all
+// passes of a bundle) against its per-frame limits.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "jcf/bundle/bundle.h"
+#include "jcf/budget/cost.h"
+#include "jcf/budget/profile.h"
+
+namespace jcf::budget {
+
+struct VerdictLine {
+  std::string limit;      // e.g. "fragment cycles"
+  double value = 0;       // measured (infinity when unbounded)
+  double maximum = 0;     // the profile's limit
+  bool pass() const { return value <= maximum; }
+  double over() const { return pass() ? 0.0 : value - maximum; }
+  std::string text() const;  // "PASS fragment cycles 3.2 <= 12" / "OVER ... (+4.1)"
+};
+
+struct Verdict {
+  std::string subject;  // program or plan name
+  std::vector<VerdictLine> lines;
+  std::vector<std::string> warnings;
+  bool pass() const;
+  std::vector<std::string> exceeded() const;  // limit names of OVER lines
+  std::string text() const;                   // one line per limit
+};
+
+Verdict checkProgram(const ProgramCost& cost, const Profile& profile);
+
+struct FramePassRow {
+  std::string pass, program;
+  bundle::PassKind kind = bundle::PassKind::Surface;
+  double scale = 0;             // fragments per output pixel
+  double programCycles = 0;     // fragment longest path (infinity when unbounded)
+  double cyclesPerPixel = 0;    // programCycles * scale
+  double samplesPerPixel = 0;   // longest-path texture samples * scale
+};
+
+struct FrameCost {
+  std::vector<FramePassRow> rows;
+  double cyclesPerPixel = 0;
+  double samplesPerPixel = 0;
+  std::vector<std::string> missingPrograms;  // passes whose program had no cost
+};
+
+// |costs| is keyed by program name (aliases included by the caller, or see costsByName).
+FrameCost frameCost(const std::vector<bundle::Pass>& passes,
+                    const std::vector<bundle::Target>& targets,
+                    const std::map<std::string, ProgramCost>& costs, const Profile& profile);
+
+Verdict checkFrame(const std::string& subject, const FrameCost& frame, const Profile& profile);
+
+}  // namespace jcf::budget

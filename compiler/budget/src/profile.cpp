@@ -1,0 +1,115 @@
+#include "jcf/budget/profile.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace jcf::budget {
+
+namespace {
+
+using nlohmann::json;
+
+// Reads a required positive number at obj[key]; records an error otherwise.
+template <typename T>
+void number(const json& obj, const char* section, const char* key, T& out,
+            std::vector<std::string>& errors, bool required = true) {
+  const std::string where = std::string(section) + "." + key;
+  if (!obj.contains(key)) {
+    if (required) errors.push_back("missing '" + where + "'");
+    return;
+  }
+  const json& v = obj.at(key);
+  if (!v.is_number()) {
+    errors.push_back("'" + where + "' must be a number, got " + std::string(v.type_name()));
+    return;
+  }
+  const double d = v.get<double>();
+  if (!(d > 0)) {
+    errors.push_back("'" + where + "' must be > 0, got " + v.dump());
+    return;
+  }
+  out = static_cast<T>(d);
+}
+
+const json& section(const json& root, const char* key, std::vector<std::string>& errors) {
+  static const json empty = json::object();
+  if (!root.contains(key) || !root.at(key).is_object()) {
+    errors.push_back("missing object '" + std::string(key) + "'");
+    return empty;
+  }
+  return root.at(key);
+}
+
+}  // namespace
+
+ProfileResult parseProfile(std::string_view text, const std::string& name) {
+  json root = json::parse(text, nullptr, false);
+  if (root.is_discarded()) return {name + ": not valid JSON"};
+  if (!root.is_object()) return {name + ": the profile must be a JSON object"};
+  std::vector<std::string> errors;
+  Profile p;
+  if (root.contains("name") && root.at("name").is_string())
+    p.name = root.at("name").get<std::string>();
+  else
+    errors.push_back("missing string 'name'");
+  if (root.contains("gpuClass") && root.at("gpuClass").is_string())
+    p.gpuClass = root.at("gpuClass").get<std::string>();
+  else
+    errors.push_back("missing string 'gpuClass'");
+
+  const json& t = section(root, "throughput", errors);
+  number(t, "throughput", "fma", p.throughput.fma, errors);
+  number(t, "throughput", "cvt", p.throughput.cvt, errors);
+  number(t, "throughput", "sfu", p.throughput.sfu, errors);
+  number(t, "throughput", "texture", p.throughput.texture, errors);
+  number(t, "throughput", "loadStore", p.throughput.loadStore, errors);
+
+  const json& s = section(root, "stage", errors);
+  number(s, "stage", "fragmentCycles", p.stage.fragmentCycles, errors);
+  number(s, "stage", "vertexCycles", p.stage.vertexCycles, errors);
+  number(s, "stage", "vertexUniformVectors", p.stage.vertexUniformVectors, errors);
+  number(s, "stage", "fragmentUniformVectors", p.stage.fragmentUniformVectors, errors);
+  number(s, "stage", "varyingVectors", p.stage.varyingVectors, errors);
+  number(s, "stage", "samplers", p.stage.samplers, errors);
+  number(s, "stage", "drawBuffers", p.stage.drawBuffers, errors);
+  number(s, "stage", "uniformBlockSize", p.stage.uniformBlockSize, errors);
+
+  const json& f = section(root, "frame", errors);
+  number(f, "frame", "fragmentCyclesPerPixel", p.frame.fragmentCyclesPerPixel, errors);
+  number(f, "frame", "textureSamplesPerPixel", p.frame.textureSamplesPerPixel, errors);
+  number(f, "frame", "referenceWidth", p.frame.referenceWidth, errors);
+  number(f, "frame", "referenceHeight", p.frame.referenceHeight, errors);
+  number(f, "frame", "surfaceOverdraw", p.frame.surfaceOverdraw, errors);
+
+  if (root.contains("precisionWarningsAreErrors")) {
+    if (root.at("precisionWarningsAreErrors").is_boolean())
+      p.precisionWarningsAreErrors = root.at("precisionWarningsAreErrors").get<bool>();
+    else
+      errors.push_back("'precisionWarningsAreErrors' must be true or false");
+  }
+  static const char* known[] = {"name",  "gpuClass", "description", "throughput",
+                                "stage", "frame",    "precisionWarningsAreErrors", "sources"};
+  for (const auto& [key, value] : root.items()) {
+    bool ok = false;
+    for (const char* k : known) ok = ok || key == k;
+    if (!ok) errors.push_back("unknown key '" + key + "'");
+  }
+  if (!errors.empty()) {
+    std::string msg = name + ":";
+    for (const auto& e : errors) msg += " " + e + ";";
+    msg.pop_back();
+    return {msg};
+  }
+  return {p};
+}
+
+ProfileResult loadProfile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {path + ": cannot read the file"};
+  std::ostringstream s;
+  s << in.rdbuf();
+  return parseProfile(s.str(), path);
+}
+
+}  // namespace jcf::budget

@@ -1,0 +1,143 @@
+#include "jcf/budget/verdict.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace jcf::budget {
+
+namespace {
+
+std::string num(double v) {
+  if (std::isinf(v)) return "unbounded";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+double longestCycles(const StageCost& s, const Throughput& t) {
+  return s.longestPath ? cycles(*s.longestPath, t) : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+std::string VerdictLine::text() const {
+  if (pass()) return "PASS " + limit + " " + num(value) + " <= " + num(maximum);
+  return "OVER " + limit + " " + num(value) + " > " + num(maximum) + " (over by " + num(over()) +
+         ")";
+}
+
+bool Verdict::pass() const {
+  for (const auto& l : lines)
+    if (!l.pass()) return false;
+  return true;
+}
+
+std::vector<std::string> Verdict::exceeded() const {
+  std::vector<std::string> out;
+  for (const auto& l : lines)
+    if (!l.pass()) out.push_back(l.limit);
+  return out;
+}
+
+std::string Verdict::text() const {
+  std::string s = subject + ": " + (pass() ? "PASS" : "OVER") + "\n";
+  for (const auto& l : lines) s += "  " + l.text() + "\n";
+  for (const auto& w : warnings) s += "  WARN " + w + "\n";
+  return s;
+}
+
+Verdict checkProgram(const ProgramCost& cost, const Profile& profile) {
+  Verdict v;
+  v.subject = cost.name;
+  const auto& t = profile.throughput;
+  const auto& l = profile.stage;
+  const auto& vs = cost.vertex;
+  const auto& fs = cost.fragment;
+  auto add = [&](std::string name, double value, double max) {
+    v.lines.push_back(VerdictLine{std::move(name), value, max});
+  };
+  add("fragment cycles", longestCycles(fs, t), l.fragmentCycles);
+  add("vertex cycles", longestCycles(vs, t), l.vertexCycles);
+  add("vertex uniform vectors", vs.resources.uniformVectors, l.vertexUniformVectors);
+  add("fragment uniform vectors", fs.resources.uniformVectors, l.fragmentUniformVectors);
+  add("varying vectors", std::max(vs.resources.varyingVectors, fs.resources.varyingVectors),
+      l.varyingVectors);
+  add("vertex samplers", vs.resources.samplers, l.samplers);
+  add("fragment samplers", fs.resources.samplers, l.samplers);
+  add("draw buffers", fs.resources.drawBuffers, l.drawBuffers);
+  add("uniform block size",
+      std::max(vs.resources.maxUniformBlockSize, fs.resources.maxUniformBlockSize),
+      l.uniformBlockSize);
+  for (const StageCost* s : {&vs, &fs}) {
+    const char* stage = s == &vs ? "vertex" : "fragment";
+    if (!s->error.empty()) add(std::string(stage) + " SPIR-V parse (" + s->error + ")", 1, 0);
+    for (const auto& w : s->precisionWarnings) v.warnings.push_back(std::string(stage) + ": " + w);
+  }
+  if (profile.precisionWarningsAreErrors)
+    add("precision warnings", static_cast<double>(v.warnings.size()), 0);
+  return v;
+}
+
+FrameCost frameCost(const std::vector<bundle::Pass>& passes,
+                    const std::vector<bundle::Target>& targets,
+                    const std::map<std::string, ProgramCost>& costs, const Profile& profile) {
+  FrameCost fc;
+  const double outputPixels =
+      static_cast<double>(profile.frame.referenceWidth) * profile.frame.referenceHeight;
+  auto targetScale = [&](const std::string& name) -> double {
+    for (const auto& t : targets)
+      if (t.name == name) {
+        if (t.fixedSize > 0) return static_cast<double>(t.fixedSize) * t.fixedSize / outputPixels;
+        const double d = t.sizeDivisor > 0 ? t.sizeDivisor : 1;
+        return 1.0 / (d * d);
+      }
+    return 1.0;  // "output" or unknown: output resolution
+  };
+  for (const auto& p : passes) {
+    FramePassRow row;
+    row.pass = p.name;
+    row.program = p.program;
+    row.kind = p.kind;
+    const std::string target =
+        !p.colorTargets.empty() ? p.colorTargets.front() : (p.depthTarget.empty() ? "output" : p.depthTarget);
+    switch (p.kind) {
+      case bundle::PassKind::Fullscreen: row.scale = targetScale(target); break;
+      case bundle::PassKind::Shadow: row.scale = targetScale(target) * profile.frame.surfaceOverdraw; break;
+      case bundle::PassKind::Surface:
+      case bundle::PassKind::Hull:
+        row.scale = targetScale(target) * profile.frame.surfaceOverdraw;
+        break;
+    }
+    auto c = costs.find(p.program);
+    if (c == costs.end()) {
+      fc.missingPrograms.push_back(p.name + " (" + p.program + ")");
+    } else {
+      const StageCost& fs = c->second.fragment;
+      row.programCycles = longestCycles(fs, profile.throughput);
+      const double samples = fs.longestPath ? fs.longestPath->texture
+                                            : std::numeric_limits<double>::infinity();
+      row.cyclesPerPixel = row.programCycles * row.scale;
+      row.samplesPerPixel = samples * row.scale;
+    }
+    fc.cyclesPerPixel += row.cyclesPerPixel;
+    fc.samplesPerPixel += row.samplesPerPixel;
+    fc.rows.push_back(row);
+  }
+  return fc;
+}
+
+Verdict checkFrame(const std::string& subject, const FrameCost& frame, const Profile& profile) {
+  Verdict v;
+  v.subject = subject;
+  v.lines.push_back(
+      VerdictLine{"frame fragment cycles per pixel", frame.cyclesPerPixel,
+                  profile.frame.fragmentCyclesPerPixel});
+  v.lines.push_back(VerdictLine{"frame texture samples per pixel", frame.samplesPerPixel,
+                                profile.frame.textureSamplesPerPixel});
+  for (const auto& m : frame.missingPrograms)
+    v.lines.push_back(VerdictLine{"program cost missing: " + m, 1, 0});
+  return v;
+}
+
+}  // namespace jcf::budget
