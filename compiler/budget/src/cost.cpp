@@ -343,8 +343,13 @@ std::string lower(std::string s) {
 
 // Constant trip count of the loop whose header is |header| (index into |blocks|), if the
 // loop has the shape `for (i = c0; i <op> c1; i += c2)`.
-std::optional<double> tripCount(const Module& m, const detail::Function& f, std::size_t header,
-                                const std::map<std::uint32_t, std::size_t>& index) {
+struct Trips {
+  double count = 1;
+  std::size_t exitTest = 0;  // block whose conditional branch leaves the loop
+};
+
+std::optional<Trips> tripCount(const Module& m, const detail::Function& f, std::size_t header,
+                               const std::map<std::uint32_t, std::size_t>& index) {
   const detail::Block& h = f.blocks[header];
   const std::uint32_t mergeLabel = h.merge->operand(1);
   // The exit test: the conditional branch in the header or its single successor.
@@ -396,9 +401,13 @@ std::optional<double> tripCount(const Module& m, const detail::Function& f, std:
     if (!init || !step || *step == 0) return std::nullopt;
     const double limit = static_cast<std::int32_t>(m.constants.at(limitId));
     (void)swapped;
+    bool inclusive = cmp.op == spv::OpSLessThanEqual || cmp.op == spv::OpULessThanEqual ||
+                     cmp.op == spv::OpSGreaterThanEqual || cmp.op == spv::OpUGreaterThanEqual;
+    if (t->operand(2) == mergeLabel) inclusive = !inclusive;  // exit condition: negated test
     const double span = *step > 0 ? limit - *init : *init - limit;
-    const double trips = std::ceil(std::max(0.0, span) / std::abs(*step));
-    return std::max(1.0, trips + 1.0);  // +1: conservative for <= comparisons
+    const double trips = inclusive ? std::floor(span / std::abs(*step)) + 1.0
+                                   : std::ceil(span / std::abs(*step));
+    return Trips{std::max(1.0, trips), c};  // the body runs at least once
   }
   return std::nullopt;
 }
@@ -454,8 +463,18 @@ StageCost analyzeStage(const std::vector<std::uint32_t>& words, Stage stage,
     const Insn* t = f.blocks[i].body.empty() ? nullptr : f.blocks[i].body.back();
     auto addSucc = [&](std::uint32_t label) {
       auto it = index.find(label);
-      if (it != index.end() && it->second > i) info[i].succ.push_back(it->second);
-      // An edge to an earlier block is a loop back edge (blocks are in dominance order).
+      if (it == index.end()) return;
+      if (it->second > i) {
+        info[i].succ.push_back(it->second);
+        return;
+      }
+      // An edge to an earlier block is a loop back edge (blocks are in dominance order):
+      // the path continues at the loop's merge block instead.
+      const Insn* mg = f.blocks[it->second].merge;
+      if (mg != nullptr && mg->op == spv::OpLoopMerge) {
+        auto merge = index.find(mg->operand(1));
+        if (merge != index.end() && merge->second > i) info[i].succ.push_back(merge->second);
+      }
     };
     if (t != nullptr) {
       info[i].exit = t->op == spv::OpReturn || t->op == spv::OpReturnValue ||
@@ -483,6 +502,11 @@ StageCost analyzeStage(const std::vector<std::uint32_t>& words, Stage stage,
     const auto trips = tripCount(m, f, h, index);
     if (!trips) sc.unboundedLoops++;
     const std::size_t mergeIdx = index.count(mg->operand(1)) ? index.at(mg->operand(1)) : nb;
+    if (trips) {
+      // A constant trip count >= 1: no path skips the body.
+      auto& succ = info[trips->exitTest].succ;
+      succ.erase(std::remove(succ.begin(), succ.end(), mergeIdx), succ.end());
+    }
     std::vector<bool> seen(nb, false);
     std::vector<std::size_t> stack{h};
     while (!stack.empty()) {
@@ -490,7 +514,7 @@ StageCost analyzeStage(const std::vector<std::uint32_t>& words, Stage stage,
       stack.pop_back();
       if (b == mergeIdx || seen[b]) continue;
       seen[b] = true;
-      info[b].repeat *= trips.value_or(1.0);
+      info[b].repeat *= trips ? trips->count : 1.0;
       for (std::size_t s : info[b].succ) stack.push_back(s);
     }
   }
