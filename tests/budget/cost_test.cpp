@@ -160,10 +160,10 @@ uniform vec4 a;
 uniform vec4 b;
 out vec4 o;
 void main() { o = a * b + a; })";
-  const StageCost high = costOf(spirv::Stage::Fragment,
-                                "#version 310 es\nprecision highp float;\n" + body);
-  const StageCost med = costOf(spirv::Stage::Fragment,
-                               "#version 310 es\nprecision mediump float;\n" + body);
+  const StageCost high =
+      costOf(spirv::Stage::Fragment, "#version 310 es\nprecision highp float;\n" + body);
+  const StageCost med =
+      costOf(spirv::Stage::Fragment, "#version 310 es\nprecision mediump float;\n" + body);
   EXPECT_GT(high.arithmeticOps, 0.0);
   EXPECT_EQ(high.mediumpShare(), 0.0);
   EXPECT_GT(med.mediumpShare(), 0.0);

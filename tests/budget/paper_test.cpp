@@ -160,7 +160,8 @@ TEST(BudgetProfiles, AllProfilesLoad) {
 }
 
 TEST(BudgetProfiles, ClearErrors) {
-  EXPECT_EQ(loadProfile("/nonexistent/p.json").error(), "/nonexistent/p.json: cannot read the file");
+  EXPECT_EQ(loadProfile("/nonexistent/p.json").error(),
+            "/nonexistent/p.json: cannot read the file");
   EXPECT_EQ(parseProfile("{", "p").error(), "p: not valid JSON");
   const ProfileResult r = parseProfile(
       R"({"name": "x", "gpuClass": "y", "throughput": {"fma": "fast"}, "stage": {}, "frame": {},

@@ -10,6 +10,7 @@
 
 #define SPV_ENABLE_UTILITY_CODE
 #include <glslang/SPIRV/GLSL.std.450.h>
+
 #include <glslang/SPIRV/spirv.hpp>
 
 namespace jcf::budget {
@@ -120,33 +121,68 @@ class Analyzer {
   }
 
   // Cost of one instruction; |callees| resolves OpFunctionCall.
-  PipeCounts cost(const Insn& in, StageCost& sc, const std::function<PipeCounts(std::uint32_t)>& callee) {
+  PipeCounts cost(const Insn& in, StageCost& sc,
+                  const std::function<PipeCounts(std::uint32_t)>& callee) {
     const double n = in.type != 0 ? comps(in.type) : 1;
     switch (in.op) {
       // FMA pipe: float and integer arithmetic, logic, compares, selects.
-      case spv::OpFAdd: case spv::OpFSub: case spv::OpFMul: case spv::OpFNegate:
-      case spv::OpIAdd: case spv::OpISub: case spv::OpIMul: case spv::OpSNegate:
-      case spv::OpFOrdEqual: case spv::OpFUnordEqual: case spv::OpFOrdNotEqual:
-      case spv::OpFUnordNotEqual: case spv::OpFOrdLessThan: case spv::OpFUnordLessThan:
-      case spv::OpFOrdGreaterThan: case spv::OpFUnordGreaterThan:
-      case spv::OpFOrdLessThanEqual: case spv::OpFUnordLessThanEqual:
-      case spv::OpFOrdGreaterThanEqual: case spv::OpFUnordGreaterThanEqual:
-      case spv::OpIEqual: case spv::OpINotEqual: case spv::OpSLessThan: case spv::OpULessThan:
-      case spv::OpSGreaterThan: case spv::OpUGreaterThan: case spv::OpSLessThanEqual:
-      case spv::OpULessThanEqual: case spv::OpSGreaterThanEqual: case spv::OpUGreaterThanEqual:
-      case spv::OpLogicalAnd: case spv::OpLogicalOr: case spv::OpLogicalNot:
-      case spv::OpLogicalEqual: case spv::OpLogicalNotEqual: case spv::OpSelect:
-      case spv::OpBitwiseAnd: case spv::OpBitwiseOr: case spv::OpBitwiseXor: case spv::OpNot:
-      case spv::OpShiftLeftLogical: case spv::OpShiftRightLogical:
-      case spv::OpShiftRightArithmetic: case spv::OpIsNan: case spv::OpIsInf:
-      case spv::OpVectorTimesScalar: case spv::OpMatrixTimesScalar:
-      case spv::OpDPdx: case spv::OpDPdy: case spv::OpFwidth:
+      case spv::OpFAdd:
+      case spv::OpFSub:
+      case spv::OpFMul:
+      case spv::OpFNegate:
+      case spv::OpIAdd:
+      case spv::OpISub:
+      case spv::OpIMul:
+      case spv::OpSNegate:
+      case spv::OpFOrdEqual:
+      case spv::OpFUnordEqual:
+      case spv::OpFOrdNotEqual:
+      case spv::OpFUnordNotEqual:
+      case spv::OpFOrdLessThan:
+      case spv::OpFUnordLessThan:
+      case spv::OpFOrdGreaterThan:
+      case spv::OpFUnordGreaterThan:
+      case spv::OpFOrdLessThanEqual:
+      case spv::OpFUnordLessThanEqual:
+      case spv::OpFOrdGreaterThanEqual:
+      case spv::OpFUnordGreaterThanEqual:
+      case spv::OpIEqual:
+      case spv::OpINotEqual:
+      case spv::OpSLessThan:
+      case spv::OpULessThan:
+      case spv::OpSGreaterThan:
+      case spv::OpUGreaterThan:
+      case spv::OpSLessThanEqual:
+      case spv::OpULessThanEqual:
+      case spv::OpSGreaterThanEqual:
+      case spv::OpUGreaterThanEqual:
+      case spv::OpLogicalAnd:
+      case spv::OpLogicalOr:
+      case spv::OpLogicalNot:
+      case spv::OpLogicalEqual:
+      case spv::OpLogicalNotEqual:
+      case spv::OpSelect:
+      case spv::OpBitwiseAnd:
+      case spv::OpBitwiseOr:
+      case spv::OpBitwiseXor:
+      case spv::OpNot:
+      case spv::OpShiftLeftLogical:
+      case spv::OpShiftRightLogical:
+      case spv::OpShiftRightArithmetic:
+      case spv::OpIsNan:
+      case spv::OpIsInf:
+      case spv::OpVectorTimesScalar:
+      case spv::OpMatrixTimesScalar:
+      case spv::OpDPdx:
+      case spv::OpDPdy:
+      case spv::OpFwidth:
         return fmaOps(n);
-      case spv::OpAny: case spv::OpAll:
+      case spv::OpAny:
+      case spv::OpAll:
         return fmaOps(compsOfId(in.operand(3)));
       case spv::OpDot:
         return fmaOps(compsOfId(in.operand(3)));  // n: one mul + (n-1) fma
-      case spv::OpMatrixTimesVector:  // rows*cols = components of the matrix
+      case spv::OpMatrixTimesVector:              // rows*cols = components of the matrix
         return fmaOps(compsOfId(in.operand(3)));
       case spv::OpVectorTimesMatrix:
         return fmaOps(compsOfId(in.operand(4)));
@@ -160,21 +196,38 @@ class Analyzer {
         return fmaOps(n);
       case spv::OpFDiv:
         return sfuFma(n, n);  // rcp + mul
-      case spv::OpSDiv: case spv::OpUDiv: case spv::OpSMod: case spv::OpUMod: case spv::OpSRem:
+      case spv::OpSDiv:
+      case spv::OpUDiv:
+      case spv::OpSMod:
+      case spv::OpUMod:
+      case spv::OpSRem:
         return sfuFma(n, 4 * n);  // no integer divider: float rcp + fix-up
-      case spv::OpFMod: case spv::OpFRem:
+      case spv::OpFMod:
+      case spv::OpFRem:
         return sfuFma(n, 3 * n);  // x - y * floor(x / y)
       // CVT pipe.
-      case spv::OpConvertFToU: case spv::OpConvertFToS: case spv::OpConvertSToF:
-      case spv::OpConvertUToF: case spv::OpUConvert: case spv::OpSConvert: case spv::OpFConvert:
-      case spv::OpQuantizeToF16: case spv::OpBitcast:
+      case spv::OpConvertFToU:
+      case spv::OpConvertFToS:
+      case spv::OpConvertSToF:
+      case spv::OpConvertUToF:
+      case spv::OpUConvert:
+      case spv::OpSConvert:
+      case spv::OpFConvert:
+      case spv::OpQuantizeToF16:
+      case spv::OpBitcast:
         return cvtOps(n);
       // Texture pipe.
-      case spv::OpImageSampleImplicitLod: case spv::OpImageSampleExplicitLod:
-      case spv::OpImageSampleDrefImplicitLod: case spv::OpImageSampleDrefExplicitLod:
-      case spv::OpImageSampleProjImplicitLod: case spv::OpImageSampleProjExplicitLod:
-      case spv::OpImageSampleProjDrefImplicitLod: case spv::OpImageSampleProjDrefExplicitLod:
-      case spv::OpImageFetch: case spv::OpImageGather: case spv::OpImageDrefGather:
+      case spv::OpImageSampleImplicitLod:
+      case spv::OpImageSampleExplicitLod:
+      case spv::OpImageSampleDrefImplicitLod:
+      case spv::OpImageSampleDrefExplicitLod:
+      case spv::OpImageSampleProjImplicitLod:
+      case spv::OpImageSampleProjExplicitLod:
+      case spv::OpImageSampleProjDrefImplicitLod:
+      case spv::OpImageSampleProjDrefExplicitLod:
+      case spv::OpImageFetch:
+      case spv::OpImageGather:
+      case spv::OpImageDrefGather:
         sc.textureSamples++;
         return PipeCounts{0, 0, 0, 1, 0};
       case spv::OpLoad: {
@@ -206,39 +259,70 @@ class Analyzer {
     const std::uint32_t arg0 = in.operand(5);
     const double a = compsOfId(arg0);  // components of the first argument
     switch (in.operand(4)) {
-      case GLSLstd450Round: case GLSLstd450RoundEven: case GLSLstd450Trunc:
-      case GLSLstd450FAbs: case GLSLstd450SAbs: case GLSLstd450FSign: case GLSLstd450SSign:
-      case GLSLstd450Floor: case GLSLstd450Ceil: case GLSLstd450Fract:
-      case GLSLstd450Radians: case GLSLstd450Degrees:
-      case GLSLstd450FMin: case GLSLstd450UMin: case GLSLstd450SMin:
-      case GLSLstd450FMax: case GLSLstd450UMax: case GLSLstd450SMax:
-      case GLSLstd450NMin: case GLSLstd450NMax: case GLSLstd450Step:
-      case GLSLstd450Fma: case GLSLstd450FindILsb: case GLSLstd450FindSMsb:
+      case GLSLstd450Round:
+      case GLSLstd450RoundEven:
+      case GLSLstd450Trunc:
+      case GLSLstd450FAbs:
+      case GLSLstd450SAbs:
+      case GLSLstd450FSign:
+      case GLSLstd450SSign:
+      case GLSLstd450Floor:
+      case GLSLstd450Ceil:
+      case GLSLstd450Fract:
+      case GLSLstd450Radians:
+      case GLSLstd450Degrees:
+      case GLSLstd450FMin:
+      case GLSLstd450UMin:
+      case GLSLstd450SMin:
+      case GLSLstd450FMax:
+      case GLSLstd450UMax:
+      case GLSLstd450SMax:
+      case GLSLstd450NMin:
+      case GLSLstd450NMax:
+      case GLSLstd450Step:
+      case GLSLstd450Fma:
+      case GLSLstd450FindILsb:
+      case GLSLstd450FindSMsb:
       case GLSLstd450FindUMsb:
         return fmaOps(n);
-      case GLSLstd450FClamp: case GLSLstd450UClamp: case GLSLstd450SClamp:
-      case GLSLstd450NClamp: case GLSLstd450FMix:
+      case GLSLstd450FClamp:
+      case GLSLstd450UClamp:
+      case GLSLstd450SClamp:
+      case GLSLstd450NClamp:
+      case GLSLstd450FMix:
         return fmaOps(2 * n);  // max+min; sub+fma
       case GLSLstd450SmoothStep:
         // t = clamp((x - e0) / (e1 - e0), 0, 1); t * t * (3 - 2 t)
         return sfuFma(n, 8 * n);
-      case GLSLstd450Modf: case GLSLstd450ModfStruct:
+      case GLSLstd450Modf:
+      case GLSLstd450ModfStruct:
         return fmaOps(2 * a);
-      case GLSLstd450Exp2: case GLSLstd450Log2: case GLSLstd450Sqrt:
-      case GLSLstd450InverseSqrt: case GLSLstd450Sin: case GLSLstd450Cos:
+      case GLSLstd450Exp2:
+      case GLSLstd450Log2:
+      case GLSLstd450Sqrt:
+      case GLSLstd450InverseSqrt:
+      case GLSLstd450Sin:
+      case GLSLstd450Cos:
         return sfuFma(n, 0);
-      case GLSLstd450Exp: case GLSLstd450Log:
+      case GLSLstd450Exp:
+      case GLSLstd450Log:
         return sfuFma(n, n);  // exp2(x * log2(e)), log2(x) * ln(2)
       case GLSLstd450Pow:
         return sfuFma(2 * n, n);  // exp2(y * log2(x))
       case GLSLstd450Tan:
         return sfuFma(3 * n, n);  // sin, cos, rcp, mul
-      case GLSLstd450Asin: case GLSLstd450Acos: case GLSLstd450Atan:
+      case GLSLstd450Asin:
+      case GLSLstd450Acos:
+      case GLSLstd450Atan:
         return sfuFma(n, 6 * n);  // polynomial + sqrt/rcp
       case GLSLstd450Atan2:
         return sfuFma(n, 8 * n);
-      case GLSLstd450Sinh: case GLSLstd450Cosh: case GLSLstd450Tanh: case GLSLstd450Asinh:
-      case GLSLstd450Acosh: case GLSLstd450Atanh:
+      case GLSLstd450Sinh:
+      case GLSLstd450Cosh:
+      case GLSLstd450Tanh:
+      case GLSLstd450Asinh:
+      case GLSLstd450Acosh:
+      case GLSLstd450Atanh:
         return sfuFma(2 * n, 3 * n);
       case GLSLstd450Length:
         return sfuFma(1, a);  // dot + sqrt
@@ -258,13 +342,20 @@ class Analyzer {
         return fmaOps(a >= 4 ? 40 : (a >= 3 ? 12 : 3));
       case GLSLstd450MatrixInverse:
         return sfuFma(1, a >= 4 ? 100 : (a >= 3 ? 30 : 6));
-      case GLSLstd450PackHalf2x16: case GLSLstd450UnpackHalf2x16:
-      case GLSLstd450PackUnorm2x16: case GLSLstd450PackSnorm2x16:
-      case GLSLstd450UnpackUnorm2x16: case GLSLstd450UnpackSnorm2x16:
-      case GLSLstd450PackUnorm4x8: case GLSLstd450PackSnorm4x8:
-      case GLSLstd450UnpackUnorm4x8: case GLSLstd450UnpackSnorm4x8:
+      case GLSLstd450PackHalf2x16:
+      case GLSLstd450UnpackHalf2x16:
+      case GLSLstd450PackUnorm2x16:
+      case GLSLstd450PackSnorm2x16:
+      case GLSLstd450UnpackUnorm2x16:
+      case GLSLstd450UnpackSnorm2x16:
+      case GLSLstd450PackUnorm4x8:
+      case GLSLstd450PackSnorm4x8:
+      case GLSLstd450UnpackUnorm4x8:
+      case GLSLstd450UnpackSnorm4x8:
         return cvtOps(std::max(n, a));
-      case GLSLstd450Frexp: case GLSLstd450FrexpStruct: case GLSLstd450Ldexp:
+      case GLSLstd450Frexp:
+      case GLSLstd450FrexpStruct:
+      case GLSLstd450Ldexp:
         return PipeCounts{n, n, 0, 0, 0};
       default:
         return fmaOps(n);
@@ -283,14 +374,17 @@ std::uint32_t vectorsOf(const Module& m, std::uint32_t typeId) {
   if (it == m.types.end()) return 1;
   const Type& t = it->second;
   switch (t.kind) {
-    case TypeKind::Matrix: return t.count;
-    case TypeKind::Array: return t.count * vectorsOf(m, t.elem);
+    case TypeKind::Matrix:
+      return t.count;
+    case TypeKind::Array:
+      return t.count * vectorsOf(m, t.elem);
     case TypeKind::Struct: {
       std::uint32_t s = 0;
       for (auto mem : t.members) s += vectorsOf(m, mem);
       return s;
     }
-    default: return 1;
+    default:
+      return 1;
   }
 }
 
@@ -307,8 +401,10 @@ std::uint32_t std140Size(const Module& m, std::uint32_t typeId, std::uint32_t ma
   if (it == m.types.end()) return 4;
   const Type& t = it->second;
   switch (t.kind) {
-    case TypeKind::Vector: return 4 * t.count;
-    case TypeKind::Matrix: return (matrixStride ? matrixStride : 16) * t.count;
+    case TypeKind::Vector:
+      return 4 * t.count;
+    case TypeKind::Matrix:
+      return (matrixStride ? matrixStride : 16) * t.count;
     case TypeKind::Array: {
       auto s = m.arrayStride.find(typeId);
       const std::uint32_t stride = s != m.arrayStride.end() ? s->second : 16;
@@ -320,12 +416,13 @@ std::uint32_t std140Size(const Module& m, std::uint32_t typeId, std::uint32_t ma
         auto off = m.memberOffset.find({typeId, i});
         auto ms = m.matrixStride.find({typeId, i});
         const std::uint32_t o = off != m.memberOffset.end() ? off->second : end;
-        end = std::max(end, o + std140Size(m, t.members[i],
-                                           ms != m.matrixStride.end() ? ms->second : 0));
+        end = std::max(
+            end, o + std140Size(m, t.members[i], ms != m.matrixStride.end() ? ms->second : 0));
       }
       return (end + 15u) / 16u * 16u;
     }
-    default: return 4;
+    default:
+      return 4;
   }
 }
 
@@ -405,8 +502,8 @@ std::optional<Trips> tripCount(const Module& m, const detail::Function& f, std::
                      cmp.op == spv::OpSGreaterThanEqual || cmp.op == spv::OpUGreaterThanEqual;
     if (t->operand(2) == mergeLabel) inclusive = !inclusive;  // exit condition: negated test
     const double span = *step > 0 ? limit - *init : *init - limit;
-    const double trips = inclusive ? std::floor(span / std::abs(*step)) + 1.0
-                                   : std::ceil(span / std::abs(*step));
+    const double trips =
+        inclusive ? std::floor(span / std::abs(*step)) + 1.0 : std::ceil(span / std::abs(*step));
     return Trips{std::max(1.0, trips), c};  // the body runs at least once
   }
   return std::nullopt;
@@ -622,10 +719,9 @@ StageCost analyzeStage(const std::vector<std::uint32_t>& words, Stage stage,
         if (bi == ~0u) {
           // gl_PerVertex block: the access chain's first index selects the member.
           auto d = m.def.find(in->operand(1));
-          const std::uint32_t vt =
-              an.type(m.typeOf.count(root) ? m.typeOf.at(root) : 0)
-                  ? an.type(m.typeOf.at(root))->elem
-                  : 0;
+          const std::uint32_t vt = an.type(m.typeOf.count(root) ? m.typeOf.at(root) : 0)
+                                       ? an.type(m.typeOf.at(root))->elem
+                                       : 0;
           if (d != m.def.end() && d->second->op == spv::OpAccessChain && d->second->count > 4 &&
               m.constants.count(d->second->operand(4))) {
             auto mb = m.memberBuiltin.find({vt, m.constants.at(d->second->operand(4))});
@@ -659,8 +755,8 @@ StageCost analyzeStage(const std::vector<std::uint32_t>& words, Stage stage,
     }
     if (bad != 0) {
       const std::string nm = m.names.count(bad) ? " ('" + m.names.at(bad) + "')" : "";
-      sc.precisionWarnings.push_back("mediump value %" + std::to_string(bad) + nm +
-                                     " flows into " + what);
+      sc.precisionWarnings.push_back("mediump value %" + std::to_string(bad) + nm + " flows into " +
+                                     what);
     }
   }
   // Depth texture samples: a sample from a depth image or a sampler named *depth* must be
@@ -668,12 +764,14 @@ StageCost analyzeStage(const std::vector<std::uint32_t>& words, Stage stage,
   for (const auto& [fid, fn] : m.functions)
     for (const auto& b : fn.blocks)
       for (const Insn* in : b.body) {
-        if (in->op < spv::OpImageSampleImplicitLod || in->op > spv::OpImageSampleProjDrefExplicitLod)
+        if (in->op < spv::OpImageSampleImplicitLod ||
+            in->op > spv::OpImageSampleProjDrefExplicitLod)
           continue;
         std::uint32_t sampledImage = in->operand(3);
         auto d = m.def.find(sampledImage);
         std::uint32_t var = 0;
-        if (d != m.def.end() && d->second->op == spv::OpLoad) var = an.rootVariable(d->second->operand(3));
+        if (d != m.def.end() && d->second->op == spv::OpLoad)
+          var = an.rootVariable(d->second->operand(3));
         const std::string name = m.names.count(var) ? lower(m.names.at(var)) : "";
         const Type* vt = an.type(m.typeOf.count(var) ? m.typeOf.at(var) : 0);
         const Type* st = vt ? an.type(vt->elem) : nullptr;

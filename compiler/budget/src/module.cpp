@@ -84,8 +84,12 @@ std::string parse(const std::vector<std::uint32_t>& words, Module& m) {
         if (dec == spv::DecorationBuiltIn) m.memberBuiltin[key] = in.operand(4);
         break;
       }
-      case spv::OpTypeVoid: m.types[w[1]].kind = TypeKind::Void; break;
-      case spv::OpTypeBool: m.types[w[1]].kind = TypeKind::Bool; break;
+      case spv::OpTypeVoid:
+        m.types[w[1]].kind = TypeKind::Void;
+        break;
+      case spv::OpTypeBool:
+        m.types[w[1]].kind = TypeKind::Bool;
+        break;
       case spv::OpTypeInt:
       case spv::OpTypeFloat: {
         Type& t = m.types[w[1]];
@@ -141,7 +145,9 @@ std::string parse(const std::vector<std::uint32_t>& words, Module& m) {
         t.elem = in.operand(2);
         break;
       }
-      case spv::OpTypeSampler: m.types[w[1]].kind = TypeKind::Sampler; break;
+      case spv::OpTypeSampler:
+        m.types[w[1]].kind = TypeKind::Sampler;
+        break;
       case spv::OpConstant:
       case spv::OpSpecConstant:
         m.constants[in.id] = in.operand(3);

@@ -18,16 +18,29 @@ struct Insn {
   std::uint32_t operand(std::uint32_t i) const { return i < count ? w[i] : 0; }
 };
 
-enum class TypeKind { Other, Void, Bool, Int, Float, Vector, Matrix, Array, Struct, Pointer,
-                      Image, SampledImage, Sampler };
+enum class TypeKind {
+  Other,
+  Void,
+  Bool,
+  Int,
+  Float,
+  Vector,
+  Matrix,
+  Array,
+  Struct,
+  Pointer,
+  Image,
+  SampledImage,
+  Sampler
+};
 
 struct Type {
   TypeKind kind = TypeKind::Other;
-  std::uint32_t width = 32;       // Int/Float
-  std::uint32_t count = 1;        // Vector components, Matrix columns, Array length
-  std::uint32_t elem = 0;         // component/column/element/pointee type
-  std::uint32_t storage = 0;      // Pointer storage class
-  std::uint32_t imageDepth = 0;   // Image: 1 = depth image
+  std::uint32_t width = 32;            // Int/Float
+  std::uint32_t count = 1;             // Vector components, Matrix columns, Array length
+  std::uint32_t elem = 0;              // component/column/element/pointee type
+  std::uint32_t storage = 0;           // Pointer storage class
+  std::uint32_t imageDepth = 0;        // Image: 1 = depth image
   std::vector<std::uint32_t> members;  // Struct
 };
 
@@ -49,9 +62,9 @@ struct Module {
   std::map<std::uint32_t, std::uint32_t> typeOf;     // result id -> result type id
   std::map<std::uint32_t, const Insn*> def;          // result id -> defining instruction
   std::map<std::uint32_t, std::string> names;
-  std::set<std::uint32_t> relaxed;                    // RelaxedPrecision ids
-  std::map<std::uint32_t, std::uint32_t> builtin;    // variable id -> BuiltIn
-  std::set<std::uint32_t> blockStructs;              // Block / BufferBlock structs
+  std::set<std::uint32_t> relaxed;                 // RelaxedPrecision ids
+  std::map<std::uint32_t, std::uint32_t> builtin;  // variable id -> BuiltIn
+  std::set<std::uint32_t> blockStructs;            // Block / BufferBlock structs
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> memberOffset, matrixStride;
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> memberBuiltin;
   std::map<std::uint32_t, std::uint32_t> arrayStride;

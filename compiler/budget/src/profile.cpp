@@ -88,8 +88,14 @@ ProfileResult parseProfile(std::string_view text, const std::string& name) {
     else
       errors.push_back("'precisionWarningsAreErrors' must be true or false");
   }
-  static const char* known[] = {"name",  "gpuClass", "description", "throughput",
-                                "stage", "frame",    "precisionWarningsAreErrors", "sources"};
+  static const char* known[] = {"name",
+                                "gpuClass",
+                                "description",
+                                "throughput",
+                                "stage",
+                                "frame",
+                                "precisionWarningsAreErrors",
+                                "sources"};
   for (const auto& [key, value] : root.items()) {
     bool ok = false;
     for (const char* k : known) ok = ok || key == k;

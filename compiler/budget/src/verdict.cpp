@@ -99,11 +99,16 @@ FrameCost frameCost(const std::vector<bundle::Pass>& passes,
     row.pass = p.name;
     row.program = p.program;
     row.kind = p.kind;
-    const std::string target =
-        !p.colorTargets.empty() ? p.colorTargets.front() : (p.depthTarget.empty() ? "output" : p.depthTarget);
+    const std::string target = !p.colorTargets.empty()
+                                   ? p.colorTargets.front()
+                                   : (p.depthTarget.empty() ? "output" : p.depthTarget);
     switch (p.kind) {
-      case bundle::PassKind::Fullscreen: row.scale = targetScale(target); break;
-      case bundle::PassKind::Shadow: row.scale = targetScale(target) * profile.frame.surfaceOverdraw; break;
+      case bundle::PassKind::Fullscreen:
+        row.scale = targetScale(target);
+        break;
+      case bundle::PassKind::Shadow:
+        row.scale = targetScale(target) * profile.frame.surfaceOverdraw;
+        break;
       case bundle::PassKind::Surface:
       case bundle::PassKind::Hull:
         row.scale = targetScale(target) * profile.frame.surfaceOverdraw;
@@ -115,8 +120,8 @@ FrameCost frameCost(const std::vector<bundle::Pass>& passes,
     } else {
       const StageCost& fs = c->second.fragment;
       row.programCycles = longestCycles(fs, profile.throughput);
-      const double samples = fs.longestPath ? fs.longestPath->texture
-                                            : std::numeric_limits<double>::infinity();
+      const double samples =
+          fs.longestPath ? fs.longestPath->texture : std::numeric_limits<double>::infinity();
       row.cyclesPerPixel = row.programCycles * row.scale;
       row.samplesPerPixel = samples * row.scale;
     }
@@ -130,9 +135,8 @@ FrameCost frameCost(const std::vector<bundle::Pass>& passes,
 Verdict checkFrame(const std::string& subject, const FrameCost& frame, const Profile& profile) {
   Verdict v;
   v.subject = subject;
-  v.lines.push_back(
-      VerdictLine{"frame fragment cycles per pixel", frame.cyclesPerPixel,
-                  profile.frame.fragmentCyclesPerPixel});
+  v.lines.push_back(VerdictLine{"frame fragment cycles per pixel", frame.cyclesPerPixel,
+                                profile.frame.fragmentCyclesPerPixel});
   v.lines.push_back(VerdictLine{"frame texture samples per pixel", frame.samplesPerPixel,
                                 profile.frame.textureSamplesPerPixel});
   for (const auto& m : frame.missingPrograms)

@@ -38,29 +38,29 @@ double cycles(const PipeCounts& c, const Throughput& t);
 std::string boundPipe(const PipeCounts& c, const Throughput& t);
 
 struct Resources {
-  std::uint32_t uniformVectors = 0;    // default-block uniforms, ES vector rules
-  std::uint32_t uniformBlocks = 0;     // Block-decorated Uniform variables
+  std::uint32_t uniformVectors = 0;       // default-block uniforms, ES vector rules
+  std::uint32_t uniformBlocks = 0;        // Block-decorated Uniform variables
   std::uint32_t maxUniformBlockSize = 0;  // bytes, std140 offsets + member sizes
-  std::uint32_t varyingVectors = 0;    // vertex: user outputs; fragment: user inputs
-  std::uint32_t samplers = 0;          // sampler variables (arrays count their length)
-  std::uint32_t drawBuffers = 0;       // fragment: user outputs (locations)
+  std::uint32_t varyingVectors = 0;       // vertex: user outputs; fragment: user inputs
+  std::uint32_t samplers = 0;             // sampler variables (arrays count their length)
+  std::uint32_t drawBuffers = 0;          // fragment: user outputs (locations)
 };
 
 struct StageCost {
   Stage stage = Stage::Fragment;
-  PipeCounts total;                  // every instruction once (Mali's "total")
-  PipeCounts shortestPath;           // per pipe minimum over CFG paths
+  PipeCounts total;                       // every instruction once (Mali's "total")
+  PipeCounts shortestPath;                // per pipe minimum over CFG paths
   std::optional<PipeCounts> longestPath;  // nullopt: a loop with non-constant trip count
-  std::uint32_t branches = 0;        // OpBranchConditional + OpSwitch
-  std::uint32_t loops = 0;           // OpLoopMerge
-  std::uint32_t unboundedLoops = 0;  // loops whose trip count is not a constant
-  std::uint32_t functionCalls = 0;   // OpFunctionCall (callee cost added at the call)
-  std::uint32_t textureSamples = 0;  // static count (same as total.texture)
-  std::uint32_t varyingLoads = 0;    // vector loads from Input (fragment: varyings)
+  std::uint32_t branches = 0;             // OpBranchConditional + OpSwitch
+  std::uint32_t loops = 0;                // OpLoopMerge
+  std::uint32_t unboundedLoops = 0;       // loops whose trip count is not a constant
+  std::uint32_t functionCalls = 0;        // OpFunctionCall (callee cost added at the call)
+  std::uint32_t textureSamples = 0;       // static count (same as total.texture)
+  std::uint32_t varyingLoads = 0;         // vector loads from Input (fragment: varyings)
   std::uint32_t varyingComponents = 0;
-  std::uint32_t uniformLoads = 0;    // vector loads from Uniform / UniformConstant data
-  double arithmeticOps = 0;          // total fma + cvt + sfu
-  double mediumpOps = 0;             // of those, results decorated RelaxedPrecision
+  std::uint32_t uniformLoads = 0;  // vector loads from Uniform / UniformConstant data
+  double arithmeticOps = 0;        // total fma + cvt + sfu
+  double mediumpOps = 0;           // of those, results decorated RelaxedPrecision
   double mediumpShare() const { return arithmeticOps > 0 ? mediumpOps / arithmeticOps : 0.0; }
   Resources resources;
   std::vector<std::string> precisionWarnings;  // mediump on depth / position data

@@ -22,8 +22,8 @@ struct StageLimits {
 };
 
 struct FrameLimits {
-  double fragmentCyclesPerPixel = 0;  // summed over all passes of a plan
-  double textureSamplesPerPixel = 0;  // summed over all passes of a plan
+  double fragmentCyclesPerPixel = 0;                            // summed over all passes of a plan
+  double textureSamplesPerPixel = 0;                            // summed over all passes of a plan
   std::uint32_t referenceWidth = 1920, referenceHeight = 1080;  // output resolution
   double surfaceOverdraw = 1.5;  // fragments per output pixel of one surface / hull draw
 };

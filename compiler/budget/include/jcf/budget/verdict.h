@@ -6,16 +6,16 @@
 #include <string>
 #include <vector>
 
-#include "jcf/bundle/bundle.h"
 #include "jcf/budget/cost.h"
 #include "jcf/budget/profile.h"
+#include "jcf/bundle/bundle.h"
 
 namespace jcf::budget {
 
 struct VerdictLine {
-  std::string limit;      // e.g. "fragment cycles"
-  double value = 0;       // measured (infinity when unbounded)
-  double maximum = 0;     // the profile's limit
+  std::string limit;   // e.g. "fragment cycles"
+  double value = 0;    // measured (infinity when unbounded)
+  double maximum = 0;  // the profile's limit
   bool pass() const { return value <= maximum; }
   double over() const { return pass() ? 0.0 : value - maximum; }
   std::string text() const;  // "PASS fragment cycles 3.2 <= 12" / "OVER ... (+4.1)"
@@ -35,10 +35,10 @@ Verdict checkProgram(const ProgramCost& cost, const Profile& profile);
 struct FramePassRow {
   std::string pass, program;
   bundle::PassKind kind = bundle::PassKind::Surface;
-  double scale = 0;             // fragments per output pixel
-  double programCycles = 0;     // fragment longest path (infinity when unbounded)
-  double cyclesPerPixel = 0;    // programCycles * scale
-  double samplesPerPixel = 0;   // longest-path texture samples * scale
+  double scale = 0;            // fragments per output pixel
+  double programCycles = 0;    // fragment longest path (infinity when unbounded)
+  double cyclesPerPixel = 0;   // programCycles * scale
+  double samplesPerPixel = 0;  // longest-path texture samples * scale
 };
 
 struct FrameCost {

@@ -1,0 +1,182 @@
+#include "mesa_nir.h"
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GLES3/gl3.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <vector>
+
+namespace jcf::budget::testing {
+
+MesaContext::MesaContext() {
+  setenv("MESA_GLSL", "dump", 1);  // read by Mesa when the context is created
+  // A shader-cache hit skips compilation and prints nothing: disable the cache.
+  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+  auto getDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  if (getDisplay == nullptr) {
+    error_ = "no eglGetPlatformDisplayEXT";
+    return;
+  }
+  EGLDisplay d = getDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  EGLint major = 0, minor = 0;
+  if (d == EGL_NO_DISPLAY || !eglInitialize(d, &major, &minor)) {
+    error_ = "eglInitialize failed on the surfaceless platform";
+    return;
+  }
+  display_ = d;
+  eglBindAPI(EGL_OPENGL_ES_API);
+  const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT, EGL_NONE};
+  EGLConfig config = nullptr;
+  EGLint n = 0;
+  eglChooseConfig(d, configAttribs, &config, 1, &n);
+  const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_NONE};
+  EGLContext c = eglCreateContext(d, n > 0 ? config : nullptr, EGL_NO_CONTEXT, contextAttribs);
+  if (c == EGL_NO_CONTEXT) {
+    error_ = "eglCreateContext (ES 3) failed";
+    return;
+  }
+  context_ = c;
+  if (!eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, c)) error_ = "eglMakeCurrent failed";
+}
+
+MesaContext::~MesaContext() {
+  if (display_ != nullptr) {
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (context_ != nullptr) eglDestroyContext(display_, context_);
+    eglTerminate(display_);
+  }
+}
+
+std::string MesaContext::renderer() const {
+  const GLubyte* r = glGetString(GL_RENDERER);
+  return r != nullptr ? reinterpret_cast<const char*>(r) : "";
+}
+
+std::string MesaContext::linkAndCapture(const std::string& vs, const std::string& fs, bool& linked,
+                                        std::string& log) {
+  char path[] = "/tmp/jcf_mesa_dump_XXXXXX";
+  const int fd = mkstemp(path);
+  if (fd < 0) return {};
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const int savedOut = dup(1), savedErr = dup(2);
+  dup2(fd, 1);
+  dup2(fd, 2);
+
+  GLuint program = glCreateProgram();
+  GLuint shaders[2];
+  const std::string* sources[2] = {&vs, &fs};
+  const GLenum kinds[2] = {GL_VERTEX_SHADER, GL_FRAGMENT_SHADER};
+  for (int i = 0; i < 2; ++i) {
+    shaders[i] = glCreateShader(kinds[i]);
+    const char* text = sources[i]->c_str();
+    glShaderSource(shaders[i], 1, &text, nullptr);
+    glCompileShader(shaders[i]);
+    glAttachShader(program, shaders[i]);
+  }
+  glLinkProgram(program);
+  GLint status = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &status);
+  linked = status == GL_TRUE;
+  char buf[4096] = {0};
+  glGetProgramInfoLog(program, sizeof buf, nullptr, buf);
+  log = buf;
+  for (GLuint s : shaders) glDeleteShader(s);
+  glDeleteProgram(program);
+
+  std::fflush(stdout);
+  std::fflush(stderr);
+  dup2(savedOut, 1);
+  dup2(savedErr, 2);
+  close(savedOut);
+  close(savedErr);
+  close(fd);
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  unlink(path);
+  return s.str();
+}
+
+NirCounts parseFragmentNir(const std::string& dump) {
+  NirCounts c;
+  const auto at = dump.rfind("shader: MESA_SHADER_FRAGMENT");
+  if (at == std::string::npos) return c;
+  c.found = true;
+  // Not arithmetic: data movement and constants.
+  static const std::set<std::string> kSkip = {"load_const", "undefined", "mov", "vec2",
+                                              "vec3",       "vec4",      "phi", "intrinsic"};
+  static const std::set<std::string> kTex = {"tex", "txb", "txl", "txd", "txf", "txf_ms", "tg4"};
+  std::istringstream lines(dump.substr(at));
+  std::string line;
+  bool inImpl = false;
+  while (std::getline(lines, line)) {
+    if (line.rfind("impl ", 0) == 0) inImpl = true;
+    if (!inImpl) continue;
+    if (line == "}") break;
+    // "\tvec4 32 ssa_13 = (float16)tex ..." / "\tvec1 32 ssa_6 = fmul ssa_34, ssa_34"
+    std::istringstream w(line);
+    std::string vec, bits, dst, eq, op;
+    if (!(w >> vec >> bits >> dst >> eq >> op) || eq != "=" || vec.rfind("vec", 0) != 0) continue;
+    if (op.front() == '(') op = op.substr(op.find(')') + 1);
+    if (op.rfind("deref_", 0) == 0 || kSkip.count(op) != 0) continue;
+    const double n = std::atof(vec.c_str() + 3);
+    if (kTex.count(op) != 0) {
+      c.texture += 1;
+      c.ops[op] += 1;
+      continue;
+    }
+    if (op == "txs" || op == "query_levels" || op == "lod") continue;
+    c.ops[op] += n;
+    c.alu += n;
+  }
+  return c;
+}
+
+namespace {
+
+std::vector<double> ranks(const std::vector<double>& v) {
+  std::vector<std::size_t> idx(v.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+  std::vector<double> r(v.size());
+  for (std::size_t i = 0; i < idx.size();) {
+    std::size_t j = i;
+    while (j + 1 < idx.size() && v[idx[j + 1]] == v[idx[i]]) ++j;
+    const double avg = (static_cast<double>(i) + static_cast<double>(j)) / 2.0 + 1.0;
+    for (std::size_t k = i; k <= j; ++k) r[idx[k]] = avg;
+    i = j + 1;
+  }
+  return r;
+}
+
+}  // namespace
+
+double spearman(const std::vector<double>& a, const std::vector<double>& b) {
+  const std::vector<double> ra = ranks(a), rb = ranks(b);
+  const double n = static_cast<double>(a.size());
+  double ma = 0, mb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ma += ra[i] / n;
+    mb += rb[i] / n;
+  }
+  double cov = 0, va = 0, vb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    cov += (ra[i] - ma) * (rb[i] - mb);
+    va += (ra[i] - ma) * (ra[i] - ma);
+    vb += (rb[i] - mb) * (rb[i] - mb);
+  }
+  return va > 0 && vb > 0 ? cov / std::sqrt(va * vb) : 0.0;
+}
+
+}  // namespace jcf::budget::testing
