@@ -22,6 +22,9 @@ add_test(NAME generated_up_to_date
 add_test(NAME jcfc_compile_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_compile_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
 
+add_test(NAME jcfc_budget_cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_budget_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
+
 add_subdirectory(fuzz)
 add_subdirectory(spirv)
 add_subdirectory(post)

@@ -7,7 +7,7 @@ std::string usageText() {
 
 Usage:
   jcfc check [--json] [--summary] [--warnings-as-errors] FILE...
-  jcfc compile CONFIG -o OUT.bundle
+  jcfc compile CONFIG -o OUT.bundle [--profile NAME|FILE] [--report FILE.json|FILE.md]...
   jcfc inspect [--json] [--source PROGRAM] BUNDLE
   jcfc --help | help
   jcfc --version
@@ -25,7 +25,14 @@ Commands:
             specialize the uber-shaders into GLSL ES 3.00 variants and write the bundle
             (docs/bundle.md). Prints the passes, programs and what was skipped. The bundle is
             written atomically: on any error no output file is left behind.
+            Then costs every program against a mobile budget profile and prints the table
+            (docs/budget.md); over budget, it names the variant, the limit, the amount over
+            and the JCF change that fixes it, and exits 1 (the bundle is still written).
             -o OUT.bundle          where to write the bundle (required)
+            --profile NAME|FILE    budget profile: low-end, mid-range (default), es3-minimum
+                                   (configs/budgets/NAME.json) or a profile file
+            --report FILE.json|.md also write the budget report there (repeatable)
+            --quiet                print only the budget table
   inspect   Print what a bundle holds: targets, passes, programs (like Filament's matinfo).
             --json                 the same as JSON (passes, programs with both stages'
                                    source, targets, camera, lights; see docs/bundle.md)
@@ -86,6 +93,17 @@ ArgsResult parseArgs(const std::vector<std::string>& argv) {
           return result;
         }
         args.compile.output = argv[++i];
+      } else if (a == "--profile" || a == "--report") {
+        if (i + 1 == argv.size()) {
+          result.error = a + " needs a value";
+          return result;
+        }
+        if (a == "--profile")
+          args.compile.profile = argv[++i];
+        else
+          args.compile.reports.push_back(argv[++i]);
+      } else if (a == "--quiet") {
+        args.compile.quiet = true;
       } else if (a.size() > 1 && a[0] == '-') {
         result.error = "unknown option '" + a + "' for compile";
         return result;

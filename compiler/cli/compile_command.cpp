@@ -5,9 +5,11 @@
 #include <ostream>
 #include <sstream>
 
+#include "jcf/budget/profile.h"
 #include "jcf/bundle/codec.h"
 #include "jcf/validate.h"
 #include "pipeline/compile_config.h"
+#include "report/budget_report.h"
 
 namespace jcf::cli {
 namespace {
@@ -45,6 +47,41 @@ bool writeAtomically(const std::string& path, const std::vector<std::uint8_t>& b
   return true;
 }
 
+#ifndef JCF_PROFILE_DIR
+#define JCF_PROFILE_DIR "configs/budgets"
+#endif
+
+// NAME -> configs/budgets/NAME.json (next to the working directory, else the source tree);
+// anything with a slash or ending in .json is a path.
+std::string profilePath(const std::string& profile) {
+  bool isPath = profile.find('/') != std::string::npos ||
+                (profile.size() > 5 && profile.compare(profile.size() - 5, 5, ".json") == 0);
+  if (isPath) return profile;
+  std::string local = "configs/budgets/" + profile + ".json";
+  if (std::filesystem::exists(local)) return local;
+  return std::string(JCF_PROFILE_DIR) + "/" + profile + ".json";
+}
+
+bool writeReports(const CompileOptions& options, const report::BudgetReport& r, std::ostream& err) {
+  for (const auto& path : options.reports) {
+    std::string text;
+    if (path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0)
+      text = report::renderJson(r).dump(2) + "\n";
+    else if (path.size() > 3 && path.compare(path.size() - 3, 3, ".md") == 0)
+      text = report::renderMarkdown(r);
+    else {
+      err << "jcfc: --report " << path << ": the file name must end in .json or .md\n";
+      return false;
+    }
+    std::string error;
+    if (!writeAtomically(path, std::vector<std::uint8_t>(text.begin(), text.end()), error)) {
+      err << "jcfc: " << error << "\n";
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 int runCompile(const CompileOptions& options, std::ostream& out, std::ostream& err) {
@@ -56,6 +93,11 @@ int runCompile(const CompileOptions& options, std::ostream& out, std::ostream& e
   LoadResult loaded = loadConfigText(text, options.config);
   err << formatText(loaded.diagnostics);
   if (!loaded.config) return 1;
+  budget::ProfileResult profile = budget::loadProfile(profilePath(options.profile));
+  if (!profile.ok()) {
+    err << "jcfc: --profile " << options.profile << ": " << profile.error() << "\n";
+    return 2;
+  }
 
   std::string name = std::filesystem::path(options.config).filename().string();
   pipeline::CompileOutput compiled = pipeline::compileConfig(*loaded.config, text, name);
@@ -72,14 +114,25 @@ int runCompile(const CompileOptions& options, std::ostream& out, std::ostream& e
     return 1;
   }
   const bundle::Bundle& b = compiled.bundle;
-  out << options.config << " -> " << options.output << " (" << bytes.size()
-      << " bytes): " << b.passes.size() << " passes, " << b.programs.size() << " programs, "
-      << b.targets.size() << " targets\n";
-  for (const auto& pass : b.passes) out << "  pass " << pass.name << ": " << pass.program << "\n";
-  for (const auto& program : compiled.programs)
-    for (const auto& alias : program.aliases)
-      out << "  identical variants: " << alias << " is stored as " << program.name << "\n";
-  for (const auto& skipped : compiled.plan.skipped) out << "  skipped: " << skipped << "\n";
+  report::BudgetReport budgetReport =
+      report::buildReport(*loaded.config, name, compiled, profile.profile());
+  if (!options.quiet) {
+    out << options.config << " -> " << options.output << " (" << bytes.size()
+        << " bytes): " << b.passes.size() << " passes, " << b.programs.size() << " programs, "
+        << b.targets.size() << " targets\n";
+    for (const auto& pass : b.passes) out << "  pass " << pass.name << ": " << pass.program << "\n";
+    for (const auto& program : compiled.programs)
+      for (const auto& alias : program.aliases)
+        out << "  identical variants: " << alias << " is stored as " << program.name << "\n";
+    for (const auto& skipped : compiled.plan.skipped) out << "  skipped: " << skipped << "\n";
+  }
+  out << report::renderText(budgetReport);
+  if (!writeReports(options, budgetReport, err)) return 1;
+  if (!budgetReport.pass()) {
+    for (const auto& m : budgetReport.overMessages)
+      err << options.config << ": error: " << m << "\n";
+    return 1;
+  }
   return 0;
 }
 

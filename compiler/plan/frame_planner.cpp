@@ -80,7 +80,8 @@ class Planner {
                     {},
                     {"uModelView", "uProj"},
                     m.object + " depth only, " + (orthographic ? "orthographic" : "perspective") +
-                        " light"});
+                        " light",
+                    ""});
         Pass pass;
         pass.name = target + "." + m.object;
         pass.kind = PassKind::Shadow;
@@ -127,7 +128,8 @@ class Planner {
                   {},
                   {},
                   frameUniforms(),
-                  surfaceKey(m.object, shader, normals)});
+                  surfaceKey(m.object, shader, normals),
+                  shader.name});
       Pass pass;
       pass.name = m.object;
       pass.kind = PassKind::Surface;
@@ -169,7 +171,8 @@ class Planner {
                 {},
                 {},
                 {"uModelView", "uProj"},
-                object + " inverted hull, size " + shortestNumber(toon.hull_size)});
+                object + " inverted hull, size " + shortestNumber(toon.hull_size),
+                shader.name});
     Pass pass;
     pass.name = object + ".hull";
     pass.kind = PassKind::Hull;

@@ -64,7 +64,8 @@ class PostPlanner {
     }
     // A chain whose every effect was skipped still has to put the scene on screen.
     if (active.empty() && !effects.empty()) {
-      addProgram({"copy", kFullscreen, "post/copy.frag", {}, {}, {}, {}, "copy scene to output"});
+      addProgram(
+          {"copy", kFullscreen, "post/copy.frag", {}, {}, {}, {}, "copy scene to output", ""});
       plan_.passes.push_back(fullscreenPass("copy", "copy", {"output"}, {{"uColor", color_}}));
     }
   }
@@ -111,7 +112,8 @@ class PostPlanner {
                 {},
                 {"uNearFar", "uProjScale"},
                 "ssao " + std::to_string(s.samples) + " samples" +
-                    (config_.camera.orthographic ? " ortho" : " persp")});
+                    (config_.camera.orthographic ? " ortho" : " persp"),
+                n});
     plan_.passes.push_back(
         fullscreenPass(n + ".occlusion", n + ".occlusion", {ao},
                        {{"uDepth", depth_}, {"uNormal", normals_}, {"uNoise", "noise"}}));
@@ -122,7 +124,8 @@ class PostPlanner {
                 {},
                 {},
                 {"uAoTexelSize"},
-                "ssao apply, blur " + std::to_string(s.blur) + "x" + std::to_string(s.blur)});
+                "ssao apply, blur " + std::to_string(s.blur) + "x" + std::to_string(s.blur),
+                n});
     plan_.passes.push_back(
         fullscreenPass(n + ".apply", n + ".apply", {next}, {{"uColor", color_}, {"uAo", ao}}));
     if (s.blur <= 1)
@@ -182,7 +185,8 @@ class PostPlanner {
                 defines,
                 {},
                 {"uNearFar"},
-                key + " separate"});
+                key + " separate",
+                n});
     plan_.passes.push_back(fullscreenPass(n + ".separate", n + ".separate", layers,
                                           {{"uColor", color_}, {"uDepth", depth_}}));
     addProgram({n + ".blur.h",
@@ -192,7 +196,8 @@ class PostPlanner {
                 defines,
                 {},
                 {"uTexelSize"},
-                key + " horizontal blur"});
+                key + " horizontal blur",
+                n});
     plan_.passes.push_back(
         fullscreenPass(n + ".blur.h", n + ".blur.h", blurred, samplersOf(layers)));
     addProgram({n + ".blur.v",
@@ -202,7 +207,8 @@ class PostPlanner {
                 defines,
                 {},
                 {"uTexelSize"},
-                key + " vertical blur"});
+                key + " vertical blur",
+                n});
     plan_.passes.push_back(
         fullscreenPass(n + ".blur.v", n + ".blur.v", layers, samplersOf(blurred)));
     std::vector<bundle::PassInput> composeInputs{{"uColor", color_}, {"uDepth", depth_}};
@@ -214,7 +220,8 @@ class PostPlanner {
                 defines,
                 {},
                 {"uNearFar"},
-                key + " compose"});
+                key + " compose",
+                n});
     plan_.passes.push_back(fullscreenPass(n + ".compose", n + ".compose", {next}, composeInputs));
   }
 

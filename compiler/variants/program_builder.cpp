@@ -1,6 +1,7 @@
 #include "variants/program_builder.h"
 
 #include <algorithm>
+#include <regex>
 #include <set>
 
 #include "jcf/spirv/check_essl.hpp"
@@ -40,7 +41,38 @@ std::map<std::uint32_t, spirv::SpecValue> constantsFor(
   return out;
 }
 
+// `layout(constant_id = N) const T NAME = V;` -> `uniform highp T NAME;`. SPIR-V has no bool
+// uniforms, so a bool becomes an int uniform and NAME a macro testing it.
+std::string constantsAsUniforms(std::string_view source) {
+  static const std::regex boolean(
+      R"(layout\s*\(\s*constant_id\s*=\s*\d+\s*\)\s*const\s+bool\s+(\w+)\s*=[^;]*;)");
+  static const std::regex other(
+      R"(layout\s*\(\s*constant_id\s*=\s*\d+\s*\)\s*const\s+(\w+)\s+(\w+)\s*=[^;]*;)");
+  std::string text = std::regex_replace(std::string(source), boolean,
+                                        "uniform highp int $1_asInt;\n#define $1 ($1_asInt != 0)");
+  return std::regex_replace(text, other, "uniform highp $1 $2;");
+}
+
 }  // namespace
+
+spirv::Result<StagePair> ProgramBuilder::buildUnspecialized(const ProgramRequest& request) {
+  spirv::Result<StagePair> out;
+  auto stage = [&](Stage s, const std::string& path) {
+    spirv::SpirvResult r;
+    if (auto source = shaders::findShaderSource(path)) {
+      r = spirv::compileToSpirv(s, constantsAsUniforms(*source), "unspecialized/" + path,
+                                request.defines);
+      if (r.ok()) r = spirv::optimize(r.value);
+    } else {
+      r.diagnostics.push_back(error(path, "no uber-shader named " + path));
+    }
+    append(out.diagnostics, r.diagnostics, path);
+    return r.value;
+  };
+  out.value.vertex = stage(Stage::Vertex, request.vertexShader);
+  out.value.fragment = stage(Stage::Fragment, request.fragmentShader);
+  return out;
+}
 
 spirv::SpirvResult ProgramBuilder::compiled(Stage stage, const std::string& path,
                                             const spirv::Defines& defines) {

@@ -20,9 +20,17 @@ struct BuiltProgram {
   spirv::Words fragmentSpirv;
 };
 
+struct StagePair {
+  spirv::Words vertex, fragment;
+};
+
 class ProgramBuilder {
  public:
   spirv::Result<BuiltProgram> build(const ProgramRequest& request);
+  // The same program without specialization: every spec constant of the uber-shaders becomes
+  // a uniform (so its branches stay dynamic), then the same optimizer runs. Generated tables
+  // (SSAO kernel, Gaussian taps) stay as they are. The budget report's baseline.
+  spirv::Result<StagePair> buildUnspecialized(const ProgramRequest& request);
 
  private:
   spirv::SpirvResult compiled(spirv::Stage stage, const std::string& path,

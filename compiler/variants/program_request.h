@@ -23,6 +23,7 @@ struct ProgramRequest {
   std::vector<bundle::UniformValue> values;  // uniforms set once after linking
   std::vector<std::string> frameUniforms;    // uniforms the runtime feeds (documentation)
   std::string variantKey;                    // human-readable: what was specialized
+  std::string jcfShader;  // the JCF shader definition it comes from ("" = the lights' shadows)
 };
 
 }  // namespace jcf::variants

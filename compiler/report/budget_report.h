@@ -1,0 +1,52 @@
+#pragma once
+// The budget report of one compiled config against a profile: each program's cost (and the
+// cost of the same shader unspecialized), the frame total per pixel, PASS/OVER verdicts, and
+// for every OVER a fix in JCF terms with its measured saving.
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "jcf/budget/cost.h"
+#include "jcf/budget/profile.h"
+#include "jcf/budget/verdict.h"
+#include "jcf/model.h"
+#include "pipeline/compile_config.h"
+
+namespace jcf::report {
+
+struct ProgramRow {
+  std::string program;
+  std::vector<std::string> passes;  // the passes that draw with it
+  budget::ProgramCost cost;
+  budget::Verdict verdict;
+  std::optional<double> unspecializedFragmentCycles;  // longest path; nullopt when unbounded
+  bool unspecializedUnbounded = false;
+  // Arithmetic ops (FMA + CVT + SFU) on the fragment longest path, specialized and not: the
+  // saving without the load/store pipe, whose weight makes every uniform load expensive.
+  double arithmetic = 0;
+  std::optional<double> unspecializedArithmetic;
+};
+
+struct BudgetReport {
+  std::string config;
+  std::string profile;
+  budget::Throughput throughput;  // the profile's per-pipe weights
+  std::vector<ProgramRow> programs;
+  budget::FrameCost frame;
+  budget::Verdict frameVerdict;
+  std::vector<std::string> overMessages;  // one per OVER line, with the JCF fix
+  bool pass() const;
+};
+
+// Costs every program of `compiled` (and its unspecialized baseline), checks the profile, and
+// for each OVER tries the JCF changes that would fix it, measuring each by recompiling.
+BudgetReport buildReport(const Config& config, const std::string& configName,
+                         const pipeline::CompileOutput& compiled, const budget::Profile& profile);
+
+std::string renderText(const BudgetReport& report);
+std::string renderMarkdown(const BudgetReport& report);
+nlohmann::ordered_json renderJson(const BudgetReport& report);
+
+}  // namespace jcf::report
