@@ -1,0 +1,91 @@
+#include "jcf/render/camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace jcf::render {
+namespace {
+
+using Vec3 = std::array<float, 3>;
+
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+float dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 normalized(const Vec3& v) {
+  float l = std::sqrt(dot(v, v));
+  return l > 0 ? Vec3{v[0] / l, v[1] / l, v[2] / l} : Vec3{0, 0, -1};
+}
+
+}  // namespace
+
+Mat4 multiply(const Mat4& a, const Mat4& b) {
+  Mat4 r{};
+  for (int c = 0; c < 4; ++c)
+    for (int row = 0; row < 4; ++row) {
+      float s = 0;
+      for (int k = 0; k < 4; ++k) s += a[k * 4 + row] * b[c * 4 + k];
+      r[c * 4 + row] = s;
+    }
+  return r;
+}
+
+Mat4 lookAt(const Vec3& eye, const Vec3& target, const Vec3& up) {
+  Vec3 f = normalized(sub(target, eye));
+  Vec3 s = normalized(cross(f, up));
+  Vec3 u = cross(s, f);
+  return {s[0], u[0], -f[0], 0, s[1],         u[1],         -f[1],       0,
+          s[2], u[2], -f[2], 0, -dot(s, eye), -dot(u, eye), dot(f, eye), 1};
+}
+
+Mat4 perspective(float tanHalfFovY, float aspect, float n, float f) {
+  Mat4 m{};
+  m[0] = 1 / (tanHalfFovY * aspect);
+  m[5] = 1 / tanHalfFovY;
+  m[10] = -(f + n) / (f - n);
+  m[11] = -1;
+  m[14] = -2 * f * n / (f - n);
+  return m;
+}
+
+Mat4 orthographic(float halfWidth, float halfHeight, float n, float f) {
+  Mat4 m{};
+  m[0] = 1 / halfWidth;
+  m[5] = 1 / halfHeight;
+  m[10] = -2 / (f - n);
+  m[14] = -(f + n) / (f - n);
+  m[15] = 1;
+  return m;
+}
+
+FrameCamera frameScene(const bundle::CameraData& camera, const Scene& scene, float aspect) {
+  FrameCamera out;
+  float r = std::max(scene.radius, 1e-4f);
+  float framed = r * camera.margin;
+  float tanHalf = std::tan(camera.fovDegrees * 3.14159265f / 360.0f);
+  // The sphere must fit the narrower side of the image.
+  float tanNarrow = aspect < 1 ? tanHalf * aspect : tanHalf;
+  float distance = camera.orthographic ? 3 * r : framed / std::sin(std::atan(tanNarrow));
+  Vec3 centre{scene.centerX, scene.centerY, scene.centerZ};
+  Vec3 dir = normalized(camera.direction);
+  Vec3 eye{centre[0] - dir[0] * distance, centre[1] - dir[1] * distance,
+           centre[2] - dir[2] * distance};
+  out.view = lookAt(eye, centre, camera.up);
+  // Tight around the sphere, with a little slack so the outermost atoms are not clipped.
+  out.nearPlane = std::max(distance - 1.05f * r, distance * 1e-3f);
+  out.farPlane = distance + 1.05f * r;
+  if (camera.orthographic) {
+    float halfH = aspect < 1 ? framed / aspect : framed;
+    float halfW = halfH * aspect;
+    out.projection = orthographic(halfW, halfH, out.nearPlane, out.farPlane);
+    out.projScale = {halfW, halfH};
+  } else {
+    out.projection = perspective(tanHalf, aspect, out.nearPlane, out.farPlane);
+    out.projScale = {tanHalf * aspect, tanHalf};
+  }
+  out.frame = {0, 0, -distance, r};
+  return out;
+}
+
+}  // namespace jcf::render

@@ -1,0 +1,31 @@
+#pragma once
+// The camera provider: frames the scene's bounding sphere for the JCF camera (both
+// projections), with near and far planes tight around it.
+
+#include <array>
+
+#include "jcf/bundle/bundle.h"
+#include "jcf/render/scene.h"
+
+namespace jcf::render {
+
+using Mat4 = std::array<float, 16>;  // column-major, as glUniformMatrix4fv expects
+
+struct FrameCamera {
+  Mat4 view{};  // world (angstrom) -> view
+  Mat4 projection{};
+  float nearPlane = 0, farPlane = 0;
+  std::array<float, 2>
+      projScale{};               // perspective: tan(fov/2)*aspect, tan(fov/2); ortho: half extents
+  std::array<float, 4> frame{};  // molecule centre in view space, bounding radius
+};
+
+FrameCamera frameScene(const bundle::CameraData& camera, const Scene& scene, float aspect);
+
+Mat4 multiply(const Mat4& a, const Mat4& b);
+Mat4 lookAt(const std::array<float, 3>& eye, const std::array<float, 3>& target,
+            const std::array<float, 3>& up);
+Mat4 perspective(float tanHalfFovY, float aspect, float nearPlane, float farPlane);
+Mat4 orthographic(float halfWidth, float halfHeight, float nearPlane, float farPlane);
+
+}  // namespace jcf::render

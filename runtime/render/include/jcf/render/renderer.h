@@ -1,0 +1,79 @@
+#pragma once
+// The pass executor: runs a bundle's pass plan on an OpenGL ES 3.0 context. The plan comes from
+// the compiler; the renderer decides nothing the bundle already says. It owns the programs
+// (the shader provider), the render targets, and feeds per-frame uniforms from the camera
+// provider (camera.h) and the lights (movable lights can be changed between frames).
+
+#include <GLES3/gl3.h>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "jcf/bundle/bundle.h"
+#include "jcf/render/camera.h"
+#include "jcf/render/scene.h"
+
+namespace jcf::render {
+
+struct PassTiming {
+  std::string pass;
+  double milliseconds = 0;  // glFinish-bracketed wall time (only with timing enabled)
+};
+
+class Renderer {
+ public:
+  // Needs a current ES 3.0 context. Builds every program and allocates every target; any
+  // failure (a driver that rejects a shader, an incomplete framebuffer) is an error, and
+  // nothing is left half-built.
+  static std::unique_ptr<Renderer> create(const bundle::Bundle& bundle, int width, int height,
+                                          std::string& error);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Draws one frame into the output target; returns "" or an error.
+  std::string render(const Scene& scene, bool timePasses = false);
+  // The output image, RGBA8, top row first.
+  std::vector<std::uint8_t> readOutput() const;
+  const std::vector<PassTiming>& timings() const { return timings_; }
+  // Moves a movable light (view space, bounding radii); false if the slot is not movable.
+  bool setLight(std::uint32_t slot, const std::array<float, 3>& position,
+                const std::array<float, 3>& linearColor);
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  struct Texture {
+    GLuint id = 0;
+    int width = 0, height = 0;
+    bundle::TargetFormat format = bundle::TargetFormat::Rgba8;
+  };
+  struct Program {
+    GLuint id = 0;
+    const bundle::Program* info = nullptr;
+    std::map<std::string, GLint> locations;
+  };
+  Renderer() = default;
+  bool build(std::string& error);
+  GLint location(Program& p, const std::string& name);
+  void setFrameUniforms(Program& p, const bundle::Pass& pass, const FrameCamera& camera,
+                        const std::array<Mat4, 4>& lightViews,
+                        const std::array<Mat4, 4>& lightProjs);
+  void draw(const bundle::Pass& pass, const Scene& scene);
+
+  bundle::Bundle bundle_;
+  int width_ = 0, height_ = 0;
+  std::map<std::string, Texture> textures_;  // by target name, "output" included
+  std::map<std::string, Program> programs_;
+  std::vector<GLuint> framebuffers_;  // one per pass
+  GLuint atomVao_ = 0, connectorVao_ = 0, emptyVao_ = 0;
+  GLuint quadBuffer_ = 0, boxBuffer_ = 0, boxIndices_ = 0, atomInstances_ = 0,
+         connectorInstances_ = 0;
+  std::size_t atomCount_ = 0, connectorCount_ = 0;
+  std::vector<PassTiming> timings_;
+};
+
+}  // namespace jcf::render
