@@ -1,2 +1,3 @@
 # The device side: EGL + OpenGL ES 3.0 only (no glslang, SPIRV-Tools, SPIRV-Cross or JSON).
 add_subdirectory(gles)
+add_subdirectory(molecule)

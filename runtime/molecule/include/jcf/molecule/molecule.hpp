@@ -1,0 +1,75 @@
+// Molecule files -> atoms and bonds for the renderer: XYZ, MDL MOL/SDF (V2000), PDB and CML.
+// C++20 standard library + pugixml (CML) only.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace jcf::molecule {
+
+struct Atom {
+  std::uint8_t element;  // atomic number, 0 = unknown / dummy
+  float x, y, z;         // angstrom
+};
+
+// Bond orders: 1, 2, 3 as in the file; kAromaticBond for MDL type 4 / CML "A"; perceived bonds
+// and PDB CONECT bonds without repeats are 1.
+inline constexpr std::uint8_t kAromaticBond = 4;
+
+struct Bond {
+  std::uint32_t a, b;  // 0-based atom indices, a < b
+  std::uint8_t order;
+};
+
+struct Molecule {
+  std::string name;
+  std::vector<Atom> atoms;
+  std::vector<Bond> bonds;  // sorted by (a, b), no duplicates, no self bonds
+  bool bondsFromFile;       // false: perceived by perceiveBonds (XYZ, PDB without CONECT)
+};
+
+enum class Format { Xyz, Mol, Pdb, Cml };
+
+inline constexpr std::size_t kMaxAtoms = 2'000'000;
+
+struct ReadResult {
+  std::optional<Molecule> molecule;  // set on success (then error is empty)
+  std::string error;                 // "file:line: what; how to fix"
+};
+
+// Format from the file name (case-insensitive): .xyz; .mol, .sdf, .sd, .mdl; .pdb, .ent; .cml.
+// std::nullopt for anything else (including .gz: readMolecule then says to decompress first).
+std::optional<Format> formatFromPath(std::string_view path);
+
+// Reads a file, choosing the format by extension. Files without bonds (XYZ, PDB without CONECT)
+// get perceived bonds. A file with no atoms, more than kMaxAtoms atoms, a non-finite coordinate or
+// any malformed record is an error; nothing here throws for bad input.
+ReadResult readMolecule(const std::string& path);
+
+// The same for text in memory; nameForErrors prefixes the error messages (and names the molecule
+// when the file carries no name).
+ReadResult readMoleculeText(std::string_view text, Format format, const std::string& nameForErrors);
+
+// Open Babel's distance rule (ConnectTheDots): bond i-j when
+// 0.4 A < d < r_cov(i) + r_cov(j) + 0.45 A, on a uniform grid of cell size
+// 2 * (largest covalent radius present) + 0.45 A, so the cost is linear in the atom count for
+// ordinary molecules. Returns order-1 bonds sorted by (a, b). Unlike Open Babel, no valence
+// pruning: an atom can get more bonds than its valence allows.
+std::vector<Bond> perceiveBonds(const std::vector<Atom>& atoms);
+
+inline constexpr float kBondTolerance = 0.45f;   // angstrom
+inline constexpr float kMinBondDistance = 0.4f;  // angstrom
+
+// The sphere the renderer frames: centre of the atoms' axis-aligned box; radius = the largest
+// distance from it to an atom centre + the largest atomDisplayRadius of the molecule. One atom
+// (or coincident atoms) gives radius = its display radius. All zero for an empty molecule (which
+// the readers never return).
+struct Bounds {
+  float cx, cy, cz, radius;
+};
+Bounds boundingSphere(const Molecule& molecule);
+
+}  // namespace jcf::molecule

@@ -1,0 +1,149 @@
+// Format dispatch, file reading and the helpers shared by the readers.
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "jcf/molecule/elements.hpp"
+#include "jcf/molecule/molecule.hpp"
+#include "text_util.hpp"
+
+namespace jcf::molecule {
+namespace detail {
+
+std::string stemOf(const std::string& path) {
+  std::size_t slash = path.find_last_of("/\\");
+  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  std::size_t dot = base.find('.');
+  if (dot != std::string::npos && dot > 0) base.resize(dot);
+  return base;
+}
+
+bool resolveElement(std::string_view symbol, std::uint8_t& z) {
+  symbol = trim(symbol);
+  if (isDummySymbol(symbol)) {
+    z = 0;
+    return true;
+  }
+  z = elementFromSymbol(symbol);
+  return z != 0;
+}
+
+void normalizeBonds(std::vector<Bond>& bonds) {
+  for (Bond& bond : bonds) {
+    if (bond.a > bond.b) std::swap(bond.a, bond.b);
+  }
+  std::sort(bonds.begin(), bonds.end(), [](const Bond& l, const Bond& r) {
+    return l.a != r.a ? l.a < r.a : (l.b != r.b ? l.b < r.b : l.order > r.order);
+  });
+  bonds.erase(std::unique(bonds.begin(), bonds.end(),
+                          [](const Bond& l, const Bond& r) { return l.a == r.a && l.b == r.b; }),
+              bonds.end());
+}
+
+}  // namespace detail
+
+namespace {
+
+bool endsWith(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string lowerCopy(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return out;
+}
+
+constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{1} << 30;  // 1 GiB
+
+}  // namespace
+
+std::optional<Format> formatFromPath(std::string_view path) {
+  const std::string p = lowerCopy(path);
+  if (endsWith(p, ".xyz")) return Format::Xyz;
+  if (endsWith(p, ".mol") || endsWith(p, ".sdf") || endsWith(p, ".sd") || endsWith(p, ".mdl")) {
+    return Format::Mol;
+  }
+  if (endsWith(p, ".pdb") || endsWith(p, ".ent")) return Format::Pdb;
+  if (endsWith(p, ".cml")) return Format::Cml;
+  return std::nullopt;
+}
+
+ReadResult readMolecule(const std::string& path) {
+  ReadResult result;
+  const std::optional<Format> format = formatFromPath(path);
+  if (!format) {
+    const std::string p = lowerCopy(path);
+    if (endsWith(p, ".gz") || endsWith(p, ".z") || endsWith(p, ".bz2") || endsWith(p, ".xz")) {
+      result.error = path + ": compressed file (gzip: decompress first, e.g. `gunzip -k " + path +
+                     "`, then read the .pdb/.cml/... it gives)";
+    } else {
+      result.error =
+          path + ": unknown molecule file extension; use .xyz, .mol, .sdf, .pdb, .ent or .cml";
+    }
+    return result;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    result.error = path + ": cannot open the file; check the path and its permissions";
+    return result;
+  }
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size < 0) {
+    result.error = path + ": cannot read the file size; read a regular file";
+    return result;
+  }
+  if (static_cast<std::uintmax_t>(size) > kMaxFileBytes) {
+    result.error = path + ": file is larger than 1 GiB; split it or strip unused records";
+    return result;
+  }
+  in.seekg(0, std::ios::beg);
+  std::string text(static_cast<std::size_t>(size), '\0');
+  if (size > 0 && !in.read(text.data(), size)) {
+    result.error = path + ": read error; check the file";
+    return result;
+  }
+  return readMoleculeText(text, *format, path);
+}
+
+ReadResult readMoleculeText(std::string_view text, Format format,
+                            const std::string& nameForErrors) {
+  if (text.size() > kMaxFileBytes) {
+    return detail::fail(nameForErrors, 1, "text is larger than 1 GiB; split it");
+  }
+  if (text.size() >= 2 && static_cast<unsigned char>(text[0]) == 0x1f &&
+      static_cast<unsigned char>(text[1]) == 0x8b) {
+    return detail::fail(nameForErrors, 1, "gzip-compressed data; gzip: decompress first");
+  }
+  ReadResult result;
+  switch (format) {
+    case Format::Xyz:
+      result = detail::readXyz(text, nameForErrors);
+      break;
+    case Format::Mol:
+      result = detail::readMol(text, nameForErrors);
+      break;
+    case Format::Pdb:
+      result = detail::readPdb(text, nameForErrors);
+      break;
+    case Format::Cml:
+      result = detail::readCml(text, nameForErrors);
+      break;
+  }
+  if (!result.molecule) return result;
+  Molecule& m = *result.molecule;
+  if (m.name.empty()) m.name = detail::stemOf(nameForErrors);
+  if (m.bondsFromFile) {
+    detail::normalizeBonds(m.bonds);
+  } else {
+    m.bonds = perceiveBonds(m.atoms);
+  }
+  return result;
+}
+
+}  // namespace jcf::molecule
