@@ -3,8 +3,10 @@
 // Only the first MODEL is read. The element comes from columns 77-78, else from the atom name
 // (column 13 blank or a digit: one letter in column 14; else two letters in 13-14 if they name an
 // element, otherwise column 14 alone). A bonded pair listed k times in one CONECT record gets
-// order k (capped at 3), as some writers mark double bonds that way. A file with CONECT records
-// keeps only those bonds; without any, bonds are perceived.
+// order k (capped at 3), as some writers mark double bonds that way; CONECT serials that no atom
+// of the first model has are skipped (as Open Babel does). Without CONECT records all bonds are
+// perceived; with them, atoms that CONECT bonds keep exactly those bonds and all other atoms
+// (typically the standard residues, which PDB leaves to templates) get perceived bonds.
 #include <string>
 #include <unordered_map>
 
@@ -48,6 +50,7 @@ ReadResult readPdb(std::string_view text, const std::string& file) {
   Molecule molecule;
   std::unordered_map<std::int64_t, std::uint32_t> serialToIndex;
   std::vector<Bond> bonds;
+  std::vector<bool> named;  // atoms that some CONECT record bonds
   bool modelDone = false;
   bool sawConect = false;
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -98,6 +101,7 @@ ReadResult readPdb(std::string_view text, const std::string& file) {
         serialToIndex[serial] = static_cast<std::uint32_t>(molecule.atoms.size());
       }
       molecule.atoms.push_back(atom);
+      named.push_back(false);
       continue;
     }
     if (startsWith(line, "CONECT")) {
@@ -108,13 +112,10 @@ ReadResult readPdb(std::string_view text, const std::string& file) {
                     "CONECT atom serial (columns 7-11) is " + quote(columns(line, 6, 5)) +
                         ", not a number; fix the record");
       }
+      // Serials no atom of the first model has are skipped, as Open Babel does: real files
+      // (renumbered atoms, later models) have them.
       auto fromIt = serialToIndex.find(from);
-      if (fromIt == serialToIndex.end()) {
-        return fail(file, lineNo,
-                    "CONECT names atom serial " + std::to_string(from) +
-                        " but no ATOM/HETATM record of the first model has it; fix or remove "
-                        "the record");
-      }
+      if (fromIt == serialToIndex.end()) continue;
       std::int64_t partners[4] = {0, 0, 0, 0};
       int partnerCount = 0;
       for (std::size_t k = 0; k < 4; ++k) {
@@ -128,15 +129,11 @@ ReadResult readPdb(std::string_view text, const std::string& file) {
                           ", not a number; fix the record");
         }
         auto toIt = serialToIndex.find(to);
-        if (toIt == serialToIndex.end()) {
-          return fail(file, lineNo,
-                      "CONECT bonds atom " + std::to_string(from) + " to serial " +
-                          std::to_string(to) +
-                          ", which no ATOM/HETATM record of the first model has; fix or remove "
-                          "it");
-        }
+        if (toIt == serialToIndex.end()) continue;
         if (toIt->second == fromIt->second) continue;
         partners[partnerCount++] = to;
+        named[fromIt->second] = true;
+        named[toIt->second] = true;
       }
       for (int k = 0; k < partnerCount; ++k) {
         bool seenBefore = false;
@@ -158,6 +155,13 @@ ReadResult readPdb(std::string_view text, const std::string& file) {
                 "no ATOM or HETATM records; a PDB file needs atoms in fixed columns");
   }
   molecule.bondsFromFile = sawConect;
+  if (sawConect) {
+    // CONECT usually covers only HETATM and non-standard residues: atoms no CONECT record bonds
+    // get perceived bonds (to any atom), atoms it names keep exactly their CONECT bonds.
+    for (const Bond& b : perceiveBonds(molecule.atoms)) {
+      if (!named[b.a] || !named[b.b]) bonds.push_back(b);
+    }
+  }
   molecule.bonds = std::move(bonds);
   ReadResult result;
   result.molecule = std::move(molecule);

@@ -1,0 +1,439 @@
+// jcf_molecule against real files from Debian packages, with Open Babel (obabel) as the peer:
+// atoms, elements and coordinates must agree with `obabel FILE -oxyz`, bonds with the bond block
+// of `obabel FILE -osdf` (parsed here independently of the library).
+#include "jcf/molecule/molecule.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "jcf/molecule/elements.hpp"
+
+namespace fs = std::filesystem;
+using namespace jcf::molecule;
+
+namespace {
+
+const std::string kInstallHint = " (run scripts/install-deps as root to install it)";
+const std::string kAvogadro = "/usr/share/avogadro2/molecules/";
+const std::string kC60 = kAvogadro + "fullerenes/C60-buckminsterfullerene.cml";
+const std::string kAnthracene = kAvogadro + "aromatics/anthracene.cml";
+const std::string kPymol = "/usr/share/pymol/test/dat/";
+const std::string kBiopython = "/usr/share/doc/python-biopython-doc/Tests/PDB/";
+
+struct Output {
+  int rc;
+  std::string text;
+};
+
+Output run(const std::string& command) {
+  Output out{-1, {}};
+  FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r");
+  if (!pipe) return out;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) out.text.append(buffer, n);
+  out.rc = pclose(pipe);
+  return out;
+}
+
+bool haveObabel() { return run("command -v obabel").rc == 0; }
+
+#define REQUIRE_OBABEL()                                                                 \
+  do {                                                                                   \
+    if (!haveObabel()) FAIL() << "obabel (Open Babel) is not installed" << kInstallHint; \
+  } while (0)
+
+#define REQUIRE_FILE(path)                                                                  \
+  do {                                                                                      \
+    if (!fs::exists(path)) FAIL() << "missing Debian data file " << (path) << kInstallHint; \
+  } while (0)
+
+fs::path tempDir() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("jcf_molecule_test_" + std::to_string(getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+// Removes the converted files after the run.
+struct TempDirCleanup : ::testing::Environment {
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(tempDir(), ignored);
+  }
+};
+[[maybe_unused]] ::testing::Environment* const kCleanup =
+    ::testing::AddGlobalTestEnvironment(new TempDirCleanup);
+
+struct PeerAtom {
+  std::string symbol;
+  double x, y, z;
+};
+
+// `obabel FILE -oxyz`, parsed here.
+std::vector<PeerAtom> obabelAtoms(const std::string& file) {
+  const Output out = run("obabel '" + file + "' -oxyz");
+  std::istringstream in(out.text);
+  std::string line;
+  std::vector<PeerAtom> atoms;
+  std::size_t count = 0;
+  if (!std::getline(in, line)) return atoms;
+  count = std::stoul(line);
+  std::getline(in, line);
+  for (std::size_t i = 0; i < count && std::getline(in, line); ++i) {
+    std::istringstream fields(line);
+    PeerAtom a;
+    fields >> a.symbol >> a.x >> a.y >> a.z;
+    atoms.push_back(a);
+  }
+  return atoms;
+}
+
+using BondSet = std::set<std::pair<std::uint32_t, std::uint32_t>>;
+
+// The bonds of the first record of `obabel FILE -osdf` (V2000, or V3000 which Open Babel writes
+// above 999 atoms), 0-based, a < b.
+BondSet obabelBonds(const std::string& file) {
+  const Output out = run("obabel '" + file + "' -osdf");
+  std::istringstream in(out.text);
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(in, line) && line != "$$$$") lines.push_back(line);
+  BondSet bonds;
+  const auto add = [&](long a, long b) {
+    bonds.insert({static_cast<std::uint32_t>(std::min(a, b) - 1),
+                  static_cast<std::uint32_t>(std::max(a, b) - 1)});
+  };
+  if (lines.size() < 4) return bonds;
+  if (lines[3].find("V3000") != std::string::npos) {
+    bool inBonds = false;
+    for (const std::string& l : lines) {
+      if (l.find("M  V30 BEGIN BOND") == 0)
+        inBonds = true;
+      else if (l.find("M  V30 END BOND") == 0)
+        inBonds = false;
+      else if (inBonds) {
+        std::istringstream f(l.substr(6));
+        long index = 0, type = 0, a = 0, b = 0;
+        f >> index >> type >> a >> b;
+        add(a, b);
+      }
+    }
+    return bonds;
+  }
+  const long atoms = std::stol(lines[3].substr(0, 3));
+  const long nb = std::stol(lines[3].substr(3, 3));
+  for (long i = 0; i < nb; ++i) {
+    const std::string& l = lines[static_cast<std::size_t>(4 + atoms + i)];
+    add(std::stol(l.substr(0, 3)), std::stol(l.substr(3, 3)));
+  }
+  return bonds;
+}
+
+BondSet bondSet(const Molecule& m) {
+  BondSet s;
+  for (const Bond& b : m.bonds) s.insert({b.a, b.b});
+  return s;
+}
+
+Molecule readOk(const std::string& path) {
+  ReadResult r = readMolecule(path);
+  EXPECT_TRUE(r.molecule.has_value()) << path << ": " << r.error;
+  EXPECT_TRUE(r.error.empty()) << r.error;
+  return r.molecule ? *r.molecule : Molecule{};
+}
+
+// Compares atoms with obabel and returns (ours only, obabel only) bond counts, printed.
+struct Agreement {
+  std::size_t ours, peer, onlyOurs, onlyPeer;
+};
+
+Agreement crossCheck(const std::string& path) {
+  const Molecule m = readOk(path);
+  const std::vector<PeerAtom> peer = obabelAtoms(path);
+  EXPECT_EQ(m.atoms.size(), peer.size()) << path;
+  double maxDev = 0.0;
+  for (std::size_t i = 0; i < std::min(m.atoms.size(), peer.size()); ++i) {
+    EXPECT_EQ(m.atoms[i].element, elementFromSymbol(peer[i].symbol))
+        << path << " atom " << i + 1 << ": obabel says " << peer[i].symbol;
+    maxDev = std::max({maxDev, std::fabs(m.atoms[i].x - peer[i].x),
+                       std::fabs(m.atoms[i].y - peer[i].y), std::fabs(m.atoms[i].z - peer[i].z)});
+  }
+  EXPECT_LT(maxDev, 1e-3) << path;
+  const BondSet ours = bondSet(m);
+  const BondSet theirs = obabelBonds(path);
+  Agreement a{ours.size(), theirs.size(), 0, 0};
+  for (const auto& b : ours) a.onlyOurs += theirs.count(b) == 0 ? 1 : 0;
+  for (const auto& b : theirs) a.onlyPeer += ours.count(b) == 0 ? 1 : 0;
+  std::printf(
+      "[obabel] %s: %zu atoms (max coord diff %.1e A), bonds %s: ours %zu, obabel %zu, "
+      "only ours %zu, only obabel %zu\n",
+      fs::path(path).filename().c_str(), m.atoms.size(), maxDev,
+      m.bondsFromFile ? "from file" : "perceived", a.ours, a.peer, a.onlyOurs, a.onlyPeer);
+  return a;
+}
+
+std::string convert(const std::string& in, const std::string& outName) {
+  const fs::path out = tempDir() / outName;
+  const Output o = run("obabel '" + in + "' -O '" + out.string() + "'");
+  EXPECT_EQ(o.rc, 0) << "obabel " << in << " -O " << out;
+  return out.string();
+}
+
+}  // namespace
+
+TEST(Elements, SymbolsRadiiColours) {
+  EXPECT_EQ(elementFromSymbol("CL"), 17);
+  EXPECT_EQ(elementFromSymbol("Cl"), 17);
+  EXPECT_EQ(elementFromSymbol("cl"), 17);
+  EXPECT_EQ(elementFromSymbol("C"), 6);
+  EXPECT_EQ(elementFromSymbol("Og"), 118);
+  EXPECT_EQ(elementFromSymbol("Qq"), 0);
+  EXPECT_EQ(elementFromSymbol(""), 0);
+  EXPECT_STREQ(element(6).symbol, "C");
+  EXPECT_FLOAT_EQ(element(6).covalentRadius, 0.77f);
+  EXPECT_FLOAT_EQ(element(6).vdwRadius, 1.70f);
+  EXPECT_FLOAT_EQ(element(8).color[0], 1.0f);
+  EXPECT_FLOAT_EQ(atomDisplayRadius(6), 0.425f);
+  EXPECT_FLOAT_EQ(atomDisplayRadius(1), 0.30f);
+  EXPECT_STREQ(element(200).symbol, "Xx");
+  EXPECT_GT(atomDisplayRadius(0), 0.0f);
+  for (int z = 0; z <= 118; ++z) {
+    const ElementInfo& e = element(static_cast<std::uint8_t>(z));
+    EXPECT_GT(e.vdwRadius, 0.0f) << z;
+    if (z > 0) {
+      EXPECT_EQ(elementFromSymbol(e.symbol), z) << e.symbol;
+    }
+  }
+}
+
+TEST(RealFiles, C60FromCmlMatchesObabel) {
+  REQUIRE_OBABEL();
+  REQUIRE_FILE(kC60);
+  const Molecule m = readOk(kC60);
+  EXPECT_EQ(m.atoms.size(), 60u);
+  EXPECT_EQ(m.bonds.size(), 90u);
+  EXPECT_TRUE(m.bondsFromFile);
+  for (const Atom& a : m.atoms) EXPECT_EQ(a.element, 6);
+  const Agreement a = crossCheck(kC60);
+  EXPECT_EQ(a.onlyOurs + a.onlyPeer, 0u);
+  // Every atom 3.55 A from the centre (C60 radius), plus the carbon ball.
+  const Bounds b = boundingSphere(m);
+  EXPECT_NEAR(b.radius, 3.55f + atomDisplayRadius(6), 0.03f);
+}
+
+TEST(RealFiles, AnthraceneFromCmlMatchesObabel) {
+  REQUIRE_OBABEL();
+  REQUIRE_FILE(kAnthracene);
+  const Molecule m = readOk(kAnthracene);
+  ASSERT_EQ(m.atoms.size(), 24u);
+  EXPECT_EQ(
+      std::count_if(m.atoms.begin(), m.atoms.end(), [](const Atom& a) { return a.element == 6; }),
+      14);
+  EXPECT_EQ(
+      std::count_if(m.atoms.begin(), m.atoms.end(), [](const Atom& a) { return a.element == 1; }),
+      10);
+  EXPECT_EQ(m.bonds.size(), 26u);
+  EXPECT_EQ(m.name, "Anthracene");
+  const Agreement a = crossCheck(kAnthracene);
+  EXPECT_EQ(a.onlyOurs + a.onlyPeer, 0u);
+}
+
+// Open Babel's XYZ and MOL of the CML files: the XYZ has no bonds, so perception must recover
+// exactly the CML bonds; the MOL keeps them.
+TEST(RealFiles, ObabelXyzAndMolOfCmlFiles) {
+  REQUIRE_OBABEL();
+  for (const std::string& cml : {kC60, kAnthracene}) {
+    REQUIRE_FILE(cml);
+    const Molecule ref = readOk(cml);
+    const std::string stem = fs::path(cml).stem().string();
+    const Molecule xyz = readOk(convert(cml, stem + ".xyz"));
+    EXPECT_FALSE(xyz.bondsFromFile);
+    EXPECT_EQ(bondSet(xyz), bondSet(ref)) << stem << ".xyz perceived bonds";
+    const Molecule mol = readOk(convert(cml, stem + ".mol"));
+    EXPECT_TRUE(mol.bondsFromFile);
+    EXPECT_EQ(bondSet(mol), bondSet(ref)) << stem << ".mol bonds";
+    ASSERT_EQ(xyz.atoms.size(), ref.atoms.size());
+    ASSERT_EQ(mol.atoms.size(), ref.atoms.size());
+    for (std::size_t i = 0; i < ref.atoms.size(); ++i) {
+      EXPECT_EQ(xyz.atoms[i].element, ref.atoms[i].element);
+      EXPECT_EQ(mol.atoms[i].element, ref.atoms[i].element);
+      EXPECT_NEAR(xyz.atoms[i].x, ref.atoms[i].x, 1e-3);
+      EXPECT_NEAR(mol.atoms[i].y, ref.atoms[i].y, 1e-3);
+    }
+    crossCheck(convert(cml, stem + ".sdf"));
+  }
+}
+
+// Atoms named in CONECT records keep exactly those bonds; the others get perceived bonds (Open
+// Babel perceives on top of CONECT too). small02.pdb is CONECT-complete, tiny.pdb and 1tii.pdb
+// (5,684 atoms) have CONECT for a few HETATMs only. Agreement is exact for the two small files;
+// the large one gets the 2% allowance for Open Babel's valence pruning.
+TEST(RealFiles, PdbWithConectMatchesObabel) {
+  REQUIRE_OBABEL();
+  for (const char* name : {"small02.pdb", "tiny.pdb", "1tii.pdb"}) {
+    const std::string path = kPymol + name;
+    REQUIRE_FILE(path);
+    const Molecule m = readOk(path);
+    EXPECT_TRUE(m.bondsFromFile) << name;
+    const Agreement a = crossCheck(path);
+    const std::size_t allowed = std::string(name) == "1tii.pdb" ? a.peer / 50 : 0;
+    EXPECT_LE(a.onlyOurs + a.onlyPeer, allowed) << name;
+  }
+}
+
+// Without CONECT both sides perceive; Open Babel additionally drops bonds beyond an atom's
+// maximum valence, so allow 2% difference in the count.
+TEST(RealFiles, PdbWithoutConectPerceivesLikeObabel) {
+  REQUIRE_OBABEL();
+  for (const char* name : {"pept.pdb", "water.pdb", "il2.pdb"}) {
+    const std::string path = kPymol + name;
+    REQUIRE_FILE(path);
+    const Molecule m = readOk(path);
+    EXPECT_FALSE(m.bondsFromFile) << name;
+    const Agreement a = crossCheck(path);
+    EXPECT_LE(std::abs(static_cast<long>(a.ours) - static_cast<long>(a.peer)),
+              static_cast<long>(a.peer / 50))
+        << name;
+  }
+}
+
+TEST(RealFiles, BiopythonPdb) {
+  REQUIRE_OBABEL();
+  const std::string gz = kBiopython + "1A8O.pdb.gz";
+  REQUIRE_FILE(gz);
+  const ReadResult compressed = readMolecule(gz);
+  EXPECT_FALSE(compressed.molecule);
+  EXPECT_NE(compressed.error.find("gzip: decompress first"), std::string::npos) << compressed.error;
+  const fs::path plain = tempDir() / "1A8O.pdb";
+  ASSERT_EQ(run("gzip -dc '" + gz + "' > '" + plain.string() + "'").rc, 0);
+  const Molecule m = readOk(plain.string());
+  EXPECT_EQ(m.atoms.size(), 644u);
+  const Agreement a = crossCheck(plain.string());
+  EXPECT_EQ(a.onlyOurs + a.onlyPeer, 0u);  // CONECT covers only the HETATMs
+  // The first MODEL only.
+  const std::string models = kBiopython + "1SSU_mod.pdb";
+  REQUIRE_FILE(models);
+  const Molecule first = readOk(models);
+  EXPECT_EQ(first.atoms.size(), 2u);
+  // A real .ent file without atoms is an error, not an empty molecule.
+  const ReadResult none = readMolecule(kBiopython + "d256ba_.ent");
+  EXPECT_FALSE(none.molecule);
+  EXPECT_NE(none.error.find("no ATOM or HETATM records"), std::string::npos) << none.error;
+}
+
+TEST(BadInputs, CorpusGivesLocatedErrors) {
+  std::ifstream manifest(std::string(JCF_MOLECULE_BAD_DIR) + "/expected.txt");
+  ASSERT_TRUE(manifest) << "missing " << JCF_MOLECULE_BAD_DIR << "/expected.txt";
+  std::string line;
+  int checked = 0;
+  while (std::getline(manifest, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t tab = line.find('\t');
+    ASSERT_NE(tab, std::string::npos) << line;
+    const std::string file = std::string(JCF_MOLECULE_BAD_DIR) + "/" + line.substr(0, tab);
+    const std::string expected = line.substr(tab + 1);
+    const ReadResult r = readMolecule(file);
+    EXPECT_FALSE(r.molecule) << file;
+    EXPECT_NE(r.error.find(expected), std::string::npos)
+        << file << "\n  expected: " << expected << "\n  got:      " << r.error;
+    ++checked;
+  }
+  EXPECT_GE(checked, 20);
+}
+
+TEST(BadInputs, Extensions) {
+  EXPECT_NE(readMolecule("x.pdb.gz").error.find("gzip: decompress first"), std::string::npos);
+  EXPECT_NE(readMolecule("x.txt").error.find("unknown molecule file extension"), std::string::npos);
+  EXPECT_NE(readMolecule("/nonexistent/x.pdb").error.find("cannot open"), std::string::npos);
+  EXPECT_EQ(formatFromPath("A.SDF"), Format::Mol);
+  EXPECT_EQ(formatFromPath("a.ent"), Format::Pdb);
+}
+
+TEST(Text, XyzMultiFrameAndAtomicNumbers) {
+  const ReadResult r = readMoleculeText(
+      "2\nwater-ish\n8 0 0 0\nH 0.96 0 0\n2\nframe 2\nO 0 0 0\nH 1 0 0\n", Format::Xyz, "mem.xyz");
+  ASSERT_TRUE(r.molecule) << r.error;
+  EXPECT_EQ(r.molecule->name, "water-ish");
+  ASSERT_EQ(r.molecule->atoms.size(), 2u);
+  EXPECT_EQ(r.molecule->atoms[0].element, 8);
+  ASSERT_EQ(r.molecule->bonds.size(), 1u);
+}
+
+TEST(Text, PdbConectOrderAndNames) {
+  const std::string pdb =
+      "HETATM    1  C1  LIG     1       0.000   0.000   0.000  1.00  0.00\n"
+      "HETATM    2  O1  LIG     1       1.200   0.000   0.000  1.00  0.00\n"
+      "HETATM    3 CL   LIG     1      -1.700   0.000   0.000  1.00  0.00\n"
+      "CONECT    1    2    2    3\n"
+      "CONECT    2    1    1\n"
+      "END\n";
+  const ReadResult r = readMoleculeText(pdb, Format::Pdb, "mem.pdb");
+  ASSERT_TRUE(r.molecule) << r.error;
+  const Molecule& m = *r.molecule;
+  EXPECT_EQ(m.atoms[0].element, 6);
+  EXPECT_EQ(m.atoms[1].element, 8);
+  EXPECT_EQ(m.atoms[2].element, 17);
+  ASSERT_EQ(m.bonds.size(), 2u);
+  EXPECT_EQ(m.bonds[0].a, 0u);
+  EXPECT_EQ(m.bonds[0].b, 1u);
+  EXPECT_EQ(m.bonds[0].order, 2);
+  EXPECT_EQ(m.bonds[1].order, 1);
+}
+
+TEST(Text, Cml2dAndArrayForm) {
+  const ReadResult r = readMoleculeText(
+      "<cml><molecule title='t'><atomArray atomID='a1 a2' elementType='C O' x2='0 1.2' "
+      "y2='0 0'/><bondArray><bond atomRefs2='a1 a2' order='D'/></bondArray></molecule></cml>",
+      Format::Cml, "mem.cml");
+  ASSERT_TRUE(r.molecule) << r.error;
+  EXPECT_EQ(r.molecule->name, "t");
+  ASSERT_EQ(r.molecule->atoms.size(), 2u);
+  EXPECT_EQ(r.molecule->atoms[1].z, 0.0f);
+  ASSERT_EQ(r.molecule->bonds.size(), 1u);
+  EXPECT_EQ(r.molecule->bonds[0].order, 2);
+}
+
+TEST(Geometry, SingleAndCoincidentAtoms) {
+  Molecule one{"one", {{8, 1.0f, 2.0f, 3.0f}}, {}, false};
+  Bounds b = boundingSphere(one);
+  EXPECT_FLOAT_EQ(b.cx, 1.0f);
+  EXPECT_FLOAT_EQ(b.radius, atomDisplayRadius(8));
+  one.atoms.push_back({8, 1.0f, 2.0f, 3.0f});
+  EXPECT_FLOAT_EQ(boundingSphere(one).radius, atomDisplayRadius(8));
+  EXPECT_TRUE(perceiveBonds(one.atoms).empty());  // d < 0.4 A: no bond
+}
+
+// 100,000 carbons on a simple cubic lattice of spacing 1.5 A: every nearest neighbour bonds
+// (1.5 < 0.77 + 0.77 + 0.45 = 1.99), no diagonal does (2.12 A).
+TEST(Geometry, PerceptionScalesTo100kAtoms) {
+  const int nx = 40, ny = 50, nz = 50;
+  std::vector<Atom> atoms;
+  atoms.reserve(static_cast<std::size_t>(nx * ny * nz));
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < nz; ++k)
+        atoms.push_back({6, 1.5f * static_cast<float>(i), 1.5f * static_cast<float>(j),
+                         1.5f * static_cast<float>(k)});
+  const std::vector<Bond> bonds = perceiveBonds(atoms);
+  const std::size_t expected =
+      static_cast<std::size_t>((nx - 1) * ny * nz + nx * (ny - 1) * nz + nx * ny * (nz - 1));
+  EXPECT_EQ(bonds.size(), expected);
+  EXPECT_TRUE(std::is_sorted(bonds.begin(), bonds.end(), [](const Bond& l, const Bond& r) {
+    return l.a != r.a ? l.a < r.a : l.b < r.b;
+  }));
+  for (const Bond& b : bonds) ASSERT_LT(b.a, b.b);
+}
