@@ -25,6 +25,9 @@ add_test(NAME jcfc_compile_cli
 add_test(NAME jcfc_budget_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_budget_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
 
+add_test(NAME molrender_cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/molrender_test.sh $<TARGET_FILE:molrender> ${PROJECT_SOURCE_DIR})
+
 add_subdirectory(fuzz)
 add_subdirectory(spirv)
 add_subdirectory(post)
