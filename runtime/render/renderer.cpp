@@ -492,4 +492,14 @@ std::vector<std::uint8_t> Renderer::readOutput() const {
   return flipped;
 }
 
+std::string reloadBundle(std::unique_ptr<Renderer>& current, const bundle::Bundle& next) {
+  if (!current) return "reloadBundle: no current renderer";
+  std::string error;
+  std::unique_ptr<Renderer> replacement =
+      Renderer::create(next, current->width(), current->height(), error);
+  if (!replacement) return "the new bundle was rejected, the previous one stays: " + error;
+  current = std::move(replacement);
+  return "";
+}
+
 }  // namespace jcf::render

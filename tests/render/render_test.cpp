@@ -95,5 +95,33 @@ TEST(RendererErrors, RejectsABadSizeAndABadProgram) {
   EXPECT_NE(error.find("fragment"), std::string::npos) << error;
 }
 
+TEST(Reload, ABadBundleLeavesTheOldOneWorking) {
+  std::string error;
+  auto context = gles::HeadlessContext::create(error);
+  ASSERT_TRUE(context) << error;
+  auto load = [](const char* name) {
+    auto r = bundle::readBundleFile(std::string(JCF_SOURCE_DIR) + "/generated/" + name + ".bundle");
+    EXPECT_TRUE(r.bundle) << r.error;
+    return *r.bundle;
+  };
+  bundle::Bundle education = load("education");
+  auto renderer = Renderer::create(education, 64, 48, error);
+  ASSERT_NE(renderer, nullptr) << error;
+  ASSERT_EQ(renderer->render(ring()), "");
+  auto before = renderer->readOutput();
+
+  bundle::Bundle broken = education;
+  broken.programs[0].fragmentSource += "\nthis is not GLSL\n";
+  std::string reload = reloadBundle(renderer, broken);
+  EXPECT_NE(reload.find("previous one stays"), std::string::npos) << reload;
+  ASSERT_EQ(renderer->render(ring()), "");
+  EXPECT_EQ(renderer->readOutput(), before) << "the old bundle still draws the same frame";
+
+  EXPECT_EQ(reloadBundle(renderer, load("scientific")), "");
+  ASSERT_EQ(renderer->render(ring()), "");
+  EXPECT_NE(renderer->readOutput(), before) << "the new style is in use";
+  EXPECT_EQ(renderer->width(), 64);
+}
+
 }  // namespace
 }  // namespace jcf::render

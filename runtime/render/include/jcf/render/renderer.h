@@ -76,4 +76,10 @@ class Renderer {
   std::vector<PassTiming> timings_;
 };
 
+// Replaces `current` with a renderer for `next` (the paper's "change the style without
+// rebuilding the app"), between frames. The new one is fully built first: if `next` fails
+// (a bad bundle, a shader the driver rejects), `current` stays as it was and keeps working,
+// and the error is returned. Returns "" on success.
+std::string reloadBundle(std::unique_ptr<Renderer>& current, const bundle::Bundle& next);
+
 }  // namespace jcf::render
