@@ -13,6 +13,14 @@
 #include "jcf/render/renderer.h"
 #include "molecule_scene.h"
 
+namespace jcf::molrender {
+// The EGL context lives until the process exits and is never destroyed: eglTerminate makes Mesa
+// unload its driver (swrast_dri.so), whose remaining allocations LeakSanitizer then reports from
+// an unknown module; no suppression can match them (evidence in tests/gles/gles_environment.cpp).
+// Reachable through this external pointer, it is not a leak; the OS reclaims it at exit.
+gles::HeadlessContext* keptContext = nullptr;
+}  // namespace jcf::molrender
+
 namespace {
 
 const char* kUsage = R"(molrender - render a molecule with a JCF bundle, headless
@@ -114,6 +122,7 @@ int main(int argc, char** argv) {
     std::cerr << "molrender: no OpenGL ES 3 context: " << error << "\n";
     return 1;
   }
+  jcf::molrender::keptContext = new jcf::gles::HeadlessContext(std::move(*context));
   auto renderer =
       jcf::render::Renderer::create(*bundle.bundle, options.width, options.height, error);
   if (!renderer) {
