@@ -9,7 +9,7 @@
 
 #include "jcf/bundle/codec.h"
 #include "jcf/gles/headless_context.h"
-#include "jcf/render/png_writer.h"
+#include "png_writer.h"
 #include "jcf/render/renderer.h"
 #include "molecule_scene.h"
 
@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
   std::vector<std::uint8_t> rgba = renderer->readOutput();
   double total =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  error = jcf::render::writePng(options.output, options.width, options.height, rgba);
+  error = jcf::molrender::writePng(options.output, options.width, options.height, rgba);
   if (!error.empty()) {
     std::cerr << "molrender: " << error << "\n";
     return 1;

@@ -7,7 +7,7 @@
 
 #include "jcf/bundle/codec.h"
 #include "jcf/gles/headless_context.h"
-#include "jcf/render/png_writer.h"
+#include "png_writer.h"
 #include "jcf/render/renderer.h"
 
 namespace jcf::render {
@@ -54,7 +54,7 @@ TEST_P(PaperStyles, RenderTheMoleculeOverTheBackground) {
   EXPECT_EQ(renderer->timings().size(), read.bundle->passes.size());
   auto rgba = renderer->readOutput();
   ASSERT_EQ(rgba.size(), static_cast<std::size_t>(kW * kH * 4));
-  EXPECT_EQ(writePng(std::string(JCF_OUTPUT_DIR) + "/" + GetParam() + ".png", kW, kH, rgba), "");
+  EXPECT_EQ(molrender::writePng(std::string(JCF_OUTPUT_DIR) + "/" + GetParam() + ".png", kW, kH, rgba), "");
   auto pixel = [&](int x, int y) {
     const std::uint8_t* p = &rgba[static_cast<std::size_t>((y * kW + x) * 4)];
     return std::array<int, 3>{p[0], p[1], p[2]};

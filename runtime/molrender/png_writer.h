@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-namespace jcf::render {
+namespace jcf::molrender {
 
 std::string writePng(const std::string& path, int width, int height,
                      const std::vector<std::uint8_t>& rgba);
 
-}  // namespace jcf::render
+}  // namespace jcf::molrender

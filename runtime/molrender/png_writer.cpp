@@ -1,11 +1,11 @@
-#include "jcf/render/png_writer.h"
+#include "png_writer.h"
 
 #include <png.h>
 
 #include <cstdio>
 #include <filesystem>
 
-namespace jcf::render {
+namespace jcf::molrender {
 
 std::string writePng(const std::string& path, int width, int height,
                      const std::vector<std::uint8_t>& rgba) {
@@ -30,4 +30,4 @@ std::string writePng(const std::string& path, int width, int height,
   return ec ? "cannot write " + path + ": " + ec.message() : "";
 }
 
-}  // namespace jcf::render
+}  // namespace jcf::molrender
