@@ -1,6 +1,7 @@
 # The JCF front end: JSON with source positions -> validated, typed Config + diagnostics.
 add_library(jcf_model STATIC
   diagnostic.cpp
+  number_text.cpp
   json_document.cpp
   model.cpp
   suggest.cpp

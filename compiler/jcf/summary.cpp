@@ -3,6 +3,8 @@
 #include <charconv>
 #include <type_traits>
 
+#include "jcf/number_text.h"
+
 namespace jcf {
 namespace {
 
@@ -44,11 +46,7 @@ ojson propertiesJson(const ShaderProperties& properties) {
       properties);
 }
 
-std::string num(double v) {
-  char buffer[32];
-  auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, r.ptr);
-}
+std::string num(double v) { return shortestNumber(v); }
 
 std::string rgbText(const Rgb8& c) {
   return "[" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " + std::to_string(c.b) + "]";
@@ -118,8 +116,8 @@ std::string summarize(const Config& config) {
   out += "\n  lights: " + std::to_string(config.lights.size()) + "\n";
   for (const auto& l : config.lights) {
     out += "    " + std::string(toString(l.type)) + " at [" + num(l.position.x) + ", " +
-           num(l.position.y) + ", " + num(l.position.z) + "], colour " + rgbText(l.color) + ", intensity " + num(l.intensity) + ", shadow " +
-           std::string(toString(l.shadow));
+           num(l.position.y) + ", " + num(l.position.z) + "], colour " + rgbText(l.color) +
+           ", intensity " + num(l.intensity) + ", shadow " + std::string(toString(l.shadow));
     if (l.shadow != ShadowType::None) out += " strength " + num(l.strength);
     out += l.movable ? ", movable\n" : ", fixed\n";
   }

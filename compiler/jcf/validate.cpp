@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "jcf/number_text.h"
 #include "jcf/suggest.h"
 
 namespace jcf {
@@ -15,11 +16,7 @@ namespace {
 using json = nlohmann::json;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string formatNumber(double v) {
-  char buffer[32];
-  auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
+std::string formatNumber(double v) { return shortestNumber(v); }
 
 // An interval with open or closed ends, printed the way the docs write it.
 struct Range {
@@ -590,10 +587,10 @@ class ConfigReader {
       const json& l = v[i];
       std::string lp = child(p, i);
       if (!expectObject(l, lp, "a light")) continue;
-      checkKeys(l, lp,
-                toStrings({"type", "position", "color", "intensity", "shadow", "strength",
-                           "movable"}),
-                "a light");
+      checkKeys(
+          l, lp,
+          toStrings({"type", "position", "color", "intensity", "shadow", "strength", "movable"}),
+          "a light");
       Light light;
       std::size_t index = 0;
       bool ok = true;

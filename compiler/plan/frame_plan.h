@@ -7,6 +7,7 @@
 
 #include "jcf/bundle/bundle.h"
 #include "jcf/model.h"
+#include "jcf/number_text.h"
 #include "variants/program_request.h"
 
 namespace jcf::plan {
@@ -21,8 +22,5 @@ struct FramePlan {
 };
 
 FramePlan planFrame(const Config& config);
-
-// Shortest decimal text that reads back as `v` (for variant keys and notes).
-std::string shortestNumber(double v);
 
 }  // namespace jcf::plan

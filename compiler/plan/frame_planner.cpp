@@ -215,10 +215,4 @@ class Planner {
 
 FramePlan planFrame(const Config& config) { return Planner(config).run(); }
 
-std::string shortestNumber(double v) {
-  char buffer[32];
-  auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
-
 }  // namespace jcf::plan

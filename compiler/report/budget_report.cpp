@@ -68,8 +68,8 @@ std::string fixMessage(const Config& config, const std::string& configName,
                        const std::string& subject, const std::string& shader,
                        const budget::VerdictLine& line, const budget::Profile& profile) {
   std::string head = (subject.empty() ? std::string() : subject + ": ") + line.limit + " " +
-                     plan::shortestNumber(std::round(line.value * 10) / 10) + " over the " +
-                     plan::shortestNumber(line.maximum) + " of profile " + profile.name;
+                     jcf::shortestNumber(std::round(line.value * 10) / 10) + " over the " +
+                     jcf::shortestNumber(line.maximum) + " of profile " + profile.name;
   std::string best;
   double bestSaving = 0;
   // A program from no shader definition (shadow maps) can only be helped by its lights.
@@ -79,7 +79,7 @@ std::string fixMessage(const Config& config, const std::string& configName,
     if (!value || line.value - *value <= bestSaving) continue;
     bestSaving = line.value - *value;
     best = candidate.description + " saves about " +
-           plan::shortestNumber(std::round(bestSaving * 10) / 10) + " (" + candidate.pointer + ")";
+           jcf::shortestNumber(std::round(bestSaving * 10) / 10) + " (" + candidate.pointer + ")";
   }
   if (best.empty())
     return head + ": no single JCF change lowers it; simplify the shading or drop an effect";

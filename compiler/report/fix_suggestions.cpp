@@ -7,7 +7,7 @@
 namespace jcf::report {
 namespace {
 
-std::string num(double v) { return plan::shortestNumber(v); }
+std::string num(double v) { return jcf::shortestNumber(v); }
 
 }  // namespace
 

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "jcf/gles/program_builder.h"
+
 namespace jcf::render {
 namespace {
 
@@ -11,52 +13,6 @@ using bundle::PassKind;
 using bundle::TargetFormat;
 
 constexpr const char* kOutput = "output";
-
-GLuint compileStage(GLenum stage, const std::string& source, std::string& log) {
-  GLuint shader = glCreateShader(stage);
-  const char* text = source.c_str();
-  glShaderSource(shader, 1, &text, nullptr);
-  glCompileShader(shader);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char buffer[4096];
-    GLsizei length = 0;
-    glGetShaderInfoLog(shader, sizeof buffer, &length, buffer);
-    log = std::string(stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-          " shader: " + std::string(buffer, static_cast<std::size_t>(length));
-    glDeleteShader(shader);
-    return 0;
-  }
-  return shader;
-}
-
-GLuint linkProgram(const bundle::Program& p, std::string& log) {
-  GLuint vs = compileStage(GL_VERTEX_SHADER, p.vertexSource, log);
-  if (!vs) return 0;
-  GLuint fs = compileStage(GL_FRAGMENT_SHADER, p.fragmentSource, log);
-  if (!fs) {
-    glDeleteShader(vs);
-    return 0;
-  }
-  GLuint program = glCreateProgram();
-  glAttachShader(program, vs);
-  glAttachShader(program, fs);
-  glLinkProgram(program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = GL_FALSE;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char buffer[4096];
-    GLsizei length = 0;
-    glGetProgramInfoLog(program, sizeof buffer, &length, buffer);
-    log = "link: " + std::string(buffer, static_cast<std::size_t>(length));
-    glDeleteProgram(program);
-    return 0;
-  }
-  return program;
-}
 
 GLuint makeTexture(TargetFormat format, int w, int h) {
   GLuint t = 0;
@@ -126,12 +82,12 @@ Renderer::~Renderer() {
 
 bool Renderer::build(std::string& error) {
   for (const auto& p : bundle_.programs) {
-    std::string log;
-    GLuint id = linkProgram(p, log);
-    if (!id) {
-      error = "program " + p.name + ": the driver rejected it: " + log;
+    gles::ProgramBuild built = gles::buildProgram(p.vertexSource, p.fragmentSource);
+    if (!built.ok) {
+      error = "program " + p.name + ": the driver rejected it: " + built.log;
       return false;
     }
+    GLuint id = built.program;
     Program& program = programs_[p.name];
     program.id = id;
     program.info = &p;
