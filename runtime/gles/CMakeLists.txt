@@ -9,6 +9,7 @@ add_library(jcf_gles STATIC
   gl_error.cpp
   headless_context.cpp
   program_builder.cpp
+  program_cache.cpp
 )
 target_include_directories(jcf_gles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(jcf_gles PUBLIC PkgConfig::JCF_GLES)

@@ -115,7 +115,8 @@ GLenum activeUniformType(GLuint program, const std::string& name) {
 
 }  // namespace
 
-ProgramBuild buildProgram(std::string_view vertexSource, std::string_view fragmentSource) {
+ProgramBuild buildProgram(std::string_view vertexSource, std::string_view fragmentSource,
+                          bool retrievableBinary) {
   ProgramBuild result;
   const GLuint vertex = compile(GL_VERTEX_SHADER, "vertex shader", vertexSource, result.log);
   const GLuint fragment =
@@ -134,6 +135,7 @@ ProgramBuild buildProgram(std::string_view vertexSource, std::string_view fragme
   }
   glAttachShader(program, vertex);
   glAttachShader(program, fragment);
+  if (retrievableBinary) glProgramParameteri(program, GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
   glLinkProgram(program);
   GLint status = GL_FALSE;
   glGetProgramiv(program, GL_LINK_STATUS, &status);

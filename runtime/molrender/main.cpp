@@ -1,17 +1,21 @@
-// molrender: draws a real molecule file with a bundle into a PNG, headless through EGL
+// molrender: draws real molecule files with bundles into a PNG, headless through EGL
 // (surfaceless on Mesa; the same code on a device's EGL). The pipeline reads top to bottom:
-// args -> bundle -> molecule -> scene -> context + renderer -> frames -> PNG.
+// args -> bundles -> molecules -> scenes -> context + renderers -> frames -> image -> PNG.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "contact_sheet.h"
 #include "jcf/bundle/codec.h"
 #include "jcf/gles/headless_context.h"
-#include "png_writer.h"
+#include "jcf/gles/program_cache.h"
 #include "jcf/render/renderer.h"
 #include "molecule_scene.h"
+#include "options.h"
+#include "png_writer.h"
 
 namespace jcf::molrender {
 // The EGL context lives until the process exits and is never destroyed: eglTerminate makes Mesa
@@ -23,136 +27,144 @@ gles::HeadlessContext* keptContext = nullptr;
 
 namespace {
 
-const char* kUsage = R"(molrender - render a molecule with a JCF bundle, headless
+using namespace jcf;
+using Clock = std::chrono::steady_clock;
 
-Usage:
-  molrender --bundle B --molecule FILE -o OUT.png [--size WxH] [--frames N] [--stats]
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
 
-  --bundle B       a bundle written by `jcfc compile`
-  --molecule FILE  .xyz, .mol/.sdf (V2000), .pdb/.ent, .cml
-  -o OUT.png       the image (written atomically)
-  --size WxH       output size in pixels (default 800x600)
-  --frames N       render N frames (default 1); the last one is written
-  --stats          print per-pass time of the last frame (glFinish-bracketed wall time) and
-                   the mean frame time
-
-Exit status: 0 written, 1 error (bad bundle, molecule, driver), 2 usage error.
-)";
-
-struct Options {
-  std::string bundle, molecule, output;
-  int width = 800, height = 600, frames = 1;
-  bool stats = false;
+struct LoadedMolecule {
+  render::Scene scene;
+  std::size_t atoms = 0, bonds = 0;
 };
 
-bool parse(int argc, char** argv, Options& o, std::string& error) {
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto value = [&](std::string& out) {
-      if (i + 1 >= argc) {
-        error = a + " needs a value";
-        return false;
-      }
-      out = argv[++i];
-      return true;
-    };
-    std::string v;
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    } else if (a == "--bundle") {
-      if (!value(o.bundle)) return false;
-    } else if (a == "--molecule") {
-      if (!value(o.molecule)) return false;
-    } else if (a == "-o" || a == "--output") {
-      if (!value(o.output)) return false;
-    } else if (a == "--size") {
-      if (!value(v)) return false;
-      if (std::sscanf(v.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 1 ||
-          o.height < 1 || o.width > 16384 || o.height > 16384) {
-        error = "--size wants WxH with 1..16384, e.g. 800x600, got '" + v + "'";
-        return false;
-      }
-    } else if (a == "--frames") {
-      if (!value(v)) return false;
-      if (std::sscanf(v.c_str(), "%d", &o.frames) != 1 || o.frames < 1 || o.frames > 100000) {
-        error = "--frames wants 1..100000, got '" + v + "'";
-        return false;
-      }
-    } else if (a == "--stats") {
-      o.stats = true;
-    } else {
-      error = "unknown argument '" + a + "'";
-      return false;
-    }
+std::optional<LoadedMolecule> loadMolecule(const std::string& path, std::string& error) {
+  molecule::ReadResult read = molecule::readMolecule(path);
+  if (!read.molecule) {
+    error = read.error;
+    return std::nullopt;
   }
-  if (o.bundle.empty() || o.molecule.empty() || o.output.empty()) {
-    error = "--bundle, --molecule and -o are required";
-    return false;
+  if (read.molecule->atoms.empty()) {
+    error = path + ": the file has no atoms";
+    return std::nullopt;
   }
-  return true;
+  return LoadedMolecule{molrender::sceneOf(*read.molecule), read.molecule->atoms.size(),
+                        read.molecule->bonds.size()};
+}
+
+// Renders `frames` frames of `scene` and returns the last; prints timings with `stats`.
+std::optional<molrender::Image> renderFrames(render::Renderer& renderer, const render::Scene& scene,
+                                             const molrender::Options& o, std::string& error) {
+  const auto start = Clock::now();
+  for (int f = 0; f < o.frames; ++f) {
+    error = renderer.render(scene, o.stats && f + 1 == o.frames);
+    if (!error.empty()) return std::nullopt;
+  }
+  molrender::Image image;
+  image.width = renderer.width();
+  image.height = renderer.height();
+  image.rgba = renderer.readOutput();
+  const double total = millisecondsSince(start);
+  if (o.stats) {
+    for (const auto& t : renderer.timings())
+      std::printf("  pass %-24s %8.2f ms\n", t.pass.c_str(), t.milliseconds);
+    std::printf("  frame time %.2f ms (mean of %d, including readback)\n", total / o.frames,
+                o.frames);
+  }
+  return image;
+}
+
+std::unique_ptr<render::Renderer> makeRenderer(const molrender::Labelled& bundlePath,
+                                               const molrender::Options& o,
+                                               gles::ProgramBinaryCache* cache,
+                                               std::string& error) {
+  bundle::ReadResult read = bundle::readBundleFile(bundlePath.path);
+  if (!read.bundle) {
+    error = read.error;
+    return nullptr;
+  }
+  const auto start = Clock::now();
+  auto renderer = render::Renderer::create(*read.bundle, o.width, o.height, error, cache);
+  if (!renderer) {
+    error = bundlePath.path + ": " + error;
+    return nullptr;
+  }
+  if (o.stats) {
+    std::printf("%s: %zu programs built in %.2f ms", bundlePath.path.c_str(),
+                read.bundle->programs.size(), millisecondsSince(start));
+    if (cache)
+      std::printf(" (program cache: %d loaded, %d compiled%s)", cache->stats().loaded,
+                  cache->stats().compiled,
+                  cache->driverOffersBinaries() ? "" : ", driver has no binary formats");
+    std::printf("\n");
+  }
+  return renderer;
+}
+
+int fail(const std::string& error) {
+  std::cerr << "molrender: " << error << "\n";
+  return 1;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options options;
+  molrender::Options options;
   std::string error;
-  if (!parse(argc, argv, options, error)) {
-    std::cerr << "molrender: " << error << "\n\n" << kUsage;
+  if (!molrender::parseOptions(argc, argv, options, error)) {
+    std::cerr << "molrender: " << error << "\n\n" << molrender::kUsage;
     return 2;
   }
-  jcf::bundle::ReadResult bundle = jcf::bundle::readBundleFile(options.bundle);
-  if (!bundle.bundle) {
-    std::cerr << "molrender: " << bundle.error << "\n";
-    return 1;
+  // Everything that can fail on input is read before the GL context exists.
+  std::vector<LoadedMolecule> molecules;
+  for (const auto& m : options.molecules) {
+    auto loaded = loadMolecule(m.path, error);
+    if (!loaded) return fail(error);
+    molecules.push_back(std::move(*loaded));
   }
-  jcf::molecule::ReadResult molecule = jcf::molecule::readMolecule(options.molecule);
-  if (!molecule.molecule) {
-    std::cerr << "molrender: " << molecule.error << "\n";
-    return 1;
-  }
-  if (molecule.molecule->atoms.empty()) {
-    std::cerr << "molrender: " << options.molecule << ": the file has no atoms\n";
-    return 1;
-  }
-  jcf::render::Scene scene = jcf::molrender::sceneOf(*molecule.molecule);
-  auto context = jcf::gles::HeadlessContext::create(error);
-  if (!context) {
-    std::cerr << "molrender: no OpenGL ES 3 context: " << error << "\n";
-    return 1;
-  }
-  jcf::molrender::keptContext = new jcf::gles::HeadlessContext(std::move(*context));
-  auto renderer =
-      jcf::render::Renderer::create(*bundle.bundle, options.width, options.height, error);
-  if (!renderer) {
-    std::cerr << "molrender: " << options.bundle << ": " << error << "\n";
-    return 1;
-  }
-  auto start = std::chrono::steady_clock::now();
-  for (int f = 0; f < options.frames; ++f) {
-    error = renderer->render(scene, options.stats && f + 1 == options.frames);
-    if (!error.empty()) {
-      std::cerr << "molrender: " << error << "\n";
-      return 1;
+  auto context = gles::HeadlessContext::create(error);
+  if (!context) return fail("no OpenGL ES 3 context: " + error);
+  molrender::keptContext = new gles::HeadlessContext(std::move(*context));
+  if (options.stats)
+    std::printf("context: %s, %s (%s)\n", molrender::keptContext->renderer().c_str(),
+                molrender::keptContext->version().c_str(),
+                molrender::keptContext->platform().c_str());
+  std::optional<gles::ProgramBinaryCache> cache;
+  if (!options.programCache.empty()) cache.emplace(options.programCache);
+  gles::ProgramBinaryCache* cachePointer = cache ? &*cache : nullptr;
+
+  std::vector<std::vector<molrender::Image>> cells(molecules.size());
+  for (const auto& b : options.bundles) {
+    auto renderer = makeRenderer(b, options, cachePointer, error);
+    if (!renderer) return fail(error);
+    for (std::size_t m = 0; m < molecules.size(); ++m) {
+      auto image = renderFrames(*renderer, molecules[m].scene, options, error);
+      if (!image) return fail(error);
+      cells[m].push_back(std::move(*image));
     }
   }
-  std::vector<std::uint8_t> rgba = renderer->readOutput();
-  double total =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  error = jcf::molrender::writePng(options.output, options.width, options.height, rgba);
-  if (!error.empty()) {
-    std::cerr << "molrender: " << error << "\n";
-    return 1;
+  if (cache && !cache->stats().lastWriteError.empty())
+    std::cerr << "molrender: warning: program cache: " << cache->stats().lastWriteError << "\n";
+
+  molrender::Image out;
+  if (options.sheet) {
+    molrender::SheetLayout layout;
+    layout.title = options.title;
+    for (const auto& b : options.bundles) layout.columnLabels.push_back(b.label);
+    for (const auto& m : options.molecules) layout.rowLabels.push_back(m.label);
+    out = molrender::composeSheet(layout, cells);
+  } else {
+    out = std::move(cells[0][0]);
   }
-  std::cout << options.output << ": " << molecule.molecule->atoms.size() << " atoms, "
-            << molecule.molecule->bonds.size() << " bonds, " << options.width << "x"
-            << options.height << ", " << bundle.bundle->passes.size() << " passes\n";
-  if (options.stats) {
-    for (const auto& t : renderer->timings())
-      std::printf("  pass %-24s %8.2f ms\n", t.pass.c_str(), t.milliseconds);
-    std::printf("  frame time %.2f ms (mean of %d, including readback)\n", total / options.frames,
-                options.frames);
+  error = molrender::writePng(options.output, out.width, out.height, out.rgba);
+  if (!error.empty()) return fail(error);
+  if (options.sheet) {
+    std::cout << options.output << ": " << options.bundles.size() << " styles x "
+              << molecules.size() << " molecules, " << out.width << "x" << out.height << "\n";
+  } else {
+    std::cout << options.output << ": " << molecules[0].atoms << " atoms, " << molecules[0].bonds
+              << " bonds, " << out.width << "x" << out.height << "\n";
   }
   return 0;
 }

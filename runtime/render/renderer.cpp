@@ -56,7 +56,8 @@ Mat4 shadowBias() {  // clip [-1, 1] -> texture [0, 1], depth pulled towards the
 }  // namespace
 
 std::unique_ptr<Renderer> Renderer::create(const bundle::Bundle& bundle, int width, int height,
-                                           std::string& error) {
+                                           std::string& error,
+                                           gles::ProgramBinaryCache* programCache) {
   if (width <= 0 || height <= 0 || width > 16384 || height > 16384) {
     error = "output size " + std::to_string(width) + "x" + std::to_string(height) +
             " is outside 1..16384";
@@ -66,6 +67,7 @@ std::unique_ptr<Renderer> Renderer::create(const bundle::Bundle& bundle, int wid
   r->bundle_ = bundle;
   r->width_ = width;
   r->height_ = height;
+  r->programCache_ = programCache;
   if (!r->build(error)) return nullptr;
   return r;
 }
@@ -82,7 +84,9 @@ Renderer::~Renderer() {
 
 bool Renderer::build(std::string& error) {
   for (const auto& p : bundle_.programs) {
-    gles::ProgramBuild built = gles::buildProgram(p.vertexSource, p.fragmentSource);
+    gles::ProgramBuild built = programCache_
+                                   ? programCache_->build(p.vertexSource, p.fragmentSource)
+                                   : gles::buildProgram(p.vertexSource, p.fragmentSource);
     if (!built.ok) {
       error = "program " + p.name + ": the driver rejected it: " + built.log;
       return false;
@@ -452,7 +456,7 @@ std::string reloadBundle(std::unique_ptr<Renderer>& current, const bundle::Bundl
   if (!current) return "reloadBundle: no current renderer";
   std::string error;
   std::unique_ptr<Renderer> replacement =
-      Renderer::create(next, current->width(), current->height(), error);
+      Renderer::create(next, current->width(), current->height(), error, current->programCache());
   if (!replacement) return "the new bundle was rejected, the previous one stays: " + error;
   current = std::move(replacement);
   return "";

@@ -7,6 +7,7 @@ include(GoogleTest)
 add_executable(gles_tests
   context_test.cpp
   program_test.cpp
+  program_cache_test.cpp
   render_test.cpp
   depth_test.cpp
   binding_mrt_test.cpp
@@ -18,3 +19,8 @@ if(COMMAND jcf_project_warnings)
   jcf_project_warnings(gles_tests)
 endif()
 gtest_discover_tests(gles_tests DISCOVERY_TIMEOUT 60)
+# The program cache once more where the driver offers no binary format: it must only compile.
+add_test(NAME gles.ProgramCacheWithoutDriverBinaries
+         COMMAND gles_tests --gtest_filter=ProgramCacheTest.*)
+set_tests_properties(gles.ProgramCacheWithoutDriverBinaries PROPERTIES
+                     ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;JCF_EXPECT_NO_BINARY_FORMATS=1")

@@ -23,7 +23,10 @@ struct ProgramBuild {
 // Compiles both stages (sources used as given: they must start with "#version 300 es" or
 // later), links them, deletes the shader objects, and on any failure deletes the program.
 // Both stages are always compiled so that both logs are reported. Needs a current context.
-ProgramBuild buildProgram(std::string_view vertexSource, std::string_view fragmentSource);
+// `retrievableBinary` sets GL_PROGRAM_BINARY_RETRIEVABLE_HINT before linking, so that
+// glGetProgramBinary can save the result (program_cache.h).
+ProgramBuild buildProgram(std::string_view vertexSource, std::string_view fragmentSource,
+                          bool retrievableBinary = false);
 
 // A name that could not be bound, and why. Not fatal: the compiler removes uniforms that the
 // code does not use, so an inactive name is expected after specialization, but the caller

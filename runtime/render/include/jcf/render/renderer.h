@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "jcf/bundle/bundle.h"
+#include "jcf/gles/program_cache.h"
 #include "jcf/render/camera.h"
 #include "jcf/render/scene.h"
 
@@ -27,9 +28,11 @@ class Renderer {
  public:
   // Needs a current ES 3.0 context. Builds every program and allocates every target; any
   // failure (a driver that rejects a shader, an incomplete framebuffer) is an error, and
-  // nothing is left half-built.
+  // nothing is left half-built. With a `programCache` (which must outlive the renderer),
+  // programs are linked from cached binaries where the driver has them (a faster second start).
   static std::unique_ptr<Renderer> create(const bundle::Bundle& bundle, int width, int height,
-                                          std::string& error);
+                                          std::string& error,
+                                          gles::ProgramBinaryCache* programCache = nullptr);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -44,6 +47,7 @@ class Renderer {
                 const std::array<float, 3>& linearColor);
   int width() const { return width_; }
   int height() const { return height_; }
+  gles::ProgramBinaryCache* programCache() const { return programCache_; }
 
  private:
   struct Texture {
@@ -74,12 +78,14 @@ class Renderer {
          connectorInstances_ = 0;
   std::size_t atomCount_ = 0, connectorCount_ = 0;
   std::vector<PassTiming> timings_;
+  gles::ProgramBinaryCache* programCache_ = nullptr;
 };
 
 // Replaces `current` with a renderer for `next` (the paper's "change the style without
 // rebuilding the app"), between frames. The new one is fully built first: if `next` fails
 // (a bad bundle, a shader the driver rejects), `current` stays as it was and keeps working,
-// and the error is returned. Returns "" on success.
+// and the error is returned. The new renderer uses the old one's program cache. Returns "" on
+// success.
 std::string reloadBundle(std::unique_ptr<Renderer>& current, const bundle::Bundle& next);
 
 }  // namespace jcf::render

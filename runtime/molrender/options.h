@@ -1,0 +1,26 @@
+#pragma once
+// molrender's command line: one molecule with one bundle, or a contact sheet of several
+// bundles (columns) against several molecules (rows).
+
+#include <string>
+#include <vector>
+
+namespace jcf::molrender {
+
+struct Labelled {
+  std::string label, path;  // "LABEL=PATH" on the command line, else the label is the file stem
+};
+
+struct Options {
+  std::vector<Labelled> bundles, molecules;
+  std::string output, programCache, title;
+  int width = 800, height = 600, frames = 1;
+  bool sheet = false, stats = false, sizeGiven = false;
+};
+
+extern const char* const kUsage;
+
+// False with `error` set on a usage error.
+bool parseOptions(int argc, char** argv, Options& options, std::string& error);
+
+}  // namespace jcf::molrender
