@@ -25,4 +25,28 @@ check "truncated bundle exits 1 with the reason" "[[ $? -eq 1 ]] && grep -q 'bad
 check "bad size is a usage error" "[[ $? -eq 2 ]]"
 "$molrender" >/dev/null 2>&1
 check "no arguments is a usage error" "[[ $? -eq 2 ]]"
+"$molrender" --bundle "$root/generated/education.bundle" --bundle "$root/generated/future.bundle" \
+  --molecule "$c60" -o "$work/two.png" >/dev/null 2>&1
+check "two bundles without --sheet is a usage error" "[[ $? -eq 2 ]]"
+
+# The contact sheet: 2 styles x 2 molecules of 40x30 with labels around them.
+"$molrender" --sheet --title "t" --bundle "Edu=$root/generated/education.bundle" \
+  --bundle "$root/generated/future.bundle" --molecule "$c60" \
+  --molecule "Mg=$root/data/molecules/mg-hcp-cluster.xyz" --size 40x30 -o "$work/sheet.png" \
+  >"$work/sheet.txt" 2>&1
+check "renders a 2x2 sheet" "[[ $? -eq 0 ]] && grep -q '2 styles x 2 molecules' '$work/sheet.txt'"
+# PNG IHDR: width and height at bytes 16..23; the sheet is larger than its 80x60 of cells.
+size=$(od -An -tu1 -j16 -N8 "$work/sheet.png" | awk '{print $3*256+$4 "x" $7*256+$8}')
+check "the sheet frames its cells with labels ($size)" "[[ ${size%x*} -gt 80 && ${size#*x} -gt 60 ]]"
+
+# Program binary cache: the first start stores, the second loads (Mesa offers binaries when its
+# own shader cache is on).
+export MESA_SHADER_CACHE_DIR=$work/mesa
+"$molrender" --bundle "$root/generated/education.bundle" --molecule "$c60" -o "$work/a.png" \
+  --size 32x24 --stats --program-cache "$work/programs" >"$work/first.txt" 2>&1
+check "first start compiles and stores" "grep -q '0 loaded, 4 compiled' '$work/first.txt' && ls '$work/programs'/*.glbin >/dev/null"
+"$molrender" --bundle "$root/generated/education.bundle" --molecule "$c60" -o "$work/b.png" \
+  --size 32x24 --stats --program-cache "$work/programs" >"$work/second.txt" 2>&1
+check "second start loads every program" "grep -q '4 loaded, 0 compiled' '$work/second.txt'"
+check "and draws the same picture" "cmp -s '$work/a.png' '$work/b.png'"
 exit $fail
