@@ -39,6 +39,18 @@ check "renders a 2x2 sheet" "[[ $? -eq 0 ]] && grep -q '2 styles x 2 molecules' 
 size=$(od -An -tu1 -j16 -N8 "$work/sheet.png" | awk '{print $3*256+$4 "x" $7*256+$8}')
 check "the sheet frames its cells with labels ($size)" "[[ ${size%x*} -gt 80 && ${size#*x} -gt 60 ]]"
 
+# Every paper config on every test molecule of the contact sheet, with no GL error (render
+# checks glGetError after each frame and molrender exits 1 on one).
+protein=$work/1A8O.pdb
+gzip -dc /usr/share/doc/python-biopython-doc/Tests/PDB/1A8O.pdb.gz >"$protein"
+all=()
+for s in advertisement education scientific future; do all+=(--bundle "$root/generated/$s.bundle"); done
+"$molrender" --sheet "${all[@]}" --molecule "$c60" \
+  --molecule /usr/share/avogadro2/molecules/aromatics/anthracene.cml \
+  --molecule "$root/data/molecules/mg-hcp-cluster.xyz" --molecule "$protein" --size 48x36 \
+  -o "$work/all.png" >"$work/all.txt" 2>&1
+check "4 configs x 4 molecules render without a GL error" "[[ $? -eq 0 ]] && grep -q '4 styles x 4 molecules' '$work/all.txt'"
+
 # Program binary cache: the first start stores, the second loads (Mesa offers binaries when its
 # own shader cache is on).
 export MESA_SHADER_CACHE_DIR=$work/mesa
