@@ -27,6 +27,7 @@ find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 add_subdirectory(bundle)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
+add_subdirectory(reference)
 
 option(JCF_BUILD_BENCH "Build the benchmarks" ON)
 if(JCF_BUILD_BENCH AND NOT JCF_SANITIZE)

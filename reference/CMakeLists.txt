@@ -1,0 +1,8 @@
+# CPU double-precision references the GPU output is held against (docs/accuracy.md).
+find_package(glm CONFIG REQUIRED)
+
+# The core: ray tracing of the scene and the GPU camera's pixel rays.
+add_library(jcf_reference STATIC intersect.cpp ray_tracer.cpp pixel_camera.cpp)
+target_include_directories(jcf_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(jcf_reference PUBLIC jcf_render jcf_bundle glm::glm)
+jcf_project_warnings(jcf_reference)
