@@ -187,8 +187,13 @@ mediump vec3 basicBrdf(mediump vec3 albedo, highp vec3 n, highp vec3 v, highp ve
   mediump float nDotV = max(dot(n, v), 1e-4);
   mediump float nDotH = max(dot(n, h), 0.0);
   mediump float lDotH = max(dot(l, h), 0.0);
-  mediump float d = nDotH * nDotH * (alpha2 - 1.0) + 1.0;
-  mediump float distribution = alpha2 / (PI * d * d);
+  // GGX D = alpha^2 / (PI d^2), d = 1 - (n.h)^2 + (n.h alpha)^2, written so that mediump (fp16)
+  // keeps it (Filament's D_GGX): 1 - (n.h)^2 as |n x h|^2 from highp vectors, not a cancelling
+  // difference of numbers near 1, and (alpha / d)^2 rather than d^2, which underflows fp16.
+  highp vec3 nCrossH = cross(n, h);
+  mediump float oneMinusNDotH2 = dot(nCrossH, nCrossH);
+  mediump float k = alpha / (oneMinusNDotH2 + nDotH * nDotH * alpha2);
+  mediump float distribution = k * k / PI;
   mediump float visibility =
       0.5 / (nDotL * sqrt(nDotV * nDotV * (1.0 - alpha2) + alpha2) +
              nDotV * sqrt(nDotL * nDotL * (1.0 - alpha2) + alpha2) + 1e-5);
