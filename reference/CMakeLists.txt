@@ -6,3 +6,11 @@ add_library(jcf_reference STATIC intersect.cpp ray_tracer.cpp pixel_camera.cpp)
 target_include_directories(jcf_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(jcf_reference PUBLIC jcf_render jcf_bundle glm::glm)
 jcf_project_warnings(jcf_reference)
+
+# The surface shading of surface.frag, for a scene hit.
+target_sources(jcf_reference PRIVATE surface_shading.cpp)
+
+# Shading parameters taken from a JCF (links the compiler's front end and embedded shaders).
+add_library(jcf_reference_jcf STATIC shading_from_config.cpp)
+target_link_libraries(jcf_reference_jcf PUBLIC jcf_reference jcf_model jcf_shaders)
+jcf_project_warnings(jcf_reference_jcf)

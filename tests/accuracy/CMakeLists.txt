@@ -1,6 +1,12 @@
 # The GPU output held against the CPU double-precision references (docs/accuracy.md).
-add_executable(accuracy_tests ray_tracer_test.cpp)
-target_link_libraries(accuracy_tests PRIVATE jcf_reference GTest::gtest_main)
+add_executable(accuracy_tests
+  ray_tracer_test.cpp
+  gpu_frame.cpp
+  shading_comparison.cpp
+  shading_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/gles/gles_environment.cpp)
+target_link_libraries(accuracy_tests PRIVATE jcf_reference_jcf jcf_pipeline jcf_render jcf_gles
+                                             GTest::gtest_main)
 target_compile_definitions(accuracy_tests PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 jcf_project_warnings(accuracy_tests)
 gtest_discover_tests(accuracy_tests DISCOVERY_TIMEOUT 60)
