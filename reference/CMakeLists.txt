@@ -10,6 +10,9 @@ jcf_project_warnings(jcf_reference)
 # The surface shading of surface.frag, for a scene hit.
 target_sources(jcf_reference PRIVATE surface_shading.cpp)
 
+# The analytic outlines of spheres in the image.
+target_sources(jcf_reference PRIVATE sphere_outline.cpp)
+
 # Shading parameters taken from a JCF (links the compiler's front end and embedded shaders).
 add_library(jcf_reference_jcf STATIC shading_from_config.cpp)
 target_link_libraries(jcf_reference_jcf PUBLIC jcf_reference jcf_model jcf_shaders)

@@ -4,6 +4,7 @@ add_executable(accuracy_tests
   gpu_frame.cpp
   shading_comparison.cpp
   shading_test.cpp
+  outline_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/gles/gles_environment.cpp)
 target_link_libraries(accuracy_tests PRIVATE jcf_reference_jcf jcf_pipeline jcf_render jcf_gles
                                              GTest::gtest_main)
