@@ -428,23 +428,28 @@ std::string Renderer::render(const Scene& scene, bool timePasses) {
   return e == GL_NO_ERROR ? "" : "GL error 0x" + std::to_string(e) + " while rendering";
 }
 
-std::vector<std::uint8_t> Renderer::readOutput() const {
+std::vector<std::uint8_t> Renderer::readOutput() const { return readTarget(kOutput); }
+
+std::vector<std::uint8_t> Renderer::readTarget(const std::string& name) const {
+  auto found = textures_.find(name);
+  if (found == textures_.end() || found->second.format == TargetFormat::Depth24) return {};
+  const Texture& t = found->second;
   GLuint fbo = 0;
   glGenFramebuffers(1, &fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
-                         textures_.at(kOutput).id, 0);
-  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width_) * height_ * 4);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.id, 0);
+  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(t.width) * t.height * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  // RGBA / UNSIGNED_BYTE is the read format ES 3.0 guarantees for normalized colour buffers.
+  glReadPixels(0, 0, t.width, t.height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glDeleteFramebuffers(1, &fbo);
   // GL's first row is the bottom one; images start at the top.
   std::vector<std::uint8_t> flipped(pixels.size());
-  std::size_t row = static_cast<std::size_t>(width_) * 4;
-  for (int y = 0; y < height_; ++y)
+  std::size_t row = static_cast<std::size_t>(t.width) * 4;
+  for (int y = 0; y < t.height; ++y)
     std::copy_n(pixels.begin() + static_cast<std::ptrdiff_t>(y * row), row,
-                flipped.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * row));
+                flipped.begin() + static_cast<std::ptrdiff_t>((t.height - 1 - y) * row));
   return flipped;
 }
 

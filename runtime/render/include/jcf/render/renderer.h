@@ -38,6 +38,10 @@ class Renderer {
   std::string render(const Scene& scene, bool timePasses = false);
   // The output image, RGBA8, top row first.
   std::vector<std::uint8_t> readOutput() const;
+  // Any colour target of the bundle ("output" included) as RGBA8, top row first; R8 targets
+  // come back with their value in R. Empty for an unknown name or a depth target. For tests
+  // and tools that inspect intermediate passes; every colour target is RGBA8 or R8.
+  std::vector<std::uint8_t> readTarget(const std::string& name) const;
   const std::vector<PassTiming>& timings() const { return timings_; }
   // Moves a movable light (view space, bounding radii); false if the slot is not movable.
   bool setLight(std::uint32_t slot, const std::array<float, 3>& position,
