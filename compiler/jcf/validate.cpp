@@ -485,7 +485,7 @@ class ConfigReader {
     ToonProperties t;
     bool hasScale = readNumber(v, p, "scale", closed(-100, 100), t.scale);
     bool hasBias = readNumber(v, p, "bias", closed(-100, 100), t.bias);
-    readNumber(v, p, "exponent", Range{0, 64, true, false}, t.exponent);
+    bool hasExponent = readNumber(v, p, "exponent", Range{0, 64, true, false}, t.exponent);
     readInt(v, p, "steps", 1, 256, t.steps);
     readColor(v, p, "color", t.color);
     readNumber(v, p, "outline_bias", Range{0, 1, false, true}, t.outline_bias);
@@ -499,6 +499,17 @@ class ConfigReader {
             "scale + bias = " + formatNumber(t.scale + t.bias) +
                 " must be > 0: Equation 2 divides by (scale + bias)^exponent",
             "the brightest point (n.l = 1) gets scale + bias; e.g. scale 0.5, bias 0.5");
+    } else if (double norm = std::pow(t.scale + t.bias, t.exponent);
+               !(norm >= 1e-30 && norm <= 1e30)) {
+      // jcfc bakes norm / steps and steps / norm as floats: both must be finite and non-zero.
+      error(child(p, hasExponent ? "exponent"
+                     : hasBias   ? "bias"
+                                 : "scale"),
+            "(scale + bias)^exponent = " + formatNumber(norm) +
+                " is outside [1e-30, 1e30]: Equation 2 divides by it, and a shader float "
+                "cannot hold it or its inverse",
+            "the brightest band is (scale + bias)^exponent: keep it near 1, e.g. scale 0.5, "
+            "bias 0.5");
     } else if (t.scale <= 0 && hasScale) {
       warning(
           child(p, "scale"),

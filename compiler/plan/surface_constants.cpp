@@ -1,6 +1,8 @@
 #include "plan/surface_constants.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace jcf::plan {
 namespace {
@@ -84,7 +86,9 @@ Constants surfaceConstants(const Config& config, std::string_view object, const 
     c[id::kShading] = std::int32_t{1};
     c[id::kToonScale] = f(toon.scale);
     c[id::kToonBias] = f(toon.bias);
-    c[id::kToonExponent] = f(toon.exponent);
+    // A positive exponent below float's normal range would bake as 0 (or a denormal a GPU
+    // flushes), and pow(0, 0) is NaN; the smallest normal float gives the same picture.
+    c[id::kToonExponent] = std::max(f(toon.exponent), std::numeric_limits<float>::min());
     // Equation 2's normalization (scale + bias)^exponent, computed once here in double.
     double norm = std::pow(toon.scale + toon.bias, toon.exponent);
     c[id::kToonStepsOverNorm] = f(toon.steps / norm);

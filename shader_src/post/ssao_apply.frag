@@ -23,7 +23,7 @@ void main() {
     // Offsets j - (B-1)/2 texels: integers for odd B; for even B half-integers, where the
     // LINEAR fetch averages two texels, which is exactly a box of width B centred on the pixel
     // (end texels weighted 1/2), not a box shifted by half a texel.
-    mediump float sum = 0.0;
+    highp float sum = 0.0;  // mediump: 16x16 taps drift 5 steps (tests/stability)
     [[unroll]] for (highp int y = 0; y < SSAO_BLUR; ++y) {
       [[unroll]] for (highp int x = 0; x < SSAO_BLUR; ++x) {
         highp vec2 offset = vec2(float(x), float(y)) - 0.5 * float(SSAO_BLUR - 1);

@@ -168,11 +168,17 @@ mediump float shadowVisibility(int mode, highp sampler2DShadow map, highp mat4 t
   return visible;
 }
 
+// Any one light's brightness is capped here: x light colour (<= 100) x 4 lights stays inside
+// mediump's range, so no fp16 infinity can meet a zero channel or shadow and give NaN.
+const float BRIGHTNESS_CAP = 128.0;
+
 // Equation 2 of the paper, with the base clamped (pow of a negative number is undefined).
-mediump float toonBand(mediump float nDotL) {
-  mediump float base = max(TOON_SCALE * nDotL + TOON_BIAS, 0.0);
-  mediump float shaped = TOON_EXPONENT == 1.0 ? base : pow(base, TOON_EXPONENT);
-  return TOON_NORM_OVER_STEPS * floor(TOON_STEPS_OVER_NORM * shaped);
+// highp: (scale+bias)^exponent and its inverse span far beyond mediump's 2^-14..2^14, and a
+// mediump pow moves band borders by 4 steps at exponent 64 (tests/stability).
+highp float toonBand(highp float nDotL) {
+  highp float base = max(TOON_SCALE * nDotL + TOON_BIAS, 0.0);
+  highp float shaped = TOON_EXPONENT == 1.0 ? base : pow(base, TOON_EXPONENT);
+  return min(TOON_NORM_OVER_STEPS * floor(TOON_STEPS_OVER_NORM * shaped), BRIGHTNESS_CAP);
 }
 
 const float PI = 3.14159265;
@@ -185,18 +191,24 @@ mediump vec3 basicBrdf(mediump vec3 albedo, highp vec3 n, highp vec3 v, highp ve
   highp vec3 h = normalize(l + v);
   mediump float nDotL = max(dot(n, l), 0.0);
   mediump float nDotV = max(dot(n, v), 1e-4);
-  mediump float nDotH = max(dot(n, h), 0.0);
+  highp float nDotH = max(dot(n, h), 0.0);
   mediump float lDotH = max(dot(l, h), 0.0);
-  mediump float d = nDotH * nDotH * (alpha2 - 1.0) + 1.0;
-  mediump float distribution = alpha2 / (PI * d * d);
+  // GGX's denominator nDotH^2 (alpha2 - 1) + 1 in highp, with 1 - nDotH^2 as |n x h|^2: in
+  // mediump it cancels to 0 at the highlight (inf, then NaN against a zero light channel).
+  highp vec3 nxh = cross(n, h);
+  highp float d = dot(nxh, nxh) + nDotH * nDotH * alpha2;
+  highp float distribution = alpha2 / (PI * d * d);
   mediump float visibility =
       0.5 / (nDotL * sqrt(nDotV * nDotV * (1.0 - alpha2) + alpha2) +
              nDotV * sqrt(nDotL * nDotL * (1.0 - alpha2) + alpha2) + 1e-5);
-  mediump vec3 f0 = mix(vec3(0.04), albedo, METALLIC);
+  // Not mix(0.04, albedo, METALLIC): as 0.04 + (albedo - 0.04) * METALLIC a dark metal's f0
+  // cancels in mediump (2.4 steps at albedo 5/255); both terms here are positive.
+  mediump vec3 f0 = albedo * METALLIC + vec3(0.04 * (1.0 - METALLIC));
   mediump float x = 1.0 - lDotH;
   mediump vec3 fresnel = f0 + (1.0 - f0) * (x * x * x * x * x);
   mediump vec3 diffuse = albedo * (1.0 - METALLIC);
-  return (diffuse + PI * distribution * visibility * fresnel) * nDotL;
+  mediump vec3 specular = min(PI * distribution * visibility * fresnel, vec3(BRIGHTNESS_CAP));
+  return (diffuse + specular) * nDotL;
 }
 
 mediump vec3 shade(mediump vec3 albedo, highp vec3 n, highp vec3 v, highp vec3 l) {
