@@ -2,8 +2,6 @@
 // run time (no pow at exponent 1, no outline code at threshold 0, no loops, constants folded).
 #include <gtest/gtest.h>
 
-#include <regex>
-
 #include "compile_test_support.h"
 #include "jcf/bundle/codec.h"
 
@@ -84,19 +82,8 @@ TEST(Specialization, OrthographicRaysNeedNoNormalize) {
   EXPECT_EQ(countOf(atomFragment(persp), "normalize(vViewPos)"), 1u);
 }
 
-TEST(Specialization, DepthAndPositionsAreHighp) {
-  for (const char* name : {"advertisement", "education", "scientific", "future"}) {
-    auto out = compilePaperConfig(name);
-    for (const auto& p : out.bundle.programs) {
-      EXPECT_NE(p.fragmentSource.find("precision highp float;"), std::string::npos) << p.name;
-      // Varyings and uniforms that carry positions, depth or projection are never mediump.
-      std::regex mediumpPosition(
-          R"(mediump\s+\w+\s+(vViewPos|vPrimitiveA|vPrimitiveB|vUv|uProj|uModelView|uFrame|uNearFar|uProjScale|uDepth|gl_FragDepth)\b)");
-      for (const std::string* s : {&p.vertexSource, &p.fragmentSource})
-        EXPECT_FALSE(std::regex_search(*s, mediumpPosition)) << name << " " << p.name;
-    }
-  }
-}
+// Depth and position precision of every variant: tests/stability/essl_precision_test.cpp
+// (a data-flow check on the emitted text, for configs/ and a parameter sweep).
 
 TEST(Specialization, BundlesAreByteIdenticalRunAfterRun) {
   for (const char* name : {"advertisement", "future"}) {

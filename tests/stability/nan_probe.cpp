@@ -1,0 +1,133 @@
+#include "nan_probe.h"
+
+#include <memory>
+#include <regex>
+#include <set>
+
+#include "jcf/render/renderer.h"
+
+namespace jcf::stability {
+namespace {
+
+constexpr const char* kProbedMain = "jcfProbedMain";
+constexpr const char* kProbeDepth = "jcfProbeDepth";
+
+struct Output {
+  std::string type, name;
+};
+
+// Outputs the shader assigns somewhere: reading one it never writes would be undefined.
+std::vector<Output> writtenOutputs(const std::string& source) {
+  std::vector<Output> outputs;
+  static const std::regex declaration(R"(\bout\s+(?:(?:highp|mediump|lowp)\s+)?(\w+)\s+(\w+)\s*;)");
+  for (auto it = std::sregex_iterator(source.begin(), source.end(), declaration);
+       it != std::sregex_iterator(); ++it) {
+    std::string name = (*it)[2];
+    std::regex write("\\b" + name + R"((\.\w+|\[\d+\])?\s*[-+*/]?=[^=])");
+    if (std::regex_search(source, write)) outputs.push_back({(*it)[1], name});
+  }
+  return outputs;
+}
+
+std::string notFinite(const Output& o) {
+  bool scalar = o.type == "float";
+  return scalar ? "(isnan(" + o.name + ") || isinf(" + o.name + "))"
+                : "(any(isnan(" + o.name + ")) || any(isinf(" + o.name + ")))";
+}
+
+}  // namespace
+
+std::string probeFragment(const std::string& source) {
+  std::string s = source;
+  static const std::regex mainDecl(R"(\bvoid\s+main\s*\(\s*\))");
+  s = std::regex_replace(s, mainDecl, std::string("void ") + kProbedMain + "()");
+  bool depth = s.find("gl_FragDepth") != std::string::npos;
+  if (depth) s = std::regex_replace(s, std::regex(R"(\bgl_FragDepth\b)"), kProbeDepth);
+  // The depth stand-in has to be declared before the renamed main uses it.
+  std::size_t at = s.find("void " + std::string(kProbedMain));
+  if (depth) s.insert(at, std::string("highp float ") + kProbeDepth + " = 0.0;\n");
+  std::vector<Output> outputs = writtenOutputs(s);
+  std::string check = "false";
+  for (const auto& o : outputs) check += " || " + notFinite(o);
+  if (depth) check += std::string(" || isnan(") + kProbeDepth + ") || isinf(" + kProbeDepth + ")";
+  s += "\nvoid main()\n{\n    " + std::string(kProbedMain) + "();\n";
+  s += "    bool jcfBad = " + check + ";\n";
+  // A flagged fragment must survive the depth test (a NaN depth fails it): depth 0 wins.
+  if (depth) s += std::string("    gl_FragDepth = jcfBad ? 0.0 : ") + kProbeDepth + ";\n";
+  for (const auto& o : outputs) s += "    " + o.name + " = " + o.type + "(jcfBad ? 1.0 : 0.0);\n";
+  s += "}\n";
+  return s;
+}
+
+bundle::Bundle probeBundle(const bundle::Bundle& b, std::size_t pass) {
+  bundle::Bundle out = b;
+  out.passes.resize(pass + 1);
+  bundle::Pass& probed = out.passes[pass];
+  // Cleared pixels read 0 (not flagged); pixels an earlier pass drew into the same target
+  // are cleared too so that they cannot look flagged.
+  out.camera.background = {0, 0, 0};
+  probed.clearColor = !probed.colorTargets.empty();
+  std::set<std::string> used;
+  for (const auto& p : out.passes) used.insert(p.program);
+  std::vector<bundle::Program> programs;
+  for (const auto& p : b.programs) {
+    if (p.name == probed.program) {
+      bundle::Program copy = p;
+      copy.name += ".probe";
+      copy.fragmentSource = probeFragment(p.fragmentSource);
+      programs.push_back(std::move(copy));
+    }
+    if (used.count(p.name) != 0 && p.name != probed.program) programs.push_back(p);
+  }
+  // The probed program may also serve an earlier pass: keep the original for that one.
+  for (std::size_t i = 0; i < pass; ++i)
+    if (out.passes[i].program == probed.program) {
+      for (const auto& p : b.programs)
+        if (p.name == probed.program) programs.push_back(p);
+      break;
+    }
+  probed.program += ".probe";
+  out.programs = std::move(programs);
+  return out;
+}
+
+std::size_t ProbeReport::nonFinite() const {
+  std::size_t n = 0;
+  for (const auto& p : passes) n += p.nonFinite;
+  return n;
+}
+
+std::string ProbeReport::describe() const {
+  std::string s = error;
+  for (const auto& p : passes)
+    if (p.nonFinite) s += (s.empty() ? "" : "; ") + p.pass + ": " + std::to_string(p.nonFinite);
+  return s;
+}
+
+ProbeReport probeAllPasses(const bundle::Bundle& b, const render::Scene& scene, int width,
+                           int height) {
+  ProbeReport report;
+  for (std::size_t i = 0; i < b.passes.size(); ++i) {
+    PassProbe probe{b.passes[i].name, 0, !b.passes[i].colorTargets.empty()};
+    if (probe.probed) {
+      std::string error;
+      auto renderer = render::Renderer::create(probeBundle(b, i), width, height, error);
+      if (!renderer) {
+        report.error = "probe of " + probe.pass + ": " + error;
+        return report;
+      }
+      if (std::string e = renderer->render(scene); !e.empty()) {
+        report.error = "probe of " + probe.pass + ": " + e;
+        return report;
+      }
+      for (const auto& target : b.passes[i].colorTargets) {
+        std::vector<std::uint8_t> rgba = renderer->readTarget(target);
+        for (std::size_t p = 0; p < rgba.size(); p += 4) probe.nonFinite += rgba[p] > 127;
+      }
+    }
+    report.passes.push_back(probe);
+  }
+  return report;
+}
+
+}  // namespace jcf::stability
