@@ -88,4 +88,19 @@ FrameCamera frameScene(const bundle::CameraData& camera, const Scene& scene, flo
   return out;
 }
 
+FrameCamera jitterLens(const FrameCamera& camera, bool orthographic, float dx, float dy,
+                       float focusDistance) {
+  if (orthographic || (dx == 0 && dy == 0) || focusDistance <= 0) return camera;
+  FrameCamera out = camera;
+  // View space of the moved eye: translate by -d after the original view.
+  Mat4 shift{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -dx, -dy, 0, 1};
+  out.view = multiply(shift, camera.view);
+  // ndc.x = m0 * (x - dx) / -z - m8: m8 = -m0 * dx / focusDistance keeps the focus plane fixed.
+  out.projection[8] -= camera.projection[0] * dx / focusDistance;
+  out.projection[9] -= camera.projection[5] * dy / focusDistance;
+  out.frame[0] -= dx;
+  out.frame[1] -= dy;
+  return out;
+}
+
 }  // namespace jcf::render

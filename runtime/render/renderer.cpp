@@ -338,8 +338,9 @@ std::string Renderer::render(const Scene& scene, bool timePasses) {
                scene.connectors.data(), GL_DYNAMIC_DRAW);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 
-  FrameCamera camera =
-      frameScene(bundle_.camera, scene, static_cast<float>(width_) / static_cast<float>(height_));
+  FrameCamera camera = jitterLens(
+      frameScene(bundle_.camera, scene, static_cast<float>(width_) / static_cast<float>(height_)),
+      bundle_.camera.orthographic, lensJitter_[0], lensJitter_[1], lensJitter_[2]);
   // The lighting provider: each shadow caster's view and projection, in camera view space.
   std::array<Mat4, 4> lightViews{}, lightProjs{};
   const std::array<float, 3> centre{camera.frame[0], camera.frame[1], camera.frame[2]};
@@ -428,24 +429,32 @@ std::string Renderer::render(const Scene& scene, bool timePasses) {
   return e == GL_NO_ERROR ? "" : "GL error 0x" + std::to_string(e) + " while rendering";
 }
 
-std::vector<std::uint8_t> Renderer::readOutput() const {
+std::vector<std::uint8_t> Renderer::readOutput() const { return readTarget(kOutput).rgba; }
+
+TargetImage Renderer::readTarget(const std::string& name) const {
+  auto it = textures_.find(name);
+  if (it == textures_.end() || it->second.format == TargetFormat::Depth24) return {};
+  const Texture& t = it->second;
   GLuint fbo = 0;
   glGenFramebuffers(1, &fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
-                         textures_.at(kOutput).id, 0);
-  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width_) * height_ * 4);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.id, 0);
+  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(t.width) * t.height * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  glReadPixels(0, 0, t.width, t.height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glDeleteFramebuffers(1, &fbo);
   // GL's first row is the bottom one; images start at the top.
-  std::vector<std::uint8_t> flipped(pixels.size());
-  std::size_t row = static_cast<std::size_t>(width_) * 4;
-  for (int y = 0; y < height_; ++y)
+  TargetImage image{t.width, t.height, std::vector<std::uint8_t>(pixels.size())};
+  std::size_t row = static_cast<std::size_t>(t.width) * 4;
+  for (int y = 0; y < t.height; ++y)
     std::copy_n(pixels.begin() + static_cast<std::ptrdiff_t>(y * row), row,
-                flipped.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * row));
-  return flipped;
+                image.rgba.begin() + static_cast<std::ptrdiff_t>((t.height - 1 - y) * row));
+  return image;
+}
+
+void Renderer::setLensJitter(float dx, float dy, float focusDistance) {
+  lensJitter_ = {dx, dy, focusDistance};
 }
 
 std::string reloadBundle(std::unique_ptr<Renderer>& current, const bundle::Bundle& next) {

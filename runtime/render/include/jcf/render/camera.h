@@ -28,4 +28,13 @@ Mat4 lookAt(const std::array<float, 3>& eye, const std::array<float, 3>& target,
 Mat4 perspective(float tanHalfFovY, float aspect, float nearPlane, float farPlane);
 Mat4 orthographic(float halfWidth, float halfHeight, float nearPlane, float farPlane);
 
+// Thin-lens jitter of a perspective camera (accumulation-buffer depth of field, Haeberli and
+// Akeley): the eye moves by (dx, dy) in view space (angstrom) across the aperture, and the
+// projection is sheared so that the plane at view distance `focusDistance` projects where it
+// did. Averaging frames over the aperture disk blurs a point at distance z into a disk of
+// radius |dx_max| * |1/z - 1/focusDistance| / projScale[1] in NDC y units. Orthographic
+// cameras have no lens: they come back unchanged.
+FrameCamera jitterLens(const FrameCamera& camera, bool orthographic, float dx, float dy,
+                       float focusDistance);
+
 }  // namespace jcf::render

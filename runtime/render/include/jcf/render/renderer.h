@@ -18,6 +18,12 @@
 
 namespace jcf::render {
 
+// One colour target read back (Renderer::readTarget).
+struct TargetImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;  // RGBA8, top row first; an R8 target comes back in .r
+};
+
 struct PassTiming {
   std::string pass;
   double milliseconds = 0;  // glFinish-bracketed wall time (only with timing enabled)
@@ -38,6 +44,13 @@ class Renderer {
   std::string render(const Scene& scene, bool timePasses = false);
   // The output image, RGBA8, top row first.
   std::vector<std::uint8_t> readOutput() const;
+  // Any colour target of the bundle by name ("output", "scene.color", "ssao.ao", ...), as it
+  // is after the last render(); empty (0 x 0) when there is no colour target of that name.
+  // For accuracy measurements (tests/accuracy_post, bench/quality), not for drawing.
+  TargetImage readTarget(const std::string& name) const;
+  // Thin-lens camera jitter (jitterLens in camera.h) applied to every following frame until
+  // changed; (0, 0) is the plain pinhole camera. For the depth-of-field reference only.
+  void setLensJitter(float dx, float dy, float focusDistance);
   const std::vector<PassTiming>& timings() const { return timings_; }
   // Moves a movable light (view space, bounding radii); false if the slot is not movable.
   bool setLight(std::uint32_t slot, const std::array<float, 3>& position,
@@ -74,6 +87,7 @@ class Renderer {
          connectorInstances_ = 0;
   std::size_t atomCount_ = 0, connectorCount_ = 0;
   std::vector<PassTiming> timings_;
+  std::array<float, 3> lensJitter_{0, 0, 0};  // dx, dy, focus distance
 };
 
 // Replaces `current` with a renderer for `next` (the paper's "change the style without
