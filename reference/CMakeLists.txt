@@ -6,3 +6,10 @@ add_library(jcf_reference STATIC intersect.cpp ray_tracer.cpp pixel_camera.cpp)
 target_include_directories(jcf_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(jcf_reference PUBLIC jcf_render jcf_bundle glm::glm)
 jcf_project_warnings(jcf_reference)
+
+# Post-effect references (docs/accuracy-post.md): ray-traced ambient occlusion, the thin lens
+# the five-layer DoF implies and its accumulation-buffer render, error figures, GPU read-back.
+add_library(jcf_reference_post STATIC ambient_occlusion.cpp depth_of_field.cpp
+                                      accumulation_buffer.cpp image_error.cpp post_readback.cpp)
+target_link_libraries(jcf_reference_post PUBLIC jcf_reference)
+jcf_project_warnings(jcf_reference_post)

@@ -1,0 +1,40 @@
+#pragma once
+// A GLES context per test and JCF text -> renderer, for the post-effect accuracy tests.
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "compile_test_support.h"
+#include "jcf/gles/headless_context.h"
+#include "jcf/render/renderer.h"
+
+namespace jcf::accuracy {
+
+constexpr int kSize = 64;  // the tests' images are kSize x kSize
+
+class PostAccuracy : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string error;
+    context_ = gles::HeadlessContext::create(error);
+    ASSERT_TRUE(context_) << error;
+  }
+  // Compiles `jcf` and builds a kSize x kSize renderer for it (null on failure, test failed).
+  std::unique_ptr<render::Renderer> rendererFor(const std::string& jcf) {
+    bundle_ = jcf::testing::compileText(jcf).bundle;
+    std::string error;
+    auto r = render::Renderer::create(bundle_, kSize, kSize, error);
+    EXPECT_NE(r, nullptr) << error;
+    return r;
+  }
+  const bundle::Bundle& lastBundle() const { return bundle_; }
+
+ private:
+  std::optional<gles::HeadlessContext> context_;
+  bundle::Bundle bundle_;
+};
+
+}  // namespace jcf::accuracy
