@@ -4,3 +4,18 @@ add_executable(jcf_front_end_bench jcf_front_end_bench.cpp)
 target_link_libraries(jcf_front_end_bench PRIVATE jcf_model benchmark::benchmark)
 target_compile_definitions(jcf_front_end_bench PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 jcf_project_warnings(jcf_front_end_bench)
+
+# Run time against error of SSAO, DoF and the impostors (scripts/bench-quality,
+# docs/accuracy-post.md): writes bench/results/quality_*.json, quality_*.png, quality.md.
+add_executable(quality_bench
+  quality/quality_bench.cpp
+  quality/config_variants.cpp
+  quality/static_cost.cpp
+  quality/frame_timing.cpp
+  quality/quality_report.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/molrender/molecule_scene.cpp)
+target_include_directories(quality_bench PRIVATE ${PROJECT_SOURCE_DIR}/runtime/molrender)
+target_link_libraries(quality_bench PRIVATE jcf_reference_post jcf_pipeline jcf_budget
+                                            jcf_molecule jcf_gles nlohmann_json::nlohmann_json)
+target_compile_definitions(quality_bench PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+jcf_project_warnings(quality_bench)

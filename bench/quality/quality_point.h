@@ -1,0 +1,33 @@
+#pragma once
+// One point of the run-time-against-error sweep (quality_bench).
+
+#include <string>
+
+#include "jcf/reference/image_error.h"
+
+namespace jcf::quality {
+
+struct QualityPoint {
+  std::string effect;         // "ssao", "dof", "impostor"
+  std::string label;          // e.g. "16 samples, blur 4, full"
+  std::string series;         // plot series, e.g. "blur 4, full"
+  int samples = 0, blur = 0;  // SSAO
+  double sigma = 0;           // DoF Gaussian sigma (output pixels)
+  std::string layers;         // DoF borders
+  std::string resolution;     // "full" / "half"
+  // Run time on llvmpipe: median frame time with the effect over the median of the plain
+  // Scientific style, frames interleaved in one run.
+  double timeRatio = 0;
+  double frameMs = 0, baselineMs = 0;  // the two medians (this machine, this run)
+  // Static cost (compiler/budget, mid-range profile): the effect's passes in cycles per output
+  // pixel, the whole frame, the effect's dearest program, and whether every limit passes.
+  double effectCyclesPerPixel = 0, frameCyclesPerPixel = 0, programCycles = 0;
+  bool fitsBudget = false;
+  std::string overLimits;  // the budget lines that fail, if any
+  reference::ErrorStats error;
+  double tolerance = 0;
+  bool onFront = false;
+  bool chosen = false;
+};
+
+}  // namespace jcf::quality

@@ -1,0 +1,165 @@
+#include "quality_report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace jcf::quality {
+namespace {
+
+std::string fixed(double v, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
+  return buffer;
+}
+
+}  // namespace
+
+void markFront(std::vector<QualityPoint>& points, const std::string& effect) {
+  for (auto& p : points) {
+    if (p.effect != effect) continue;
+    p.onFront = true;
+    for (const auto& q : points) {
+      if (q.effect != effect || &q == &p) continue;
+      bool noWorse = q.timeRatio <= p.timeRatio && q.error.rmse <= p.error.rmse;
+      bool better = q.timeRatio < p.timeRatio || q.error.rmse < p.error.rmse;
+      if (noWorse && better) {
+        p.onFront = false;
+        break;
+      }
+    }
+  }
+}
+
+int chooseDefault(std::vector<QualityPoint>& points, const std::string& effect, double noise,
+                  const std::function<bool(const QualityPoint&)>& eligible) {
+  auto admitted = [&](const QualityPoint& p) {
+    return p.effect == effect && p.fitsBudget && eligible(p);
+  };
+  double least = 1e300;
+  for (const auto& p : points)
+    if (admitted(p)) least = std::min(least, p.error.rmse);
+  int best = -1;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto& p = points[i];
+    if (!admitted(p) || p.error.rmse > least + noise) continue;
+    if (best < 0 ||
+        p.effectCyclesPerPixel < points[static_cast<std::size_t>(best)].effectCyclesPerPixel)
+      best = static_cast<int>(i);
+  }
+  if (best >= 0) points[static_cast<std::size_t>(best)].chosen = true;
+  return best;
+}
+
+void writeJson(const std::string& path, const std::vector<QualityPoint>& points,
+               const std::string& effect, const std::string& about) {
+  nlohmann::json out{{"about", about}, {"points", nlohmann::json::array()}};
+  for (const auto& p : points) {
+    if (p.effect != effect) continue;
+    nlohmann::json j{{"label", p.label},
+                     {"resolution", p.resolution},
+                     {"time_ratio_to_scientific", p.timeRatio},
+                     {"median_frame_ms", p.frameMs},
+                     {"median_scientific_frame_ms", p.baselineMs},
+                     {"static_cost",
+                      {{"effect_cycles_per_pixel", p.effectCyclesPerPixel},
+                       {"frame_cycles_per_pixel", p.frameCyclesPerPixel},
+                       {"dearest_program_fragment_cycles", p.programCycles},
+                       {"fits_mid_range", p.fitsBudget},
+                       {"over", p.overLimits}}},
+                     {"error",
+                      {{"rmse", p.error.rmse},
+                       {"max", p.error.maxError},
+                       {"share_over_tolerance", p.error.shareOver},
+                       {"tolerance", p.tolerance},
+                       {"pixels", p.error.pixels}}},
+                     {"pareto_front", p.onFront},
+                     {"chosen_default", p.chosen}};
+    if (effect == "ssao") {
+      j["samples"] = p.samples;
+      j["blur"] = p.blur;
+    } else if (effect == "dof") {
+      j["sigma"] = p.sigma;
+      j["layers"] = p.layers;
+    }
+    out["points"].push_back(j);
+  }
+  std::ofstream(path) << out.dump(2) << "\n";
+}
+
+std::string writePlot(const std::string& dir, const std::vector<QualityPoint>& points,
+                      const std::string& effect, const std::string& title,
+                      const std::string& errorLabel) {
+  std::string base = dir + "/quality_" + effect;
+  std::map<std::string, std::string> series;  // series name -> data block
+  std::vector<const QualityPoint*> front;
+  for (const auto& p : points) {
+    if (p.effect != effect) continue;
+    series[p.series] +=
+        fixed(p.timeRatio, 4) + " " + fixed(p.error.rmse, 5) + " \"" +
+        (p.effect != "ssao"                                 ? fixed(p.sigma, 0)
+         : p.series.find("blur 2/6/8") != std::string::npos ? "B" + std::to_string(p.blur)
+                                                            : std::to_string(p.samples)) +
+        "\"\n";
+    if (p.onFront) front.push_back(&p);
+  }
+  std::sort(front.begin(), front.end(), [](const QualityPoint* a, const QualityPoint* b) {
+    return a->timeRatio < b->timeRatio;
+  });
+  std::ofstream dat(base + ".dat");
+  std::vector<std::string> names;
+  for (const auto& [name, block] : series) {
+    dat << "# " << name << "\n" << block << "\n\n";
+    names.push_back(name);
+  }
+  dat << "# front\n";
+  for (const auto* p : front)
+    dat << fixed(p->timeRatio, 4) << " " << fixed(p->error.rmse, 5) << "\n";
+  dat << "\n\n# chosen\n";
+  for (const auto& p : points)
+    if (p.effect == effect && p.chosen)
+      dat << fixed(p.timeRatio, 4) << " " << fixed(p.error.rmse, 5) << "\n";
+  dat.close();
+  std::ofstream gp(base + ".gp");
+  gp << "set terminal pngcairo size 900,600 noenhanced\n"
+     << "set output '" << base << ".png'\n"
+     << "set title '" << title << "'\n"
+     << "set xlabel 'frame time / Scientific frame time (llvmpipe, median, interleaved)'\n"
+     << "set ylabel '" << errorLabel << "'\n"
+     << "set grid\nset key top right box opaque\n"
+     << "plot ";
+  for (std::size_t i = 0; i < names.size(); ++i)
+    gp << "'" << base << ".dat' index " << i << " using 1:2 with linespoints pt 7 title '"
+       << names[i] << "', '' index " << i << " using 1:2:3 with labels offset 0.8,0.6 notitle, ";
+  gp << "'' index " << names.size()
+     << " using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front', "
+     << "'' index " << names.size() + 1
+     << " using 1:2 with points pt 6 ps 3 lw 2 lc rgb 'red' title 'chosen default (mid-range)'\n";
+  gp.close();
+  std::string command = "gnuplot '" + base + ".gp' 2>&1";
+  if (std::system(command.c_str()) != 0)
+    return "gnuplot failed or is missing (scripts/install-deps installs gnuplot-nox); data in " +
+           base + ".dat";
+  return "";
+}
+
+std::string markdownTable(const std::vector<QualityPoint>& points, const std::string& effect) {
+  std::ostringstream md;
+  md << "| point | time ratio | effect cycles/px | frame cycles/px | fits mid-range | RMSE | max | "
+        "share > tol | front |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& p : points) {
+    if (p.effect != effect) continue;
+    md << "| " << (p.chosen ? "**" + p.label + "** (default)" : p.label) << " | "
+       << fixed(p.timeRatio, 2) << " | " << fixed(p.effectCyclesPerPixel, 1) << " | "
+       << fixed(p.frameCyclesPerPixel, 1) << " | " << (p.fitsBudget ? "yes" : "no: " + p.overLimits)
+       << " | " << fixed(p.error.rmse, 4) << " | " << fixed(p.error.maxError, 3) << " | "
+       << fixed(p.error.shareOver, 3) << " | " << (p.onFront ? "yes" : "") << " |\n";
+  }
+  return md.str();
+}
+
+}  // namespace jcf::quality
