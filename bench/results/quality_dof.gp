@@ -1,0 +1,8 @@
+set terminal pngcairo size 900,600 noenhanced
+set output 'bench/results/quality_dof.png'
+set title 'Five-layer DoF: error against run time (labels: sigma px)'
+set xlabel 'frame time / Scientific frame time (llvmpipe, median, interleaved)'
+set ylabel 'RMSE of colour vs thin-lens accumulation'
+set grid
+set key top right box opaque
+plot 'bench/results/quality_dof.dat' index 0 using 1:2 with linespoints pt 7 title 'near+far [0.1,0.2,0.4,0.6], full', '' index 0 using 1:2:3 with labels offset 0.8,0.6 notitle, 'bench/results/quality_dof.dat' index 1 using 1:2 with linespoints pt 7 title 'near+far [0.1,0.2,0.4,0.6], half', '' index 1 using 1:2:3 with labels offset 0.8,0.6 notitle, 'bench/results/quality_dof.dat' index 2 using 1:2 with linespoints pt 7 title 'paper [0,0,0.7,0.9], full', '' index 2 using 1:2:3 with labels offset 0.8,0.6 notitle, 'bench/results/quality_dof.dat' index 3 using 1:2 with linespoints pt 7 title 'paper [0,0,0.7,0.9], half', '' index 3 using 1:2:3 with labels offset 0.8,0.6 notitle, '' index 4 using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front', '' index 5 using 1:2 with points pt 6 ps 3 lw 2 lc rgb 'red' title 'chosen default (mid-range)'
