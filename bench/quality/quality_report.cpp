@@ -128,13 +128,15 @@ std::string writePlot(const std::string& dir, const std::vector<QualityPoint>& p
   gp << "set terminal pngcairo size 900,600 noenhanced\n"
      << "set output '" << base << ".png'\n"
      << "set title '" << title << "'\n"
-     << "set xlabel 'frame time / Scientific frame time (llvmpipe, median, interleaved)'\n"
+     << "set xlabel 'frame time / Scientific frame time (llvmpipe, median of interleaved pairs)'\n"
      << "set ylabel '" << errorLabel << "'\n"
      << "set grid\nset key top right box opaque\n"
      << "plot ";
+  const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2"};
   for (std::size_t i = 0; i < names.size(); ++i)
-    gp << "'" << base << ".dat' index " << i << " using 1:2 with linespoints pt 7 title '"
-       << names[i] << "', '' index " << i << " using 1:2:3 with labels offset 0.8,0.6 notitle, ";
+    gp << "'" << base << ".dat' index " << i << " using 1:2 with linespoints pt 7 lc rgb '"
+       << colours[i % 6] << "' title '" << names[i] << "', '' index " << i
+       << " using 1:2:3 with labels offset 0.8,0.6 notitle, ";
   gp << "'' index " << names.size()
      << " using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front', "
      << "'' index " << names.size() + 1
