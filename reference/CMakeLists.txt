@@ -17,3 +17,10 @@ target_sources(jcf_reference PRIVATE sphere_outline.cpp)
 add_library(jcf_reference_jcf STATIC shading_from_config.cpp)
 target_link_libraries(jcf_reference_jcf PUBLIC jcf_reference jcf_model jcf_shaders)
 jcf_project_warnings(jcf_reference_jcf)
+
+# Post-effect references (docs/accuracy-post.md): ray-traced ambient occlusion, the thin lens
+# the five-layer DoF implies and its accumulation-buffer render, error figures, GPU read-back.
+add_library(jcf_reference_post STATIC ambient_occlusion.cpp depth_of_field.cpp
+                                      accumulation_buffer.cpp image_error.cpp post_readback.cpp)
+target_link_libraries(jcf_reference_post PUBLIC jcf_reference)
+jcf_project_warnings(jcf_reference_post)

@@ -121,7 +121,7 @@ ProbeReport probeAllPasses(const bundle::Bundle& b, const render::Scene& scene, 
         return report;
       }
       for (const auto& target : b.passes[i].colorTargets) {
-        std::vector<std::uint8_t> rgba = renderer->readTarget(target);
+        std::vector<std::uint8_t> rgba = renderer->readTarget(target).rgba;
         for (std::size_t p = 0; p < rgba.size(); p += 4) probe.nonFinite += rgba[p] > 127;
       }
     }
