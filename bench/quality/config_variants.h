@@ -1,7 +1,7 @@
 #pragma once
 // The JCFs of the sweep, as edits of the committed styles: Scientific plus one post effect
 // (what is timed and costed), and the variants the errors are measured on (an over-lit white
-// surface for SSAO, a perspective camera for DoF: see docs/accuracy-post.md).
+// surface for SSAO, a perspective camera for DoF: see docs/accuracy.md).
 
 #include <nlohmann/json.hpp>
 #include <string>

@@ -1,5 +1,5 @@
 // quality_bench: run time against error of the post effects and the impostors
-// (docs/accuracy-post.md, "Run time against error"). For each sweep point it measures the GPU
+// (docs/accuracy.md, "Run time against error"). For each sweep point it measures the GPU
 // time on llvmpipe as a ratio to the Scientific style (interleaved frames, medians), prices the
 // variant with the budget model on the mid-range profile, and holds the image against its
 // reference (reference/: ray-traced AO, the thin-lens accumulation buffer, analytic spheres).
@@ -339,7 +339,7 @@ int run(int argc, char** argv) {
   std::ostringstream md;
   md << "# Run time against error (quality_bench)\n\n"
      << "Written by `scripts/bench-quality` (`build/bin/quality_bench`); what each reference is "
-        "and how to read the figures: [docs/accuracy-post.md](../../docs/accuracy-post.md). "
+        "and how to read the figures: [docs/accuracy.md](../../docs/accuracy.md). "
      << about
      << ". Time ratio = median over interleaved frame pairs of (frame time of Scientific + "
         "the effect) / (frame time of plain Scientific, `configs/scientific.json`, the frame "
@@ -354,10 +354,19 @@ int run(int argc, char** argv) {
      << markdownTable(points, "ssao") << "\n";
   if (ssaoDefault >= 0) {
     const auto& p = points[static_cast<std::size_t>(ssaoDefault)];
-    md << "**Default: " << p.label << "**: of the points whose whole frame (Scientific + SSAO) "
-       << "passes every mid-range limit, the statically cheapest within " << fmt(kNoise, 3)
-       << " RMSE of the least error" << (p.onFront ? " (it is on the measured front)" : "")
-       << ".\n\n";
+    md << "**Pick for mid-range: " << p.label << "**: of the points whose whole frame "
+       << "(Scientific + SSAO) passes every mid-range limit, the statically cheapest within "
+       << fmt(kNoise, 3) << " RMSE of the least error"
+       << (p.onFront ? " (it is on the measured front)" : "") << ".\n\n";
+    // What the JCF ships when a config sets nothing (docs/jcf.md), against the pick.
+    for (const auto& shipped : points)
+      if (shipped.effect == "ssao" && shipped.label == "16 samples, blur 4, full")
+        md << "**Shipped default: " << shipped.label << "** (the paper's 16 samples and 4 x 4 "
+           << "blur): RMSE " << fmt(shipped.error.rmse, 4) << ", "
+           << fmt(shipped.effectCyclesPerPixel, 1) << " cycles/px, time x"
+           << fmt(shipped.timeRatio, 2) << ", against the pick's " << fmt(p.error.rmse, 4) << ", "
+           << fmt(p.effectCyclesPerPixel, 1) << " cycles/px, x" << fmt(p.timeRatio, 2)
+           << ". Why it stays: docs/accuracy.md, \"Chosen defaults\".\n\n";
   } else {
     md << "**No SSAO point fits the mid-range budget.**\n\n";
   }
@@ -366,7 +375,8 @@ int run(int argc, char** argv) {
   md << "\n" << markdownTable(points, "dof") << "\n";
   if (dofDefault >= 0) {
     const auto& p = points[static_cast<std::size_t>(dofDefault)];
-    md << "**Default layer resolution: " << p.resolution << "** (" << p.label
+    md << "**Pick and shipped default for the layer resolution: " << p.resolution << "** ("
+       << p.label
        << "): at the paper's layers and the default sigma 4, the statically cheapest point within "
        << fmt(kNoise, 3) << " RMSE of the least error that passes every mid-range limit"
        << (p.onFront ? " (on the measured front)" : "") << ".\n\n";

@@ -78,7 +78,7 @@ void writeJson(const std::string& path, const std::vector<QualityPoint>& points,
                        {"tolerance", p.tolerance},
                        {"pixels", p.error.pixels}}},
                      {"pareto_front", p.onFront},
-                     {"chosen_default", p.chosen}};
+                     {"mid_range_pick", p.chosen}};
     if (effect == "ssao") {
       j["samples"] = p.samples;
       j["blur"] = p.blur;
@@ -140,7 +140,7 @@ std::string writePlot(const std::string& dir, const std::vector<QualityPoint>& p
   gp << "'' index " << names.size()
      << " using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front', "
      << "'' index " << names.size() + 1
-     << " using 1:2 with points pt 6 ps 3 lw 2 lc rgb 'red' title 'chosen default (mid-range)'\n";
+     << " using 1:2 with points pt 6 ps 3 lw 2 lc rgb 'red' title 'pick for mid-range'\n";
   gp.close();
   std::string command = "gnuplot '" + base + ".gp' 2>&1";
   if (std::system(command.c_str()) != 0)
@@ -155,7 +155,7 @@ std::string markdownTable(const std::vector<QualityPoint>& points, const std::st
         "share > tol | front |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& p : points) {
     if (p.effect != effect) continue;
-    md << "| " << (p.chosen ? "**" + p.label + "** (default)" : p.label) << " | "
+    md << "| " << (p.chosen ? "**" + p.label + "** (pick)" : p.label) << " | "
        << fixed(p.timeRatio, 2) << " | " << fixed(p.effectCyclesPerPixel, 1) << " | "
        << fixed(p.frameCyclesPerPixel, 1) << " | " << (p.fitsBudget ? "yes" : "no: " + p.overLimits)
        << " | " << fixed(p.error.rmse, 4) << " | " << fixed(p.error.maxError, 3) << " | "

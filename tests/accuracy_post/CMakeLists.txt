@@ -1,4 +1,4 @@
-# Accuracy of the post effects against their references (docs/accuracy-post.md): SSAO against
+# Accuracy of the post effects against their references (docs/accuracy.md): SSAO against
 # ray-traced ambient occlusion, five-layer DoF against an accumulation-buffer thin lens.
 add_executable(post_accuracy_tests
   ssao_accuracy_test.cpp

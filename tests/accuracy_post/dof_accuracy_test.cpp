@@ -56,7 +56,7 @@ class DofAccuracy : public PostAccuracy {
   }
 };
 
-// Measured on this scene (docs/accuracy-post.md): far layer only [0, 0, 0.3, 0.5], sigma 2 px
+// Measured on this scene (docs/accuracy.md): far layer only [0, 0, 0.3, 0.5], sigma 2 px
 // (the paper's [0, 0, 0.7, 0.9] leaves this small molecule entirely in focus): RMSE 0.044
 // against the thin lens, the sharp image 0.069; near and far [0.1, 0.2, 0.35, 0.5]: 0.038
 // against 0.059. The limit 0.06 fails a DoF that blurs the wrong layer or not at all.

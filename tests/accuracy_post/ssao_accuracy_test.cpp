@@ -66,7 +66,7 @@ TEST_F(SsaoAccuracy, GroundTruthHasOcclusionToMeasure) {
 
 // The default: 16 samples, 4x4 blur, full resolution. Measured RMSE 0.124 on this scene (4
 // samples unblurred 0.159, 64 samples 0.117: the rest is the method, not its noise; see
-// docs/accuracy-post.md). The limit 0.15 leaves room for rounding, not for a broken SSAO.
+// docs/accuracy.md). The limit 0.15 leaves room for rounding, not for a broken SSAO.
 TEST_F(SsaoAccuracy, DefaultSamplesAreWithinTheStatedRmse) {
   ErrorStats e = ssaoError(16, 4, "full");
   EXPECT_GT(e.pixels, static_cast<std::size_t>(kSize * kSize / 5));
