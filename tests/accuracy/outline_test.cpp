@@ -11,6 +11,7 @@
 #include "gpu_frame.h"
 #include "jcf/gles/headless_context.h"
 #include "jcf/reference/sphere_outline.h"
+#include "with_context.h"
 
 namespace jcf::accuracy {
 namespace {
@@ -43,15 +44,7 @@ struct OutlineMeasure {
   double analyticMaxWidth = 0;     // how far the analytic band reaches from it
 };
 
-class Outlines : public ::testing::TestWithParam<OutlineCase> {
- protected:
-  void SetUp() override {
-    std::string error;
-    context_ = gles::HeadlessContext::create(error);
-    ASSERT_TRUE(context_) << error;
-  }
-  std::optional<gles::HeadlessContext> context_;
-};
+class Outlines : public gles::test::WithGlesContext<::testing::TestWithParam<OutlineCase>> {};
 
 TEST_P(Outlines, LieOnTheAnalyticBand) {
   const OutlineCase& c = GetParam();

@@ -7,6 +7,7 @@
 #include "gpu_frame.h"
 #include "jcf/gles/headless_context.h"
 #include "shading_comparison.h"
+#include "with_context.h"
 
 namespace jcf::accuracy {
 namespace {
@@ -49,15 +50,7 @@ const Case kCases[] = {
      R"("shader": "basic", "properties": {"smoothness": 0.2, "metallic": 0.4})", kMovable, false},
 };
 
-class Shading : public ::testing::TestWithParam<Case> {
- protected:
-  void SetUp() override {
-    std::string error;
-    context_ = gles::HeadlessContext::create(error);
-    ASSERT_TRUE(context_) << error;
-  }
-  std::optional<gles::HeadlessContext> context_;
-};
+class Shading : public gles::test::WithGlesContext<::testing::TestWithParam<Case>> {};
 
 TEST_P(Shading, WithinOneLevelOfTheReference) {
   const Case& c = GetParam();

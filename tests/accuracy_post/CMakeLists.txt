@@ -6,7 +6,8 @@ add_executable(post_accuracy_tests
   reference_math_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/compiler/compile_test_support.cpp
   ${PROJECT_SOURCE_DIR}/tests/gles/gles_environment.cpp)
-target_include_directories(post_accuracy_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/compiler)
+target_include_directories(post_accuracy_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/compiler
+                                                      ${PROJECT_SOURCE_DIR}/tests/gles)
 target_link_libraries(post_accuracy_tests PRIVATE jcf_reference_post jcf_pipeline jcf_gles
                                                   GTest::gtest_main)
 target_compile_definitions(post_accuracy_tests PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

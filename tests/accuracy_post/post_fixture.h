@@ -10,18 +10,14 @@
 #include "compile_test_support.h"
 #include "jcf/gles/headless_context.h"
 #include "jcf/render/renderer.h"
+#include "with_context.h"
 
 namespace jcf::accuracy {
 
 constexpr int kSize = 64;  // the tests' images are kSize x kSize
 
-class PostAccuracy : public ::testing::Test {
+class PostAccuracy : public gles::test::WithGlesContext<> {
  protected:
-  void SetUp() override {
-    std::string error;
-    context_ = gles::HeadlessContext::create(error);
-    ASSERT_TRUE(context_) << error;
-  }
   // Compiles `jcf` and builds a kSize x kSize renderer for it (null on failure, test failed).
   std::unique_ptr<render::Renderer> rendererFor(const std::string& jcf) {
     bundle_ = jcf::testing::compileText(jcf).bundle;
@@ -33,7 +29,6 @@ class PostAccuracy : public ::testing::Test {
   const bundle::Bundle& lastBundle() const { return bundle_; }
 
  private:
-  std::optional<gles::HeadlessContext> context_;
   bundle::Bundle bundle_;
 };
 

@@ -7,8 +7,9 @@
 
 #include "jcf/bundle/codec.h"
 #include "jcf/gles/headless_context.h"
-#include "png_writer.h"
 #include "jcf/render/renderer.h"
+#include "png_writer.h"
+#include "with_context.h"
 
 namespace jcf::render {
 namespace {
@@ -32,15 +33,7 @@ Scene ring() {
   return s;
 }
 
-class PaperStyles : public ::testing::TestWithParam<const char*> {
- protected:
-  void SetUp() override {
-    std::string error;
-    context_ = gles::HeadlessContext::create(error);
-    ASSERT_TRUE(context_) << error;
-  }
-  std::optional<gles::HeadlessContext> context_;
-};
+class PaperStyles : public gles::test::WithGlesContext<::testing::TestWithParam<const char*>> {};
 
 TEST_P(PaperStyles, RenderTheMoleculeOverTheBackground) {
   std::string path = std::string(JCF_SOURCE_DIR) + "/generated/" + GetParam() + ".bundle";
@@ -54,7 +47,9 @@ TEST_P(PaperStyles, RenderTheMoleculeOverTheBackground) {
   EXPECT_EQ(renderer->timings().size(), read.bundle->passes.size());
   auto rgba = renderer->readOutput();
   ASSERT_EQ(rgba.size(), static_cast<std::size_t>(kW * kH * 4));
-  EXPECT_EQ(molrender::writePng(std::string(JCF_OUTPUT_DIR) + "/" + GetParam() + ".png", kW, kH, rgba), "");
+  EXPECT_EQ(
+      molrender::writePng(std::string(JCF_OUTPUT_DIR) + "/" + GetParam() + ".png", kW, kH, rgba),
+      "");
   auto pixel = [&](int x, int y) {
     const std::uint8_t* p = &rgba[static_cast<std::size_t>((y * kW + x) * 4)];
     return std::array<int, 3>{p[0], p[1], p[2]};

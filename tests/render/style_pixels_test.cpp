@@ -14,6 +14,7 @@
 #include "jcf/gles/headless_context.h"
 #include "jcf/render/renderer.h"
 #include "png_writer.h"
+#include "with_context.h"
 
 namespace jcf::render {
 namespace {
@@ -44,14 +45,8 @@ struct Frame {
   }
 };
 
-class StylePixels : public ::testing::Test {
+class StylePixels : public gles::test::WithGlesContext<> {
  protected:
-  void SetUp() override {
-    std::string error;
-    context_ = gles::HeadlessContext::create(error);
-    ASSERT_TRUE(context_) << error;
-  }
-
   static bundle::Bundle committed(const std::string& style) {
     auto r =
         bundle::readBundleFile(std::string(JCF_SOURCE_DIR) + "/generated/" + style + ".bundle");
@@ -83,7 +78,6 @@ class StylePixels : public ::testing::Test {
     return f;
   }
 
-  std::optional<gles::HeadlessContext> context_;
   int frames_ = 0;
 };
 

@@ -9,7 +9,8 @@ add_executable(stability_tests
   essl_dataflow.cpp
   ${PROJECT_SOURCE_DIR}/tests/compiler/compile_test_support.cpp
   ${PROJECT_SOURCE_DIR}/tests/gles/gles_environment.cpp)
-target_include_directories(stability_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/compiler)
+target_include_directories(stability_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/compiler
+                                                  ${PROJECT_SOURCE_DIR}/tests/gles)
 target_link_libraries(stability_tests PRIVATE jcf_pipeline jcf_render jcf_gles jcf_bundle
                                               GTest::gtest_main)
 target_compile_definitions(stability_tests PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,6 +13,7 @@
 #include "jcf/number_text.h"
 #include "jcf/render/renderer.h"
 #include "nan_probe.h"
+#include "with_context.h"
 
 namespace jcf::stability {
 namespace {
@@ -47,14 +48,8 @@ std::string post(const std::string& kind, const std::string& properties) {
   return R"(, {"name": "p", "shader": ")" + kind + R"(", "properties": {)" + properties + "}}";
 }
 
-class Stability : public ::testing::Test {
+class Stability : public gles::test::WithGlesContext<> {
  protected:
-  void SetUp() override {
-    std::string error;
-    context_ = gles::HeadlessContext::create(error);
-    ASSERT_TRUE(context_) << error;
-  }
-
   // Renders `jcf` and (with `probe`) probes every pass; returns the output (empty on failure).
   std::vector<std::uint8_t> renderFinite(const std::string& jcf, const Scene& scene,
                                          bool probe = true) {
@@ -72,8 +67,6 @@ class Stability : public ::testing::Test {
     }
     return renderer->readOutput();
   }
-
-  std::optional<gles::HeadlessContext> context_;
 };
 
 std::size_t differing(const std::vector<std::uint8_t>& rgba, std::array<std::uint8_t, 3> bg) {
