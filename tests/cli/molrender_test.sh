@@ -51,6 +51,19 @@ for s in advertisement education scientific future; do all+=(--bundle "$root/gen
   -o "$work/all.png" >"$work/all.txt" 2>&1
 check "4 configs x 4 molecules render without a GL error" "[[ $? -eq 0 ]] && grep -q '4 styles x 4 molecules' '$work/all.txt'"
 
+# Scale: the 6,468-atom protein 7DDO (python-biopython-doc) and a synthetic 101,614-atom
+# lattice (298,309 perceived bonds) render in the heaviest style (shadows, DoF, SSAO).
+gzip -dc /usr/share/doc/python-biopython-doc/Tests/PDB/7DDO.pdb.gz >"$work/7DDO.pdb"
+"$molrender" --bundle "$root/generated/advertisement.bundle" --molecule "$work/7DDO.pdb" \
+  --size 160x120 -o "$work/7ddo.png" >"$work/7ddo.txt" 2>&1
+check "the 6,468-atom protein renders" "[[ $? -eq 0 ]] && grep -q '6468 atoms' '$work/7ddo.txt'"
+awk 'BEGIN { print 47 * 47 * 46; print "synthetic lattice, 1.5 A spacing"
+  for (i = 0; i < 47; i++) for (j = 0; j < 47; j++) for (k = 0; k < 46; k++)
+    printf "C %.2f %.2f %.2f\n", i * 1.5, j * 1.5, k * 1.5 }' >"$work/lattice.xyz"
+"$molrender" --bundle "$root/generated/advertisement.bundle" --molecule "$work/lattice.xyz" \
+  --size 160x120 -o "$work/lattice.png" >"$work/lattice.txt" 2>&1
+check "the 101,614-atom lattice renders" "[[ $? -eq 0 ]] && grep -q '101614 atoms, 298309 bonds' '$work/lattice.txt'"
+
 # Program binary cache: the first start stores, the second loads (Mesa offers binaries when its
 # own shader cache is on).
 export MESA_SHADER_CACHE_DIR=$work/mesa
