@@ -380,18 +380,20 @@ std::string Renderer::render(const Scene& scene, bool timePasses) {
     const Texture& size = pass.colorTargets.empty() ? textures_.at(pass.depthTarget)
                                                     : textures_.at(pass.colorTargets[0]);
     glViewport(0, 0, size.width, size.height);
-    GLbitfield clear = 0;
     if (pass.clearColor) {
-      clear |= GL_COLOR_BUFFER_BIT;
-      // Display-encoded (gamma 2) background, like the shaders' output.
-      glClearColor(std::sqrt(bg[0]), std::sqrt(bg[1]), std::sqrt(bg[2]), 1);
+      // The colour (attachment 0) gets the display-encoded (gamma 2) background, like the
+      // shaders' output; further attachments (the SSAO normal) get 0, whose alpha 0 marks
+      // the background for the post passes (shader_src/post/README.md).
+      const GLfloat background[4] = {std::sqrt(bg[0]), std::sqrt(bg[1]), std::sqrt(bg[2]), 1};
+      const GLfloat zero[4] = {0, 0, 0, 0};
+      for (std::size_t a = 0; a < pass.colorTargets.size(); ++a)
+        glClearBufferfv(GL_COLOR, static_cast<GLint>(a), a == 0 ? background : zero);
     }
     if (pass.clearDepth) {
-      clear |= GL_DEPTH_BUFFER_BIT;
       glDepthMask(GL_TRUE);
-      glClearDepthf(1);
+      const GLfloat far = 1;
+      glClearBufferfv(GL_DEPTH, 0, &far);
     }
-    if (clear) glClear(clear);
     // A fullscreen pass writes every pixel of its targets, so it needs no clear.
     if (pass.depthTest)
       glEnable(GL_DEPTH_TEST);

@@ -175,6 +175,22 @@ TEST_F(StylePixels, AdvertisementSsaoDarkensTheCreaseNotTheOpenSurface) {
   EXPECT_LT(crease, open - 0.1) << "the crease is darker with SSAO";
 }
 
+TEST_F(StylePixels, TheSsaoNormalTargetMarksTheBackgroundWithAlphaZero) {
+  // ssao.frag skips background pixels by depth or by the normal's alpha 0
+  // (shader_src/post/README.md): the surface pass's clear must leave alpha 0 there.
+  std::string error;
+  auto renderer = Renderer::create(committed("advertisement"), 64, 48, error);
+  ASSERT_NE(renderer, nullptr) << error;
+  ASSERT_EQ(renderer->render(oneSphere(1.0f)), "");
+  const TargetImage normal = renderer->readTarget("scene.normal");
+  ASSERT_EQ(normal.width, 64);
+  EXPECT_EQ(normal.rgba[3], 0) << "corner: background";
+  EXPECT_EQ(normal.rgba[static_cast<std::size_t>((24 * 64 + 32) * 4 + 3)], 255)
+      << "centre: the sphere";
+  const TargetImage color = renderer->readTarget("scene.color");
+  EXPECT_EQ(color.rgba[3], 255) << "the colour target keeps the opaque background";
+}
+
 // Pixels along a row whose luminance is between 10% and 90% of the way from the background to
 // the object: the width of the edge, in pixels.
 int edgeWidth(const Frame& f, int y, int xOutside, int xInside) {
