@@ -1,7 +1,8 @@
 // The glProgramBinary cache against the real driver: a second build loads the stored binary and
 // draws the same pixels; corrupt, truncated or foreign entries are refused and replaced, never
 // trusted. Run a second time by ctest with MESA_SHADER_CACHE_DISABLE=true, where Mesa offers no
-// binary format and the cache must fall back to compiling (JCF_EXPECT_NO_BINARY_FORMATS=1).
+// binary format and the cache must fall back to compiling (JCF_EXPECT_NO_BINARY_FORMATS=1);
+// that run leaves out the two tests that need stored binaries.
 #include "jcf/gles/program_cache.h"
 
 #include <gtest/gtest.h>
@@ -103,7 +104,8 @@ TEST_F(ProgramCacheTest, OtherSourcesGetTheirOwnEntry) {
 // Each damage is written over a good entry; the next start must refuse it, compile, draw the
 // right colour, and store a good entry again.
 TEST_F(ProgramCacheTest, DamagedEntriesAreRefusedAndReplaced) {
-  if (!expectBinaries()) GTEST_SKIP() << "the driver offers no binary format (tested above)";
+  // Needs binaries: the run without them (MESA_SHADER_CACHE_DISABLE) filters this test out.
+  ASSERT_TRUE(ProgramBinaryCache(dir_.string()).driverOffersBinaries());
   const std::string path =
       ProgramBinaryCache(dir_.string()).entryPath(kFullScreenVertex, kFragment);
   {
@@ -161,7 +163,8 @@ TEST_F(ProgramCacheTest, SourceErrorsAreReportedNotCached) {
 }
 
 TEST_F(ProgramCacheTest, UnwritableDirectoryStillBuilds) {
-  if (!expectBinaries()) GTEST_SKIP() << "nothing is written without binary formats";
+  // Needs binaries (nothing is written without them): filtered out of the run without.
+  ASSERT_TRUE(ProgramBinaryCache(dir_.string()).driverOffersBinaries());
   fs::create_directories(dir_.parent_path());
   std::ofstream(dir_.string()) << "a file where the directory should be";
   ProgramBinaryCache cache((dir_ / "sub").string());
