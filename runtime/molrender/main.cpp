@@ -84,6 +84,7 @@ std::unique_ptr<render::Renderer> makeRenderer(const molrender::Labelled& bundle
     error = read.error;
     return nullptr;
   }
+  const gles::ProgramCacheStats before = cache ? cache->stats() : gles::ProgramCacheStats{};
   const auto start = Clock::now();
   auto renderer = render::Renderer::create(*read.bundle, o.width, o.height, error, cache);
   if (!renderer) {
@@ -94,8 +95,8 @@ std::unique_ptr<render::Renderer> makeRenderer(const molrender::Labelled& bundle
     std::printf("%s: %zu programs built in %.2f ms", bundlePath.path.c_str(),
                 read.bundle->programs.size(), millisecondsSince(start));
     if (cache)
-      std::printf(" (program cache: %d loaded, %d compiled%s)", cache->stats().loaded,
-                  cache->stats().compiled,
+      std::printf(" (program cache: %d loaded, %d compiled%s)",
+                  cache->stats().loaded - before.loaded, cache->stats().compiled - before.compiled,
                   cache->driverOffersBinaries() ? "" : ", driver has no binary formats");
     std::printf("\n");
   }
