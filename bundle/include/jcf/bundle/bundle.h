@@ -2,6 +2,11 @@
 // The bundle: what jcfc writes and the runtime reads (the project's "filabridge"). Plain value
 // types only, no dependencies beyond the standard library, so the device runtime can link it.
 // The byte layout is documented in docs/bundle.md; bump kFormatVersion on any change.
+//
+// The bundle is the contract: everything the runtime does is written here as a value. Passes
+// refer to programs, targets and samplers by index, uniforms carry their meaning, targets their
+// role and size, inputs their sampler state. Names are for people (inspect, messages) and for
+// the GL calls that need them (glGetUniformLocation); the runtime never compares them.
 
 #include <array>
 #include <cstdint>
@@ -11,22 +16,31 @@
 namespace jcf::bundle {
 
 inline constexpr std::array<char, 8> kMagic{'J', 'C', 'F', 'B', 'N', 'D', 'L', '\0'};
-inline constexpr std::uint32_t kFormatVersion = 1;
+inline constexpr std::uint32_t kFormatVersion = 2;
+
+// An index field that refers to nothing (a pass without a depth attachment).
+inline constexpr std::uint32_t kNoIndex = 0xFFFFFFFFu;
 
 enum class TargetFormat : std::uint32_t {
   Rgba8 = 1,    // colour, 8-bit sRGB-encoded values stored linearly (no sRGB decode)
   Rgba16F = 2,  // needs EXT_color_buffer_half_float to render to: not in core ES 3.0
-  Depth24 = 3,  // depth attachment, sampled as depth texture when a pass reads it
+  Depth24 = 3,  // depth attachment; sampled with NEAREST, or through a depth comparison
   R8 = 4,       // single-channel (e.g. ambient occlusion)
 };
 
-// A render target the runtime allocates. "output" is the default framebuffer / final image and
-// is never allocated.
+enum class TargetRole : std::uint32_t {
+  Rendered = 1,   // allocated by the runtime, drawn into by passes
+  Output = 2,     // the final image the runtime presents or reads back; exactly one, Rgba8
+  NoiseData = 3,  // not drawn into: uploaded once from Bundle::noiseTexture
+};
+
+// A render target or texture. Sized relative to the output (sizeDivisor), or fixed.
 struct Target {
   std::string name;
   TargetFormat format = TargetFormat::Rgba8;
+  TargetRole role = TargetRole::Rendered;
   std::uint32_t sizeDivisor = 1;  // 1 = output resolution, 2 = half in each axis, ...
-  std::uint32_t fixedSize = 0;    // > 0: a square fixedSize x fixedSize target (shadow maps)
+  std::uint32_t fixedSize = 0;    // > 0: a square fixedSize x fixedSize texture (shadow maps)
 };
 
 enum class PassKind : std::uint32_t {
@@ -36,27 +50,59 @@ enum class PassKind : std::uint32_t {
   Fullscreen = 4,  // one full-screen triangle (post effects)
 };
 
+// What a pass draws: the runtime's instance data for it (vertex_layout.h), or one triangle.
+enum class DrawObject : std::uint32_t {
+  FullscreenTriangle = 0,  // three vertices, no attributes
+  Atoms = 1,               // one impostor quad per atom
+  Connectors = 2,          // one box per bond
+};
+
 enum class CullMode : std::uint32_t { None = 0, Back = 1, Front = 2 };
 
+enum class Filter : std::uint32_t { Nearest = 0, Linear = 1 };
+enum class Wrap : std::uint32_t { ClampToEdge = 0, Repeat = 1 };
+enum class DepthCompare : std::uint32_t { None = 0, LessOrEqual = 1 };
+
+// How a pass samples a texture (an ES 3.0 sampler object).
+struct SamplerState {
+  Filter filter = Filter::Linear;
+  Wrap wrap = Wrap::ClampToEdge;
+  DepthCompare compare = DepthCompare::None;  // LessOrEqual: a sampler2DShadow read
+};
+
 struct PassInput {
-  std::string sampler;  // sampler uniform name in the pass's program
-  std::string target;   // Target name it reads
+  std::uint32_t sampler = 0;  // index into the pass program's samplers
+  std::uint32_t target = 0;   // index into Bundle::targets
+  SamplerState state;
+};
+
+// What a colour attachment is cleared to before the pass draws.
+enum class ColorClear : std::uint32_t {
+  Keep = 0,         // no clear
+  Background = 1,   // the camera background, display-encoded (gamma 2), alpha 1
+  Transparent = 2,  // (0, 0, 0, 0): alpha 0 marks "no surface" (the SSAO normal target)
+};
+
+struct ColorAttachment {
+  std::uint32_t target = 0;  // index into Bundle::targets
+  ColorClear clear = ColorClear::Keep;
 };
 
 struct Pass {
   std::string name;
   PassKind kind = PassKind::Surface;
-  std::string program;                    // Program name
-  std::string object;                     // "atom" / "connector" for draws, "" otherwise
-  std::vector<std::string> colorTargets;  // Target names, or "output"
-  std::string depthTarget;                // Target name, "output", or "" for none
-  std::vector<PassInput> inputs;          // textures read
-  bool clearColor = false;
-  bool clearDepth = false;
+  std::uint32_t program = 0;  // index into Bundle::programs
+  DrawObject object = DrawObject::FullscreenTriangle;
+  std::vector<ColorAttachment> colorTargets;  // attachment i = GL_COLOR_ATTACHMENT0 + i
+  std::uint32_t depthTarget = kNoIndex;       // index into Bundle::targets, or kNoIndex
+  std::vector<PassInput> inputs;              // textures read
+  bool clearDepth = false;                    // to 1.0
   bool depthTest = true;
   bool depthWrite = true;
   CullMode cull = CullMode::Back;
-  std::int32_t lightSlot = -1;  // Shadow passes: which light's shadow map this renders
+  // The viewpoint: -1 the camera; >= 0 the light in that slot (shadow passes), whose view and
+  // projection then stand for the camera's in ModelView and Projection.
+  std::int32_t lightSlot = -1;
 };
 
 enum class ValueType : std::uint32_t { Float = 1, Vec2 = 2, Vec3 = 3, Vec4 = 4, Int = 5, Mat4 = 6 };
@@ -78,6 +124,7 @@ struct Attribute {
 
 struct SamplerBinding {
   std::string name;
+  std::string type;        // GLSL spelling: "sampler2D" or "sampler2DShadow"
   std::uint32_t unit = 0;  // glUniform1i(location(name), unit)
 };
 
@@ -87,11 +134,26 @@ struct UniformBlockBinding {
   std::uint32_t size = 0;     // bytes, std140
 };
 
-// Uniforms the runtime must feed each frame (camera, movable lights, ...), with their type.
+// What a per-frame uniform holds: the runtime computes each meaning, never a name.
+enum class UniformMeaning : std::uint32_t {
+  ModelView = 1,        // mat4: the pass viewpoint's view (a light's: times the camera view)
+  Projection = 2,       // mat4: the pass viewpoint's projection
+  MoleculeFrame = 3,    // vec4: molecule centre in camera view space, bounding radius
+  NearFar = 4,          // vec2: camera near and far plane distances
+  ProjectionScale = 5,  // vec2: camera projection [0][0] and [1][1]
+  TexelSize = 6,        // vec2: 1 / (width, height) of target `argument`
+  LightPosition = 7,    // vec3: movable light `argument` (slot), view space, bounding radii
+  LightColor = 8,       // vec3: movable light `argument` (slot), linear RGB times intensity
+  ShadowMatrix = 9,     // mat4: camera view space -> shadow map of light `argument` (slot)
+};
+
+// A uniform the runtime feeds each frame.
 struct UniformSlot {
   std::string name;
   std::string type;  // GLSL spelling
   std::uint32_t arraySize = 0;
+  UniformMeaning meaning = UniformMeaning::ModelView;
+  std::uint32_t argument = 0;  // the target index or light slot the meaning names, else 0
 };
 
 struct Program {
@@ -101,7 +163,7 @@ struct Program {
   std::vector<Attribute> attributes;
   std::vector<SamplerBinding> samplers;
   std::vector<UniformBlockBinding> uniformBlocks;
-  std::vector<UniformSlot> uniforms;  // every active plain uniform of both stages
+  std::vector<UniformSlot> uniforms;  // every active plain uniform of both stages, with meaning
   std::vector<UniformValue> values;   // set once after linking
   std::string variantKey;             // what it was specialized for, human-readable
 };
