@@ -4,6 +4,7 @@ add_library(jcf_bundle STATIC
   src/compare.cpp
   src/crc32.cpp
   src/decode.cpp
+  src/executable.cpp
   src/read.cpp
   src/read_file.cpp
   src/sha256.cpp

@@ -38,7 +38,7 @@ StaticCost staticCost(const pipeline::CompileOutput& compiled, const std::string
     for (const auto& limit : v.exceeded()) over.push_back(p.name + " " + limit);
   }
   budget::FrameCost frame =
-      budget::frameCost(compiled.bundle.passes, compiled.bundle.targets, costs, profile);
+      budget::frameCost(compiled.bundle, costs, profile);
   for (const auto& row : frame.rows)
     if (row.program.rfind(effectPrefix, 0) == 0) {
       out.effectCyclesPerPixel += row.cyclesPerPixel;

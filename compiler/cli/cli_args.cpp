@@ -2,6 +2,16 @@
 
 namespace jcf::cli {
 
+std::optional<ReportFormat> reportFormatOf(const std::string& path) {
+  auto endsWith = [&](std::string_view suffix) {
+    return path.size() > suffix.size() &&
+           path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (endsWith(".json")) return ReportFormat::Json;
+  if (endsWith(".md")) return ReportFormat::Markdown;
+  return std::nullopt;
+}
+
 std::string usageText() {
   return R"(jcfc - the JCF shader-permutation compiler
 
@@ -22,12 +32,13 @@ Commands:
                                    default filled in (text; with --json, the full model)
             --warnings-as-errors   a file with warnings is invalid
   compile   Validate CONFIG, plan the frame (only the passes, targets and programs it needs),
-            specialize the uber-shaders into GLSL ES 3.00 variants and write the bundle
-            (docs/bundle.md). Prints the passes, programs and what was skipped. The bundle is
-            written atomically: on any error no output file is left behind.
-            Then costs every program against a mobile budget profile and prints the table
-            (docs/budget.md); over budget, it names the variant, the limit, the amount over
-            and the JCF change that fixes it, and exits 1 (the bundle is still written).
+            specialize the uber-shaders into GLSL ES 3.00 variants, drop what the
+            specialized programs no longer read, prove the bundle runs on ES 3.0, cost every
+            program against a mobile budget profile and print the table (docs/budget.md).
+            Prints the passes, programs and what was skipped. Within budget it writes the
+            bundle (docs/bundle.md), atomically. Over budget it names the variant, the limit,
+            the amount over and the JCF change that fixes it, writes the --report files and
+            exits 1 without writing the bundle. On any error no bundle is left behind.
             -o OUT.bundle          where to write the bundle (required)
             --profile NAME|FILE    budget profile: low-end, mid-range (default), es3-minimum
                                    (configs/budgets/NAME.json) or a profile file
@@ -39,9 +50,10 @@ Commands:
             --source PROGRAM       print one program's GLSL ES 3.00 vertex and fragment source
 
 Exit status:
-  0  every file is valid (warnings allowed)
-  1  at least one file has errors
-  2  usage error (unknown command or option, no file given)
+  0  success: every file is valid (warnings allowed); compile: the bundle is written
+  1  at least one file has errors; compile: invalid, over budget, or not written
+  2  usage error (unknown command or option, no file given, a --report name that does not
+     end in .json or .md, an unknown --profile); nothing is written
 
 The JCF format is documented in docs/jcf.md.
 )";
@@ -118,6 +130,11 @@ ArgsResult parseArgs(const std::vector<std::string>& argv) {
       result.error = "compile needs CONFIG and -o OUT.bundle";
       return result;
     }
+    for (const auto& report : args.compile.reports)
+      if (!reportFormatOf(report)) {
+        result.error = "--report " + report + ": the file name must end in .json or .md";
+        return result;
+      }
   } else if (command == "inspect") {
     args.command = Command::Inspect;
     for (std::size_t i = 1; i < argv.size(); ++i) {

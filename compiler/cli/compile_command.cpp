@@ -64,15 +64,9 @@ std::string profilePath(const std::string& profile) {
 
 bool writeReports(const CompileOptions& options, const report::BudgetReport& r, std::ostream& err) {
   for (const auto& path : options.reports) {
-    std::string text;
-    if (path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0)
-      text = report::renderJson(r).dump(2) + "\n";
-    else if (path.size() > 3 && path.compare(path.size() - 3, 3, ".md") == 0)
-      text = report::renderMarkdown(r);
-    else {
-      err << "jcfc: --report " << path << ": the file name must end in .json or .md\n";
-      return false;
-    }
+    std::string text = reportFormatOf(path) == ReportFormat::Json
+                           ? report::renderJson(r).dump(2) + "\n"
+                           : report::renderMarkdown(r);
     std::string error;
     if (!writeAtomically(path, std::vector<std::uint8_t>(text.begin(), text.end()), error)) {
       err << "jcfc: " << error << "\n";
@@ -80,6 +74,20 @@ bool writeReports(const CompileOptions& options, const report::BudgetReport& r, 
     }
   }
   return true;
+}
+
+void printPlan(const CompileOptions& options, const pipeline::CompileOutput& compiled,
+               std::size_t bytes, std::ostream& out) {
+  const bundle::Bundle& b = compiled.bundle;
+  out << options.config << " -> " << options.output << " (" << bytes
+      << " bytes): " << b.passes.size() << " passes, " << b.programs.size() << " programs, "
+      << b.targets.size() << " targets\n";
+  for (const auto& pass : b.passes)
+    out << "  pass " << pass.name << ": " << b.programs.at(pass.program).name << "\n";
+  for (const auto& program : compiled.programs)
+    for (const auto& alias : program.aliases)
+      out << "  identical variants: " << alias << " is stored as " << program.name << "\n";
+  for (const auto& skipped : compiled.plan.skipped) out << "  skipped: " << skipped << "\n";
 }
 
 }  // namespace
@@ -103,34 +111,30 @@ int runCompile(const CompileOptions& options, std::ostream& out, std::ostream& e
   pipeline::CompileOutput compiled = pipeline::compileConfig(*loaded.config, text, name);
   if (!compiled.ok()) {
     err << spirv::formatDiagnostics(compiled.diagnostics);
-    err << options.config << ": error: shader specialization failed (a compiler bug: please "
-        << "report it with this JCF)\n";
+    err << options.config << ": error: compilation failed (a compiler bug: please report it "
+        << "with this JCF); " << options.output << " not written\n";
     return 1;
   }
-  std::vector<std::uint8_t> bytes = bundle::writeBundle(compiled.bundle);
-  std::string error;
-  if (!writeAtomically(options.output, bytes, error)) {
-    err << "jcfc: " << error << "\n";
-    return 1;
-  }
-  const bundle::Bundle& b = compiled.bundle;
   report::BudgetReport budgetReport =
       report::buildReport(*loaded.config, name, compiled, profile.profile());
-  if (!options.quiet) {
-    out << options.config << " -> " << options.output << " (" << bytes.size()
-        << " bytes): " << b.passes.size() << " passes, " << b.programs.size() << " programs, "
-        << b.targets.size() << " targets\n";
-    for (const auto& pass : b.passes) out << "  pass " << pass.name << ": " << pass.program << "\n";
-    for (const auto& program : compiled.programs)
-      for (const auto& alias : program.aliases)
-        out << "  identical variants: " << alias << " is stored as " << program.name << "\n";
-    for (const auto& skipped : compiled.plan.skipped) out << "  skipped: " << skipped << "\n";
-  }
+  std::vector<std::uint8_t> bytes = bundle::writeBundle(compiled.bundle);
+  if (!options.quiet) printPlan(options, compiled, bytes.size(), out);
   out << report::renderText(budgetReport);
   if (!writeReports(options, budgetReport, err)) return 1;
   if (!budgetReport.pass()) {
     for (const auto& m : budgetReport.overMessages)
       err << options.config << ": error: " << m << "\n";
+    err << options.config << ": error: over budget: " << options.output << " not written\n";
+    return 1;
+  }
+  std::string error;
+  if (bytes.empty()) {
+    err << "jcfc: the bundle exceeds the format's 32-bit sizes: " << options.output
+        << " not written\n";
+    return 1;
+  }
+  if (!writeAtomically(options.output, bytes, error)) {
+    err << "jcfc: " << error << "\n";
     return 1;
   }
   return 0;

@@ -1,12 +1,10 @@
 #include "pipeline/compile_config.h"
 
-#include <algorithm>
-#include <cmath>
 #include <span>
 
 #include "jcf/bundle/checksum.h"
-#include "jcf/effects/noise.hpp"
-#include "plan/surface_constants.h"
+#include "jcf/bundle/executable.h"
+#include "pipeline/reconcile.h"
 #include "variants/program_builder.h"
 
 #ifndef JCF_VERSION
@@ -16,53 +14,23 @@
 namespace jcf::pipeline {
 namespace {
 
-std::array<float, 3> linear(const Rgb8& c) {
-  return {plan::toLinear(c.r), plan::toLinear(c.g), plan::toLinear(c.b)};
-}
-
-std::array<float, 3> toFloats(const Vec3& v) {
-  return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
-}
-
-bundle::CameraData cameraData(const Camera& c) {
-  bundle::CameraData out;
-  out.orthographic = c.orthographic;
-  out.background = linear(c.bgcolor);
-  out.fovDegrees = static_cast<float>(c.fov);
-  out.margin = static_cast<float>(c.margin);
-  out.direction = toFloats(c.direction);
-  out.up = toFloats(c.up);
-  return out;
-}
-
-// Movable lights and shadow casters: the runtime needs their data; the rest is baked.
-std::vector<bundle::RuntimeLight> runtimeLights(const Config& config) {
-  std::vector<bundle::RuntimeLight> out;
-  for (std::size_t slot = 0; slot < config.lights.size(); ++slot) {
-    const Light& l = config.lights[slot];
-    if (!l.movable && l.shadow == ShadowType::None) continue;
-    bundle::RuntimeLight r;
-    r.slot = static_cast<std::uint32_t>(slot);
-    r.kind = l.type == LightType::Point ? bundle::LightKind::Point : bundle::LightKind::Directional;
-    r.position = toFloats(l.position);
-    auto c = linear(l.color);
-    float k = static_cast<float>(l.intensity);
-    r.color = {c[0] * k, c[1] * k, c[2] * k};
-    r.movable = l.movable;
-    r.castsShadow = l.shadow != ShadowType::None;
-    r.shadowStrength = static_cast<float>(l.strength);
-    out.push_back(r);
+std::map<std::string, variants::BuiltProgram> buildPrograms(const plan::FramePlan& plan,
+                                                            CompileOutput& out) {
+  variants::ProgramBuilder builder;
+  std::map<std::string, variants::BuiltProgram> built;
+  for (const auto& request : plan.programs) {
+    auto result = builder.build(request);
+    for (auto& d : result.diagnostics) out.diagnostics.push_back(d);
+    if (result.ok()) built.emplace(request.name, std::move(result.value));
   }
-  return out;
+  return built;
 }
 
-bool sameCode(const bundle::Program& a, const bundle::Program& b) {
-  return a.vertexSource == b.vertexSource && a.fragmentSource == b.fragmentSource &&
-         a.values.size() == b.values.size() &&
-         std::equal(a.values.begin(), a.values.end(), b.values.begin(),
-                    [](const bundle::UniformValue& x, const bundle::UniformValue& y) {
-                      return x.name == y.name && x.data == y.data;
-                    });
+std::map<std::string, bundle::Program> programsByName(
+    const std::map<std::string, variants::BuiltProgram>& built) {
+  std::map<std::string, bundle::Program> out;
+  for (const auto& [name, program] : built) out.emplace(name, program.program);
+  return out;
 }
 
 }  // namespace
@@ -71,45 +39,26 @@ CompileOutput compileConfig(const Config& config, std::string_view sourceText,
                             const std::string& sourceName) {
   CompileOutput out;
   out.plan = plan::planFrame(config);
+  auto built = buildPrograms(out.plan, out);
+  if (!out.ok()) return out;
+  reconcilePlan(out.plan, programsByName(built));
+
+  AssembledBundle assembled = assembleBundle(config, out.plan, std::move(built));
+  out.diagnostics.insert(out.diagnostics.end(), assembled.diagnostics.begin(),
+                         assembled.diagnostics.end());
+  out.bundle = std::move(assembled.bundle);
+  out.programs = std::move(assembled.programs);
   bundle::Bundle& b = out.bundle;
   b.compilerVersion = std::string("jcfc ") + JCF_VERSION;
   b.sourceName = sourceName;
   b.sourceHash = bundle::sha256(
       std::span(reinterpret_cast<const std::uint8_t*>(sourceText.data()), sourceText.size()));
-  b.camera = cameraData(config.camera);
-  b.lights = runtimeLights(config);
-  b.targets = out.plan.targets;
-  b.passes = out.plan.passes;
-  // The target named "noise" is not rendered: the runtime uploads the bundle's noise texture.
-  for (const auto& t : b.targets)
-    if (t.name == "noise") {
-      b.noiseSize = t.fixedSize;
-      b.noiseTexture = effects::noiseTextureRgba8(t.fixedSize);
-    }
+  if (!out.ok()) return out;
 
-  variants::ProgramBuilder builder;
-  std::map<std::string, std::string> renamed;  // duplicate variant -> the one kept
-  for (const auto& request : out.plan.programs) {
-    auto built = builder.build(request);
-    for (auto& d : built.diagnostics) out.diagnostics.push_back(d);
-    if (!built.ok()) continue;
-    auto same = std::find_if(b.programs.begin(), b.programs.end(), [&](const bundle::Program& p) {
-      return sameCode(p, built.value.program);
-    });
-    if (same != b.programs.end()) {
-      renamed[request.name] = same->name;
-      for (auto& cp : out.programs)
-        if (cp.name == same->name) cp.aliases.push_back(request.name);
-      continue;
-    }
-    b.programs.push_back(built.value.program);
-    out.programs.push_back({request.name,
-                            std::move(built.value.vertexSpirv),
-                            std::move(built.value.fragmentSpirv),
-                            {}});
-  }
-  for (auto& pass : b.passes)
-    if (auto it = renamed.find(pass.program); it != renamed.end()) pass.program = it->second;
+  // The proof: a bundle the device would refuse is never handed on to be written.
+  if (std::string problem = bundle::checkExecutable(b); !problem.empty())
+    out.diagnostics.push_back({spirv::Severity::Error, sourceName, 0, 0,
+                               "internal error: the bundle would not run: " + problem});
   return out;
 }
 

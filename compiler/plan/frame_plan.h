@@ -1,6 +1,8 @@
 #pragma once
 // The frame plan: the ordered passes, their render targets and the programs they need,
 // derived from a validated Config. Everything the JCF does not call for is left out here.
+// Passes refer to targets, programs and samplers by name; pipeline/assemble_bundle.cpp turns
+// the names into the bundle's indices once reconciling (pipeline/reconcile.cpp) is done.
 
 #include <string>
 #include <vector>
@@ -13,14 +15,56 @@
 namespace jcf::plan {
 
 inline constexpr std::uint32_t kShadowMapSize = 1024;
+inline constexpr const char* kOutputTarget = "output";
+inline constexpr const char* kOutputDepthTarget = "output.depth";
+
+struct PlanTarget {
+  std::string name;
+  bundle::TargetFormat format = bundle::TargetFormat::Rgba8;
+  bundle::TargetRole role = bundle::TargetRole::Rendered;
+  std::uint32_t sizeDivisor = 1;
+  std::uint32_t fixedSize = 0;
+};
+
+struct PlanInput {
+  std::string sampler;  // sampler uniform of the pass's program
+  std::string target;
+  bundle::SamplerState state;
+};
+
+struct PlanAttachment {
+  std::string target;
+  bundle::ColorClear clear = bundle::ColorClear::Keep;
+};
+
+struct PlanPass {
+  std::string name;
+  bundle::PassKind kind = bundle::PassKind::Surface;
+  std::string program;
+  bundle::DrawObject object = bundle::DrawObject::FullscreenTriangle;
+  std::vector<PlanAttachment> colorTargets;
+  std::string depthTarget;  // "" for none
+  std::vector<PlanInput> inputs;
+  bool clearDepth = false;
+  bool depthTest = true;
+  bool depthWrite = true;
+  bundle::CullMode cull = bundle::CullMode::Back;
+  std::int32_t lightSlot = -1;
+};
 
 struct FramePlan {
-  std::vector<bundle::Target> targets;
-  std::vector<bundle::Pass> passes;  // in execution order
+  std::vector<PlanTarget> targets;  // the output and its depth included
+  std::vector<PlanPass> passes;     // in execution order
   std::vector<variants::ProgramRequest> programs;
   std::vector<std::string> skipped;  // what was left out and why (for the report)
 };
 
 FramePlan planFrame(const Config& config);
+
+// The sampler states the planner gives each kind of texture it reads.
+bundle::SamplerState colorSampler();     // LINEAR, CLAMP_TO_EDGE
+bundle::SamplerState depthSampler();     // NEAREST (depth is not filterable without compare)
+bundle::SamplerState shadowSampler();    // LINEAR + LEQUAL compare: hardware 2x2 PCF
+bundle::SamplerState noiseSampler();     // NEAREST, REPEAT: tiled over the screen
 
 }  // namespace jcf::plan

@@ -8,14 +8,26 @@
 namespace jcf::plan {
 namespace {
 
+using bundle::ColorClear;
 using bundle::CullMode;
-using bundle::Pass;
+using bundle::DrawObject;
 using bundle::PassKind;
-using bundle::Target;
 using bundle::TargetFormat;
+using bundle::TargetRole;
+using bundle::UniformMeaning;
+using variants::FrameUniform;
 
 std::string vertexShaderFor(std::string_view object) {
   return object == "connector" ? "surface/connector.vert" : "surface/atom.vert";
+}
+
+DrawObject drawObject(std::string_view object) {
+  return object == "connector" ? DrawObject::Connectors : DrawObject::Atoms;
+}
+
+std::vector<FrameUniform> cameraUniforms() {
+  return {{"uModelView", UniformMeaning::ModelView, "", 0},
+          {"uProj", UniformMeaning::Projection, "", 0}};
 }
 
 std::string describeLights(const Config& config) {
@@ -24,7 +36,7 @@ std::string describeLights(const Config& config) {
     const Light& l = config.lights[i];
     out += " L" + std::to_string(i) + "=" + std::string(toString(l.type)) +
            (l.movable ? "/movable" : "/baked");
-    if (l.shadow != ShadowType::None) out += "/shadow-" + std::string(toString(l.shadow));
+    if (castsShadow(l)) out += "/shadow-" + std::string(toString(l.shadow));
   }
   return out;
 }
@@ -38,18 +50,20 @@ class Planner {
       if (!s.used)
         plan_.skipped.push_back("shader \"" + s.name + "\" (" + std::string(toString(s.kind)) +
                                 ") is never used: not compiled");
+    plan_.targets.push_back({kOutputTarget, TargetFormat::Rgba8, TargetRole::Output, 1, 0});
+    activeEffects_ = activePostEffects(config_, plan_.skipped);
     planShadows();
     planSurfaces();
-    planPostEffects(config_, sceneColor_, sceneDepth_, normalTarget_, plan_);
+    planPostEffects(config_, activeEffects_, sceneColor_, sceneDepth_, normalTarget_, plan_);
     return std::move(plan_);
   }
 
  private:
-  bool anyPost() const { return !config_.mapping.post_effects.empty(); }
+  bool anyPost() const { return !activeEffects_.empty(); }
 
   bool postNeedsNormals() const {
-    for (const auto& name : config_.mapping.post_effects)
-      if (config_.findShader(name)->kind == ShaderKind::SsaoPost) return true;
+    for (const ShaderDef* effect : activeEffects_)
+      if (effect->kind == ShaderKind::SsaoPost) return true;
     return false;
   }
 
@@ -64,10 +78,14 @@ class Planner {
     bool any = false;
     for (std::size_t slot = 0; slot < config_.lights.size(); ++slot) {
       const Light& light = config_.lights[slot];
-      if (light.shadow == ShadowType::None) continue;
+      if (light.shadow != ShadowType::None && !castsShadow(light))
+        plan_.skipped.push_back("light " + std::to_string(slot) +
+                                ": shadow strength 0 darkens nothing: no shadow map, no pass");
+      if (!castsShadow(light)) continue;
       any = true;
       std::string target = "shadow" + std::to_string(slot);
-      plan_.targets.push_back({target, TargetFormat::Depth24, 1, kShadowMapSize});
+      plan_.targets.push_back(
+          {target, TargetFormat::Depth24, TargetRole::Rendered, 1, kShadowMapSize});
       bool orthographic = light.type == LightType::Directional;
       bool first = true;
       for (const auto& m : config_.mapping.objects) {
@@ -78,15 +96,15 @@ class Planner {
                     shadowConstants(m.object, orthographic),
                     {},
                     {},
-                    {"uModelView", "uProj"},
+                    cameraUniforms(),
                     m.object + " depth only, " + (orthographic ? "orthographic" : "perspective") +
                         " light",
                     ""});
-        Pass pass;
+        PlanPass pass;
         pass.name = target + "." + m.object;
         pass.kind = PassKind::Shadow;
         pass.program = program;
-        pass.object = m.object;
+        pass.object = drawObject(m.object);
         pass.depthTarget = target;
         pass.clearDepth = first;
         pass.cull = m.object == "connector" ? CullMode::Back : CullMode::None;
@@ -104,18 +122,22 @@ class Planner {
     if (post) {
       sceneColor_ = "scene.color";
       sceneDepth_ = "scene.depth";
-      plan_.targets.push_back({sceneColor_, TargetFormat::Rgba8, 1, 0});
-      plan_.targets.push_back({sceneDepth_, TargetFormat::Depth24, 1, 0});
+      plan_.targets.push_back({sceneColor_, TargetFormat::Rgba8, TargetRole::Rendered, 1, 0});
+      plan_.targets.push_back({sceneDepth_, TargetFormat::Depth24, TargetRole::Rendered, 1, 0});
       if (normals) {
         normalTarget_ = "scene.normal";
-        plan_.targets.push_back({normalTarget_, TargetFormat::Rgba8, 1, 0});
+        plan_.targets.push_back({normalTarget_, TargetFormat::Rgba8, TargetRole::Rendered, 1, 0});
       } else {
         plan_.skipped.push_back("no post effect reads normals: no normal buffer");
       }
     } else {
-      sceneColor_ = sceneDepth_ = "output";
+      sceneColor_ = kOutputTarget;
+      sceneDepth_ = kOutputDepthTarget;
+      plan_.targets.push_back(
+          {sceneDepth_, TargetFormat::Depth24, TargetRole::Rendered, 1, 0});
       plan_.skipped.push_back(
-          "no post effects: surfaces draw straight into the output, no extra render targets");
+          "no post effect changes the picture: surfaces draw straight into the output, no extra "
+          "render targets");
     }
     bool first = true;
     for (const auto& m : config_.mapping.objects) {
@@ -130,15 +152,19 @@ class Planner {
                   frameUniforms(),
                   surfaceKey(m.object, shader, normals),
                   shader.name});
-      Pass pass;
+      PlanPass pass;
       pass.name = m.object;
       pass.kind = PassKind::Surface;
       pass.program = program;
-      pass.object = m.object;
-      pass.colorTargets = {sceneColor_};
-      if (normals) pass.colorTargets.push_back(normalTarget_);
+      pass.object = drawObject(m.object);
+      // The first draw clears: the colour to the background, the normal to alpha 0, which
+      // marks "no surface" for the post passes (shader_src/post/README.md).
+      pass.colorTargets = {{sceneColor_, first ? ColorClear::Background : ColorClear::Keep}};
+      if (normals)
+        pass.colorTargets.push_back(
+            {normalTarget_, first ? ColorClear::Transparent : ColorClear::Keep});
       pass.depthTarget = sceneDepth_;
-      pass.clearColor = pass.clearDepth = first;
+      pass.clearDepth = first;
       pass.cull = m.object == "connector" ? CullMode::Back : CullMode::None;
       addShadowInputs(pass);
       plan_.passes.push_back(pass);
@@ -147,11 +173,11 @@ class Planner {
     }
   }
 
-  void addShadowInputs(Pass& pass) const {
+  void addShadowInputs(PlanPass& pass) const {
     for (std::size_t slot = 0; slot < config_.lights.size(); ++slot)
-      if (config_.lights[slot].shadow != ShadowType::None)
-        pass.inputs.push_back(
-            {"uShadowMap" + std::to_string(slot), "shadow" + std::to_string(slot)});
+      if (castsShadow(config_.lights[slot]))
+        pass.inputs.push_back({"uShadowMap" + std::to_string(slot),
+                               "shadow" + std::to_string(slot), shadowSampler()});
   }
 
   // The inverted hull: the object's enlarged back faces in the outline colour, depth-tested
@@ -170,15 +196,15 @@ class Planner {
                 surfaceConstants(config_, object, shader, SurfacePassMode::Hull, false),
                 {},
                 {},
-                {"uModelView", "uProj"},
+                cameraUniforms(),
                 object + " inverted hull, size " + shortestNumber(toon.hull_size),
                 shader.name});
-    Pass pass;
+    PlanPass pass;
     pass.name = object + ".hull";
     pass.kind = PassKind::Hull;
     pass.program = program;
-    pass.object = object;
-    pass.colorTargets = {sceneColor_};
+    pass.object = drawObject(object);
+    pass.colorTargets = {{sceneColor_, ColorClear::Keep}};
     pass.depthTarget = sceneDepth_;
     // Front faces culled, back faces drawn (the paper's hull method); sphere impostor quads
     // face the camera, so for atoms the "back face" is chosen in the fragment shader instead.
@@ -186,15 +212,18 @@ class Planner {
     plan_.passes.push_back(pass);
   }
 
-  std::vector<std::string> frameUniforms() const {
-    std::vector<std::string> u{"uModelView", "uProj", "uFrame"};
+  std::vector<FrameUniform> frameUniforms() const {
+    std::vector<FrameUniform> u = cameraUniforms();
+    u.push_back({"uFrame", UniformMeaning::MoleculeFrame, "", 0});
     for (std::size_t slot = 0; slot < config_.lights.size(); ++slot) {
+      std::string i = std::to_string(slot);
+      auto s = static_cast<std::uint32_t>(slot);
       if (config_.lights[slot].movable) {
-        u.push_back("uLight" + std::to_string(slot) + "Position");
-        u.push_back("uLight" + std::to_string(slot) + "Color");
+        u.push_back({"uLight" + i + "Position", UniformMeaning::LightPosition, "", s});
+        u.push_back({"uLight" + i + "Color", UniformMeaning::LightColor, "", s});
       }
-      if (config_.lights[slot].shadow != ShadowType::None)
-        u.push_back("uShadowMatrix" + std::to_string(slot));
+      if (castsShadow(config_.lights[slot]))
+        u.push_back({"uShadowMatrix" + i, UniformMeaning::ShadowMatrix, "", s});
     }
     return u;
   }
@@ -208,10 +237,24 @@ class Planner {
 
   const Config& config_;
   FramePlan plan_;
+  std::vector<const ShaderDef*> activeEffects_;
   std::string sceneColor_, sceneDepth_, normalTarget_;
 };
 
 }  // namespace
+
+bundle::SamplerState colorSampler() {
+  return {bundle::Filter::Linear, bundle::Wrap::ClampToEdge, bundle::DepthCompare::None};
+}
+bundle::SamplerState depthSampler() {
+  return {bundle::Filter::Nearest, bundle::Wrap::ClampToEdge, bundle::DepthCompare::None};
+}
+bundle::SamplerState shadowSampler() {
+  return {bundle::Filter::Linear, bundle::Wrap::ClampToEdge, bundle::DepthCompare::LessOrEqual};
+}
+bundle::SamplerState noiseSampler() {
+  return {bundle::Filter::Nearest, bundle::Wrap::Repeat, bundle::DepthCompare::None};
+}
 
 FramePlan planFrame(const Config& config) { return Planner(config).run(); }
 

@@ -8,22 +8,28 @@ namespace jcf::plan {
 namespace {
 
 using bundle::CullMode;
-using bundle::Pass;
 using bundle::PassKind;
 using bundle::TargetFormat;
+using bundle::TargetRole;
+using bundle::UniformMeaning;
+using variants::FrameUniform;
 
 constexpr const char* kFullscreen = "post/fullscreen.vert";
 
 float f(double v) { return static_cast<float>(v); }
 std::uint32_t divisorOf(Resolution r) { return r == Resolution::Half ? 2u : 1u; }
 
-Pass fullscreenPass(std::string name, std::string program, std::vector<std::string> colorTargets,
-                    std::vector<bundle::PassInput> inputs) {
-  Pass p;
+bool dofHasAnyLayer(const DofProperties& d) { return d.layers[1] > 0 || d.layers[2] < 1; }
+
+// A full-screen pass writes every pixel of its targets, so it clears nothing.
+PlanPass fullscreenPass(std::string name, std::string program,
+                        const std::vector<std::string>& colorTargets,
+                        std::vector<PlanInput> inputs) {
+  PlanPass p;
   p.name = std::move(name);
   p.kind = PassKind::Fullscreen;
   p.program = std::move(program);
-  p.colorTargets = std::move(colorTargets);
+  for (const auto& t : colorTargets) p.colorTargets.push_back({t, bundle::ColorClear::Keep});
   p.inputs = std::move(inputs);
   p.depthTest = p.depthWrite = false;
   p.cull = CullMode::None;
@@ -32,55 +38,35 @@ Pass fullscreenPass(std::string name, std::string program, std::vector<std::stri
 
 class PostPlanner {
  public:
-  PostPlanner(const Config& config, std::string sceneColor, std::string sceneDepth,
-              std::string normals, FramePlan& plan)
+  PostPlanner(const Config& config, const std::vector<const ShaderDef*>& active,
+              std::string sceneColor, std::string sceneDepth, std::string normals, FramePlan& plan)
       : config_(config),
+        active_(active),
         color_(std::move(sceneColor)),
         depth_(std::move(sceneDepth)),
         normals_(std::move(normals)),
         plan_(plan) {}
 
   void run() {
-    const auto& effects = config_.mapping.post_effects;
-    std::vector<const ShaderDef*> active;
-    for (const auto& name : effects) {
-      const ShaderDef* s = config_.findShader(name);
-      if (s->kind == ShaderKind::DofPost &&
-          !dofHasAnyLayer(std::get<DofProperties>(s->properties))) {
-        plan_.skipped.push_back("\"" + s->name +
-                                "\": TR1 = 0 and TR2 = 1 put the whole depth range in focus: no "
-                                "DoF passes");
-        continue;
-      }
-      active.push_back(s);
-    }
-    for (std::size_t i = 0; i < active.size(); ++i) {
-      std::string next = i + 1 == active.size() ? "output" : pingPong();
-      if (active[i]->kind == ShaderKind::SsaoPost)
-        planSsao(*active[i], next);
+    for (std::size_t i = 0; i < active_.size(); ++i) {
+      std::string next = i + 1 == active_.size() ? kOutputTarget : pingPong();
+      if (active_[i]->kind == ShaderKind::SsaoPost)
+        planSsao(*active_[i], next);
       else
-        planDof(*active[i], next);
+        planDof(*active_[i], next);
       color_ = next;
-    }
-    // A chain whose every effect was skipped still has to put the scene on screen.
-    if (active.empty() && !effects.empty()) {
-      addProgram(
-          {"copy", kFullscreen, "post/copy.frag", {}, {}, {}, {}, "copy scene to output", ""});
-      plan_.passes.push_back(fullscreenPass("copy", "copy", {"output"}, {{"uColor", color_}}));
     }
   }
 
  private:
-  static bool dofHasAnyLayer(const DofProperties& d) { return d.layers[1] > 0 || d.layers[2] < 1; }
-
   std::string pingPong() {
     std::string name = usedA_ ? "post.b" : "post.a";
     usedA_ = !usedA_;
-    addTarget({name, TargetFormat::Rgba8, 1, 0});
+    addTarget({name, TargetFormat::Rgba8, TargetRole::Rendered, 1, 0});
     return name;
   }
 
-  void addTarget(bundle::Target t) {
+  void addTarget(PlanTarget t) {
     for (const auto& existing : plan_.targets)
       if (existing.name == t.name) return;
     plan_.targets.push_back(std::move(t));
@@ -97,37 +83,42 @@ class PostPlanner {
     const auto& s = std::get<SsaoProperties>(shader.properties);
     const std::string& n = shader.name;
     std::string ao = n + ".ao";
-    addTarget({ao, TargetFormat::R8, divisorOf(s.resolution), 0});
-    addTarget({"noise", TargetFormat::Rgba8, 1, static_cast<std::uint32_t>(s.noise_size)});
+    addTarget({ao, TargetFormat::R8, TargetRole::Rendered, divisorOf(s.resolution), 0});
+    addTarget({"noise", TargetFormat::Rgba8, TargetRole::NoiseData, 1,
+               static_cast<std::uint32_t>(s.noise_size)});
     spirv::Defines defines{{"SSAO_KERNEL", effects::glslVec3List(effects::ssaoKernel(
                                                static_cast<std::uint32_t>(s.samples)))}};
     addProgram({n + ".occlusion",
                 kFullscreen,
                 "post/ssao.frag",
-                {{0, config_.camera.orthographic},
-                 {10, f(s.radius)},
-                 {11, f(s.bias)},
-                 {12, std::int32_t{s.noise_size}}},
+                {{"ORTHOGRAPHIC", config_.camera.orthographic},
+                 {"SSAO_RADIUS", f(s.radius)},
+                 {"SSAO_BIAS", f(s.bias)},
+                 {"SSAO_NOISE_SIZE", std::int32_t{s.noise_size}}},
                 defines,
                 {},
-                {"uNearFar", "uProjScale"},
+                {{"uNearFar", UniformMeaning::NearFar, "", 0},
+                 {"uProjScale", UniformMeaning::ProjectionScale, "", 0}},
                 "ssao " + std::to_string(s.samples) + " samples" +
                     (config_.camera.orthographic ? " ortho" : " persp"),
                 n});
     plan_.passes.push_back(
         fullscreenPass(n + ".occlusion", n + ".occlusion", {ao},
-                       {{"uDepth", depth_}, {"uNormal", normals_}, {"uNoise", "noise"}}));
+                       {{"uDepth", depth_, depthSampler()},
+                        {"uNormal", normals_, colorSampler()},
+                        {"uNoise", "noise", noiseSampler()}}));
     addProgram({n + ".apply",
                 kFullscreen,
                 "post/ssao_apply.frag",
-                {{13, std::int32_t{s.blur}}, {14, f(s.intensity)}},
+                {{"SSAO_BLUR", std::int32_t{s.blur}}, {"SSAO_INTENSITY", f(s.intensity)}},
                 {},
                 {},
-                {"uAoTexelSize"},
+                {{"uAoTexelSize", UniformMeaning::TexelSize, ao, 0}},
                 "ssao apply, blur " + std::to_string(s.blur) + "x" + std::to_string(s.blur),
                 n});
     plan_.passes.push_back(
-        fullscreenPass(n + ".apply", n + ".apply", {next}, {{"uColor", color_}, {"uAo", ao}}));
+        fullscreenPass(n + ".apply", n + ".apply", {next},
+                       {{"uColor", color_, colorSampler()}, {"uAo", ao, colorSampler()}}));
     if (s.blur <= 1)
       plan_.skipped.push_back("\"" + n + "\" blur " + std::to_string(s.blur) + ": no AO blur taps");
   }
@@ -141,7 +132,7 @@ class PostPlanner {
     std::uint32_t divisor = divisorOf(d.resolution);
     spirv::Defines defines{{"DOF_HAS_NEAR", hasNear ? "1" : "0"},
                            {"DOF_HAS_FAR", hasFar ? "1" : "0"}};
-    std::map<std::uint32_t, spirv::SpecValue> borders{{0, config_.camera.orthographic}};
+    variants::Constants borders{{"ORTHOGRAPHIC", config_.camera.orthographic}};
     std::vector<std::string> layers, blurred;
     std::string key = "dof [" + shortestNumber(d.layers[0]) + ", " + shortestNumber(d.layers[1]) +
                       ", " + shortestNumber(d.layers[2]) + ", " + shortestNumber(d.layers[3]) + "]";
@@ -149,8 +140,8 @@ class PostPlanner {
       return effects::glslTapList(effects::gaussianTaps(static_cast<float>(sigma / divisor), true));
     };
     if (hasNear) {
-      borders[20] = f(d.layers[0]);
-      borders[21] = f(d.layers[1]);
+      borders["DOF_TR0"] = f(d.layers[0]);
+      borders["DOF_TR1"] = f(d.layers[1]);
       layers.push_back(n + ".near");
       blurred.push_back(n + ".near.h");
       defines.push_back({"DOF_NEAR_TAPS", taps(d.near_blur)});
@@ -160,8 +151,8 @@ class PostPlanner {
                               "no near-layer target, separation or blur");
     }
     if (hasFar) {
-      borders[22] = f(d.layers[2]);
-      borders[23] = f(d.layers[3]);
+      borders["DOF_TR2"] = f(d.layers[2]);
+      borders["DOF_TR3"] = f(d.layers[3]);
       layers.push_back(n + ".far");
       blurred.push_back(n + ".far.h");
       defines.push_back({"DOF_FAR_TAPS", taps(d.far_blur)});
@@ -169,33 +160,41 @@ class PostPlanner {
       plan_.skipped.push_back("\"" + n +
                               "\": far layer has zero width (TR2 = TR3 = 1): no far-layer work");
     }
-    for (const auto& t : layers) addTarget({t, TargetFormat::Rgba8, divisor, 0});
-    for (const auto& t : blurred) addTarget({t, TargetFormat::Rgba8, divisor, 0});
+    for (const auto& t : layers) addTarget({t, TargetFormat::Rgba8, TargetRole::Rendered, divisor, 0});
+    for (const auto& t : blurred) addTarget({t, TargetFormat::Rgba8, TargetRole::Rendered, divisor, 0});
 
+    // Layers are listed near first (when present), then far.
     auto samplersOf = [&](const std::vector<std::string>& targets) {
-      std::vector<bundle::PassInput> in;
-      for (const auto& t : targets)
-        in.push_back({t.find(".near") != std::string::npos ? "uNear" : "uFar", t});
+      std::vector<PlanInput> in;
+      for (std::size_t k = 0; k < targets.size(); ++k) {
+        bool near = hasNear && k == 0;
+        in.push_back({near ? "uNear" : "uFar", targets[k], colorSampler()});
+      }
       return in;
     };
+    const std::vector<FrameUniform> nearFar{{"uNearFar", UniformMeaning::NearFar, "", 0}};
+    // Both blur directions step by the texels of the layer buffers they write.
+    const std::vector<FrameUniform> texel{
+        {"uTexelSize", UniformMeaning::TexelSize, blurred.front(), 0}};
     addProgram({n + ".separate",
                 kFullscreen,
                 "post/dof_separate.frag",
                 borders,
                 defines,
                 {},
-                {"uNearFar"},
+                nearFar,
                 key + " separate",
                 n});
     plan_.passes.push_back(fullscreenPass(n + ".separate", n + ".separate", layers,
-                                          {{"uColor", color_}, {"uDepth", depth_}}));
+                                          {{"uColor", color_, colorSampler()},
+                                           {"uDepth", depth_, depthSampler()}}));
     addProgram({n + ".blur.h",
                 kFullscreen,
                 "post/dof_blur.frag",
-                {{24, false}},
+                {{"DOF_VERTICAL", false}},
                 defines,
                 {},
-                {"uTexelSize"},
+                texel,
                 key + " horizontal blur",
                 n});
     plan_.passes.push_back(
@@ -203,15 +202,16 @@ class PostPlanner {
     addProgram({n + ".blur.v",
                 kFullscreen,
                 "post/dof_blur.frag",
-                {{24, true}},
+                {{"DOF_VERTICAL", true}},
                 defines,
                 {},
-                {"uTexelSize"},
+                texel,
                 key + " vertical blur",
                 n});
     plan_.passes.push_back(
         fullscreenPass(n + ".blur.v", n + ".blur.v", layers, samplersOf(blurred)));
-    std::vector<bundle::PassInput> composeInputs{{"uColor", color_}, {"uDepth", depth_}};
+    std::vector<PlanInput> composeInputs{{"uColor", color_, colorSampler()},
+                                         {"uDepth", depth_, depthSampler()}};
     for (const auto& in : samplersOf(layers)) composeInputs.push_back(in);
     addProgram({n + ".compose",
                 kFullscreen,
@@ -219,13 +219,14 @@ class PostPlanner {
                 borders,
                 defines,
                 {},
-                {"uNearFar"},
+                nearFar,
                 key + " compose",
                 n});
     plan_.passes.push_back(fullscreenPass(n + ".compose", n + ".compose", {next}, composeInputs));
   }
 
   const Config& config_;
+  const std::vector<const ShaderDef*>& active_;
   std::string color_, depth_, normals_;
   FramePlan& plan_;
   bool usedA_ = false;
@@ -233,10 +234,33 @@ class PostPlanner {
 
 }  // namespace
 
-void planPostEffects(const Config& config, const std::string& sceneColor,
-                     const std::string& sceneDepth, const std::string& normals, FramePlan& plan) {
-  if (config.mapping.post_effects.empty()) return;
-  PostPlanner(config, sceneColor, sceneDepth, normals, plan).run();
+std::vector<const ShaderDef*> activePostEffects(const Config& config,
+                                                std::vector<std::string>& skipped) {
+  std::vector<const ShaderDef*> active;
+  for (const auto& name : config.mapping.post_effects) {
+    const ShaderDef* s = config.findShader(name);
+    if (s->kind == ShaderKind::DofPost &&
+        !dofHasAnyLayer(std::get<DofProperties>(s->properties))) {
+      skipped.push_back("\"" + s->name +
+                        "\": TR1 = 0 and TR2 = 1 put the whole depth range in focus: no DoF "
+                        "passes");
+      continue;
+    }
+    if (s->kind == ShaderKind::SsaoPost && std::get<SsaoProperties>(s->properties).intensity == 0) {
+      skipped.push_back("\"" + s->name +
+                        "\": intensity 0 darkens nothing: no SSAO passes, no normal buffer");
+      continue;
+    }
+    active.push_back(s);
+  }
+  return active;
+}
+
+void planPostEffects(const Config& config, const std::vector<const ShaderDef*>& active,
+                     const std::string& sceneColor, const std::string& sceneDepth,
+                     const std::string& normals, FramePlan& plan) {
+  if (active.empty()) return;
+  PostPlanner(config, active, sceneColor, sceneDepth, normals, plan).run();
 }
 
 }  // namespace jcf::plan

@@ -1,24 +1,27 @@
 #pragma once
-// Specialization constants of shader_src/surface/*: one place that knows their ids.
+// Specialization constants of shader_src/surface/*, by the names the shaders give them.
 
 #include <cstdint>
-#include <map>
 #include <string_view>
 
 #include "jcf/model.h"
-#include "jcf/spirv/types.hpp"
+#include "variants/program_request.h"
 
 namespace jcf::plan {
 
 enum class SurfacePassMode : std::int32_t { Colour = 0, Hull = 1, DepthOnly = 2 };
 
-using Constants = std::map<std::uint32_t, spirv::SpecValue>;
+using variants::Constants;
 
 // Constants of one surface program: object geometry, shading model, lights, outline.
 Constants surfaceConstants(const Config& config, std::string_view object, const ShaderDef& shader,
                            SurfacePassMode mode, bool writeNormal);
 // Depth-only program drawing `object` into a shadow map with the given projection.
 Constants shadowConstants(std::string_view object, bool orthographic);
+
+// A light whose shadow darkens anything: shadow mode set and strength above 0. A strength-0
+// shadow changes no pixel, so it gets no map, no pass and no code.
+bool castsShadow(const Light& light);
 
 // sRGB byte -> the shaders' linear space (gamma 2, matching their sqrt() encode).
 float toLinear(std::uint8_t c);

@@ -53,7 +53,7 @@ std::optional<double> measure(const Config& changed, const std::string& configNa
   budget::Verdict v;
   if (subject.empty()) {
     v = budget::checkFrame(
-        "frame", budget::frameCost(c.bundle.passes, c.bundle.targets, costs, profile), profile);
+        "frame", budget::frameCost(c.bundle, costs, profile), profile);
   } else {
     auto it = costs.find(subject);
     if (it == costs.end()) return 0.0;  // the change removed the program altogether
@@ -107,7 +107,7 @@ BudgetReport buildReport(const Config& config, const std::string& configName,
     ProgramRow row;
     row.program = p.name;
     for (const auto& pass : compiled.bundle.passes)
-      if (pass.program == p.name) row.passes.push_back(pass.name);
+      if (compiled.bundle.programs.at(pass.program).name == p.name) row.passes.push_back(pass.name);
     row.cost = costs[p.name];
     row.verdict = budget::checkProgram(row.cost, profile);
     if (row.cost.fragment.longestPath) row.arithmetic = row.cost.fragment.longestPath->arithmetic();
@@ -126,7 +126,7 @@ BudgetReport buildReport(const Config& config, const std::string& configName,
     }
     report.programs.push_back(std::move(row));
   }
-  report.frame = budget::frameCost(compiled.bundle.passes, compiled.bundle.targets, costs, profile);
+  report.frame = budget::frameCost(compiled.bundle, costs, profile);
   report.frameVerdict = budget::checkFrame(configName, report.frame, profile);
 
   for (const auto& row : report.programs)

@@ -32,12 +32,12 @@ void append(std::vector<Diagnostic>& to, const std::vector<Diagnostic>& from,
   }
 }
 
-// The constants of `all` that this stage declares.
-std::map<std::uint32_t, spirv::SpecValue> constantsFor(
-    const spirv::Words& words, const std::map<std::uint32_t, spirv::SpecValue>& all) {
+// The constants of `all` that this stage declares, keyed by the constant_id it gives them.
+std::map<std::uint32_t, spirv::SpecValue> constantsFor(const spirv::Words& words,
+                                                       const Constants& all) {
   std::map<std::uint32_t, spirv::SpecValue> out;
   for (const auto& info : spirv::listSpecConstants(words))
-    if (auto it = all.find(info.specId); it != all.end()) out.emplace(*it);
+    if (auto it = all.find(info.name); it != all.end()) out.emplace(info.specId, it->second);
   return out;
 }
 
@@ -97,16 +97,23 @@ spirv::Result<BuiltProgram> ProgramBuilder::build(const ProgramRequest& request)
   append(diags, fs.diagnostics, request.fragmentShader);
   if (!vs.ok() || !fs.ok()) return out;
 
-  // Every constant the request sets must exist in at least one stage: a typo in an id would
-  // otherwise silently leave the uber-shader's default in place.
-  std::set<std::uint32_t> declared;
+  // Every constant the request sets must exist in at least one stage: a typo in a name would
+  // otherwise silently leave the uber-shader's default in place. A name both stages declare
+  // must have one id, or the two stages would be specialized differently.
+  std::map<std::string, std::uint32_t> declared;
   for (const auto* words : {&vs.value, &fs.value})
-    for (const auto& info : spirv::listSpecConstants(*words)) declared.insert(info.specId);
-  for (const auto& [id, value] : request.constants)
-    if (!declared.count(id))
-      diags.push_back(error(context, "constant_id " + std::to_string(id) +
-                                         " is declared by neither " + request.vertexShader +
-                                         " nor " + request.fragmentShader));
+    for (const auto& info : spirv::listSpecConstants(*words)) {
+      auto [it, inserted] = declared.emplace(info.name, info.specId);
+      if (!inserted && it->second != info.specId)
+        diags.push_back(error(context, "constant " + info.name + " has constant_id " +
+                                           std::to_string(it->second) + " in one stage and " +
+                                           std::to_string(info.specId) + " in the other"));
+    }
+  for (const auto& [name, value] : request.constants)
+    if (!declared.count(name))
+      diags.push_back(error(context, "constant " + name + " is declared by neither " +
+                                         request.vertexShader + " nor " +
+                                         request.fragmentShader));
   if (!out.ok()) return out;
 
   spirv::SpirvResult fsSpecialized =
@@ -148,11 +155,11 @@ spirv::Result<BuiltProgram> ProgramBuilder::build(const ProgramRequest& request)
   for (const auto& input : vsReflection.value.inputs)
     program.attributes.push_back({input.name, input.location, input.type});
   // Samplers get consecutive units in name order (deterministic); both stages share them.
-  std::set<std::string> samplerNames;
+  std::map<std::string, std::string> samplerTypes;
   for (const auto* r : {&vsReflection.value, &fsReflection.value})
-    for (const auto& s : r->samplers) samplerNames.insert(s.name);
+    for (const auto& s : r->samplers) samplerTypes[s.name] = s.type;
   std::uint32_t unit = 0;
-  for (const auto& name : samplerNames) program.samplers.push_back({name, unit++});
+  for (const auto& [name, type] : samplerTypes) program.samplers.push_back({name, type, unit++});
   std::map<std::string, bundle::UniformBlockBinding> blocks;
   for (const auto* r : {&vsReflection.value, &fsReflection.value})
     for (const auto& b : r->uniformBlocks) blocks[b.name] = {b.name, 0, b.size};
@@ -163,7 +170,7 @@ spirv::Result<BuiltProgram> ProgramBuilder::build(const ProgramRequest& request)
   }
   std::map<std::string, bundle::UniformSlot> uniforms;
   for (const auto* r : {&vsReflection.value, &fsReflection.value})
-    for (const auto& u : r->uniforms) uniforms[u.name] = {u.name, u.type, u.arraySize};
+    for (const auto& u : r->uniforms) uniforms[u.name] = {u.name, u.type, u.arraySize, {}, 0};
   for (auto& [name, slot] : uniforms) program.uniforms.push_back(slot);
   program.values = request.values;
   out.value.vertexSpirv = std::move(vsPruned.value);

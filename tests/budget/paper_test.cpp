@@ -90,7 +90,7 @@ Report check(const std::string& name, const pipeline::CompileOutput& out, const 
         fs.branches, fs.loops, 100 * fs.mediumpShare());
     r.programs.push_back(checkProgram(c, profile));
   }
-  r.frame = frameCost(out.bundle.passes, out.bundle.targets, costs, profile);
+  r.frame = frameCost(out.bundle, costs, profile);
   for (const auto& row : r.frame.rows)
     std::printf("    pass %-24s x%.3f  %7.2f cycles/px  %6.2f samples/px\n", row.pass.c_str(),
                 row.scale, row.cyclesPerPixel, row.samplesPerPixel);

@@ -22,6 +22,7 @@ check "the message names variant, limit, profile, fix and saving" \
 check "the frame total is over too" "grep -q 'error: frame fragment cycles per pixel' '$work/heavy.err'"
 check "the table says OVER" "grep -q 'OVER BUDGET' '$work/heavy.txt'"
 check "markdown report written" "grep -q '^# Budget: over_budget.json' '$work/heavy.md'"
+check "over budget writes no bundle" "[[ ! -e '$work/heavy.bundle' ]] && grep -q 'heavy.bundle not written' '$work/heavy.err'"
 python3 - "$work/heavy.json" <<'PY' && echo "ok: json report" || fail=1
 import json, sys
 r = json.load(open(sys.argv[1]))
@@ -37,5 +38,6 @@ PY
 "$jcfc" compile "$root/configs/future.json" -o "$work/f.bundle" --profile no-such-profile >/dev/null 2>"$work/p.err"
 check "unknown profile is a usage error" "[[ $? -eq 2 ]] && grep -q 'no-such-profile' '$work/p.err'"
 "$jcfc" compile "$root/configs/future.json" -o "$work/f.bundle" --report "$work/r.txt" >/dev/null 2>"$work/r.err"
-check "report must be .json or .md" "[[ $? -eq 1 ]] && grep -q '.json or .md' '$work/r.err'"
+check "report must be .json or .md: a usage error before any output" \
+  "[[ $? -eq 2 ]] && grep -q '.json or .md' '$work/r.err' && [[ ! -e '$work/f.bundle' ]]"
 exit $fail

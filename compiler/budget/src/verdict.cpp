@@ -79,29 +79,25 @@ Verdict checkProgram(const ProgramCost& cost, const Profile& profile) {
   return v;
 }
 
-FrameCost frameCost(const std::vector<bundle::Pass>& passes,
-                    const std::vector<bundle::Target>& targets,
-                    const std::map<std::string, ProgramCost>& costs, const Profile& profile) {
+FrameCost frameCost(const bundle::Bundle& bundle, const std::map<std::string, ProgramCost>& costs,
+                    const Profile& profile) {
   FrameCost fc;
   const double outputPixels =
       static_cast<double>(profile.frame.referenceWidth) * profile.frame.referenceHeight;
-  auto targetScale = [&](const std::string& name) -> double {
-    for (const auto& t : targets)
-      if (t.name == name) {
-        if (t.fixedSize > 0) return static_cast<double>(t.fixedSize) * t.fixedSize / outputPixels;
-        const double d = t.sizeDivisor > 0 ? t.sizeDivisor : 1;
-        return 1.0 / (d * d);
-      }
-    return 1.0;  // "output" or unknown: output resolution
+  auto targetScale = [&](std::uint32_t index) -> double {
+    if (index >= bundle.targets.size()) return 1.0;
+    const bundle::Target& t = bundle.targets[index];
+    if (t.fixedSize > 0) return static_cast<double>(t.fixedSize) * t.fixedSize / outputPixels;
+    const double d = t.sizeDivisor > 0 ? t.sizeDivisor : 1;
+    return 1.0 / (d * d);
   };
-  for (const auto& p : passes) {
+  for (const auto& p : bundle.passes) {
     FramePassRow row;
     row.pass = p.name;
-    row.program = p.program;
+    row.program = p.program < bundle.programs.size() ? bundle.programs[p.program].name : "";
     row.kind = p.kind;
-    const std::string target = !p.colorTargets.empty()
-                                   ? p.colorTargets.front()
-                                   : (p.depthTarget.empty() ? "output" : p.depthTarget);
+    const std::uint32_t target =
+        !p.colorTargets.empty() ? p.colorTargets.front().target : p.depthTarget;
     switch (p.kind) {
       case bundle::PassKind::Fullscreen:
         row.scale = targetScale(target);
@@ -114,9 +110,9 @@ FrameCost frameCost(const std::vector<bundle::Pass>& passes,
         row.scale = targetScale(target) * profile.frame.surfaceOverdraw;
         break;
     }
-    auto c = costs.find(p.program);
+    auto c = costs.find(row.program);
     if (c == costs.end()) {
-      fc.missingPrograms.push_back(p.name + " (" + p.program + ")");
+      fc.missingPrograms.push_back(p.name + " (" + row.program + ")");
     } else {
       const StageCost& fs = c->second.fragment;
       row.programCycles = longestCycles(fs, profile.throughput);

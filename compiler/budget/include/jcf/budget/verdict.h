@@ -49,9 +49,8 @@ struct FrameCost {
 };
 
 // |costs| is keyed by program name (aliases included by the caller, or see costsByName).
-FrameCost frameCost(const std::vector<bundle::Pass>& passes,
-                    const std::vector<bundle::Target>& targets,
-                    const std::map<std::string, ProgramCost>& costs, const Profile& profile);
+FrameCost frameCost(const bundle::Bundle& bundle, const std::map<std::string, ProgramCost>& costs,
+                    const Profile& profile);
 
 Verdict checkFrame(const std::string& subject, const FrameCost& frame, const Profile& profile);
 

@@ -1,8 +1,9 @@
 #pragma once
 // The pass executor: runs a bundle's pass plan on an OpenGL ES 3.0 context. The plan comes from
 // the compiler; the renderer decides nothing the bundle already says. It owns the programs
-// (the shader provider), the render targets, and feeds per-frame uniforms from the camera
-// provider (camera.h) and the lights (movable lights can be changed between frames).
+// (the shader provider), the render targets, and feeds each per-frame uniform the value of its
+// declared meaning (frame_values.h: camera, lights; movable lights can be changed between
+// frames). It follows indices, roles and meanings; it never looks at a name.
 
 #include <GLES3/gl3.h>
 
@@ -15,6 +16,7 @@
 #include "jcf/bundle/bundle.h"
 #include "jcf/gles/program_cache.h"
 #include "jcf/render/camera.h"
+#include "jcf/render/frame_values.h"
 #include "jcf/render/scene.h"
 
 namespace jcf::render {
@@ -47,11 +49,13 @@ class Renderer {
   std::string render(const Scene& scene, bool timePasses = false);
   // The output image, RGBA8, top row first.
   std::vector<std::uint8_t> readOutput() const;
-  // Any colour target of the bundle by name ("output", "scene.color", "ssao.ao", ...), as it
-  // is after the last render(); empty (0 x 0) when there is no colour target of that name.
-  // For accuracy measurements and tests (tests/accuracy_post, tests/stability, bench/quality),
-  // not for drawing.
-  TargetImage readTarget(const std::string& name) const;
+  // Any colour target of the bundle by index (bundle::findTarget finds one by name), as it is
+  // after the last render(); empty (0 x 0) for a depth target or an index out of range. For
+  // accuracy measurements and tests (tests/accuracy_post, tests/stability, bench/quality), not
+  // for drawing.
+  TargetImage readTarget(std::uint32_t target) const;
+  // The output target (readOutput's pixels) as an image.
+  TargetImage readOutputImage() const { return readTarget(outputTarget_); }
   // Thin-lens camera jitter (jitterLens in camera.h) applied to every following frame until
   // changed; (0, 0) is the plain pinhole camera. For the depth-of-field reference only.
   void setLensJitter(float dx, float dy, float focusDistance);
@@ -72,24 +76,32 @@ class Renderer {
   struct Program {
     GLuint id = 0;
     const bundle::Program* info = nullptr;
-    std::map<std::string, GLint> locations;
+    std::vector<GLint> uniformLocations;  // parallel to info->uniforms
   };
   Renderer() = default;
   bool build(std::string& error);
-  GLint location(Program& p, const std::string& name);
-  void setFrameUniforms(Program& p, const bundle::Pass& pass, const FrameCamera& camera,
-                        const std::array<Mat4, 4>& lightViews,
-                        const std::array<Mat4, 4>& lightProjs);
-  void draw(const bundle::Pass& pass, const Scene& scene);
+  bool buildPrograms(std::string& error);
+  void buildTargets();
+  bool buildFramebuffers(std::string& error);
+  void buildGeometry();
+  GLuint samplerFor(const bundle::SamplerState& state);
+  void clearAttachments(const bundle::Pass& pass);
+  void setPassState(const bundle::Pass& pass);
+  void bindInputs(const bundle::Pass& pass, const Program& program, bool bind);
+  void setFrameUniforms(const Program& p, const bundle::Pass& pass, const FrameValues& frame);
+  void draw(const bundle::Pass& pass);
 
   bundle::Bundle bundle_;
   int width_ = 0, height_ = 0;
-  std::map<std::string, Texture> textures_;  // by target name, "output" included
-  std::map<std::string, Program> programs_;
-  std::vector<GLuint> framebuffers_;  // one per pass
-  GLuint atomVao_ = 0, connectorVao_ = 0, emptyVao_ = 0;
-  GLuint quadBuffer_ = 0, boxBuffer_ = 0, boxIndices_ = 0, atomInstances_ = 0,
-         connectorInstances_ = 0;
+  std::vector<Texture> textures_;  // parallel to bundle_.targets
+  std::vector<std::array<int, 2>> targetSizes_;
+  std::uint32_t outputTarget_ = bundle::kNoIndex;
+  std::vector<Program> programs_;     // parallel to bundle_.programs
+  std::vector<GLuint> framebuffers_;  // parallel to bundle_.passes
+  std::map<std::array<std::uint32_t, 3>, GLuint> samplers_;  // by (filter, wrap, compare)
+  std::map<bundle::DrawObject, GLuint> vaos_;
+  std::vector<GLuint> buffers_;
+  GLuint atomInstances_ = 0, connectorInstances_ = 0;
   std::size_t atomCount_ = 0, connectorCount_ = 0;
   std::vector<PassTiming> timings_;
   gles::ProgramBinaryCache* programCache_ = nullptr;

@@ -1,0 +1,102 @@
+#include "jcf/render/frame_values.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace jcf::render {
+namespace {
+
+using bundle::UniformMeaning;
+
+// Clip [-1, 1] -> texture [0, 1], depth pulled towards the light a little against acne.
+Mat4 shadowBias() {
+  return {0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, 0.5f, 0.5f, 0.5f - 0.0015f, 1};
+}
+
+std::vector<float> floats(const Mat4& m) { return {m.begin(), m.end()}; }
+
+const bundle::RuntimeLight* findLight(const std::vector<bundle::RuntimeLight>& lights,
+                                      std::uint32_t slot) {
+  for (const auto& l : lights)
+    if (l.slot == slot) return &l;
+  return nullptr;
+}
+
+LightView lightView(const bundle::RuntimeLight& light, const FrameCamera& camera) {
+  const std::array<float, 3> centre{camera.frame[0], camera.frame[1], camera.frame[2]};
+  float r = camera.frame[3] * 1.05f;
+  std::array<float, 3> p = light.position;
+  float len = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+  std::array<float, 3> up = std::abs(p[1]) > 0.99f * len ? std::array<float, 3>{1, 0, 0}
+                                                         : std::array<float, 3>{0, 1, 0};
+  LightView v;
+  if (light.kind == bundle::LightKind::Directional) {
+    std::array<float, 3> eye{centre[0] + p[0] / len * 2 * r, centre[1] + p[1] / len * 2 * r,
+                             centre[2] + p[2] / len * 2 * r};
+    v.view = lookAt(eye, centre, up);
+    v.projection = orthographic(r, r, r, 3 * r);
+  } else {
+    float distance = len * camera.frame[3];
+    std::array<float, 3> eye{centre[0] + p[0] * camera.frame[3], centre[1] + p[1] * camera.frame[3],
+                             centre[2] + p[2] * camera.frame[3]};
+    v.view = lookAt(eye, centre, up);
+    float tanHalf = std::tan(std::asin(std::min(0.999f, r / distance)));
+    v.projection = perspective(tanHalf, 1, std::max(distance - r, 1e-3f * distance), distance + r);
+  }
+  return v;
+}
+
+}  // namespace
+
+std::map<std::uint32_t, LightView> shadowLightViews(const std::vector<bundle::RuntimeLight>& lights,
+                                                    const FrameCamera& camera) {
+  std::map<std::uint32_t, LightView> out;
+  for (const auto& light : lights)
+    if (light.castsShadow) out[light.slot] = lightView(light, camera);
+  return out;
+}
+
+std::vector<float> uniformValue(const bundle::UniformSlot& uniform, const bundle::Pass& pass,
+                                const FrameValues& frame) {
+  const FrameCamera& camera = frame.camera;
+  const LightView* viewpoint = nullptr;
+  if (pass.lightSlot >= 0) {
+    auto it = frame.lightViews.find(static_cast<std::uint32_t>(pass.lightSlot));
+    if (it == frame.lightViews.end()) return {};
+    viewpoint = &it->second;
+  }
+  switch (uniform.meaning) {
+    case UniformMeaning::ModelView:
+      return floats(viewpoint ? multiply(viewpoint->view, camera.view) : camera.view);
+    case UniformMeaning::Projection:
+      return floats(viewpoint ? viewpoint->projection : camera.projection);
+    case UniformMeaning::MoleculeFrame:
+      return {camera.frame.begin(), camera.frame.end()};
+    case UniformMeaning::NearFar:
+      return {camera.nearPlane, camera.farPlane};
+    case UniformMeaning::ProjectionScale:
+      return {camera.projScale[0], camera.projScale[1]};
+    case UniformMeaning::TexelSize: {
+      if (uniform.argument >= frame.targetSizes.size()) return {};
+      const auto& size = frame.targetSizes[uniform.argument];
+      return {1.0f / static_cast<float>(size[0]), 1.0f / static_cast<float>(size[1])};
+    }
+    case UniformMeaning::LightPosition:
+    case UniformMeaning::LightColor: {
+      const bundle::RuntimeLight* light = findLight(frame.lights, uniform.argument);
+      if (!light) return {};
+      const auto& v = uniform.meaning == UniformMeaning::LightPosition ? light->position
+                                                                         : light->color;
+      return {v.begin(), v.end()};
+    }
+    case UniformMeaning::ShadowMatrix: {
+      auto it = frame.lightViews.find(uniform.argument);
+      if (it == frame.lightViews.end()) return {};
+      return floats(
+          multiply(shadowBias(), multiply(it->second.projection, it->second.view)));
+    }
+  }
+  return {};
+}
+
+}  // namespace jcf::render
