@@ -15,7 +15,6 @@
 #include "jcf/bundle/codec.h"
 #include "jcf/bundle/format.h"
 #include "jcf/bundle/validate.h"
-#include "section_reader.h"
 
 namespace jcf::bundle {
 namespace {
@@ -58,14 +57,46 @@ std::string truncated(const std::string& what, std::uint64_t needed, std::uint64
          ", file has " + n(fileSize);
 }
 
-struct Section {
-  format::Tag tag{};
-  std::size_t offset = 0;
-  std::size_t size = 0;
-  std::uint32_t crc = 0;
-};
+using Section = detail::SectionEntry;
 
 ReadResult failure(std::string error) { return ReadResult{std::nullopt, std::move(error)}; }
+
+// What a refused version's writer says about itself: the header's compiler version when it is
+// short, printable text that lies inside the file, else nothing (the header may be garbage).
+std::string writtenBy(Bytes file) {
+  constexpr std::uint32_t kMaxShown = 64;
+  const std::uint32_t length = loadU32(file, format::kHeaderVersionLength);
+  if (length == 0 || length > kMaxShown || length > file.size() - format::kHeaderVersionText) {
+    return {};
+  }
+  std::string text;
+  for (std::size_t i = 0; i < length; ++i) {
+    const std::uint8_t c = file[format::kHeaderVersionText + i];
+    if (c < 0x20 || c >= 0x7F) return {};
+    text += static_cast<char>(c);
+  }
+  return " (written by " + text + ")";
+}
+
+// Which jcfc writes this runtime's version: the build's own when the build says so.
+std::string matchingCompiler() {
+#ifdef JCF_VERSION
+  return std::string("jcfc ") + JCF_VERSION;
+#else
+  return "the jcfc that matches this runtime";
+#endif
+}
+
+// A bundle of another format version: both versions and what to do about it.
+std::string versionRefusal(Bytes file, std::uint32_t version) {
+  const std::string head = "bundle format version " + n(version) + writtenBy(file) + " is ";
+  const std::string ours = " than this runtime's version " + n(kFormatVersion);
+  if (version < kFormatVersion) {
+    return head + "older" + ours + ": recompile the JCF with " + matchingCompiler();
+  }
+  return head + "newer" + ours +
+         ": update the runtime or compile with a jcfc that writes version " + n(kFormatVersion);
+}
 
 // Header and section table; on success `sections` holds the validated table.
 std::string readContainer(Bytes file, std::string& headerVersion,
@@ -87,16 +118,13 @@ std::string readContainer(Bytes file, std::string& headerVersion,
     return truncated("header", format::kHeaderFixedSize, 0, size);
   }
   const std::uint32_t version = loadU32(file, format::kHeaderFormatVersion);
-  if (version != kFormatVersion) {
-    return "unsupported format version " + n(version) + "; this runtime reads version " +
-           n(kFormatVersion);
-  }
+  if (version != kFormatVersion) return versionRefusal(file, version);
   const std::uint32_t headerSize = loadU32(file, format::kHeaderSize);
   const std::uint32_t count = loadU32(file, format::kHeaderSectionCount);
   const std::uint32_t flags = loadU32(file, format::kHeaderFlags);
   if (flags != 0) {
     return "unsupported header flags " + hex32(flags) + " at offset " + n(format::kHeaderFlags) +
-           " (version 1 defines none)";
+           " (version " + n(kFormatVersion) + " defines none)";
   }
   const std::uint32_t versionLength = loadU32(file, format::kHeaderVersionLength);
   if (versionLength > size - format::kHeaderFixedSize) {
@@ -213,18 +241,8 @@ ReadResult readBundle(std::span<const std::uint8_t> file) {
   }
 
   Bundle b;
-  for (std::size_t k = 0; k < known.size(); ++k) {
-    const Section& s = *known[k];
-    detail::SectionReader r(file.subspan(s.offset, s.size), s.offset, tagText(s.tag));
-    const format::Tag& tag = s.tag;
-    if (tag == format::kMeta) detail::decodeMeta(r, b);
-    if (tag == format::kCamera) detail::decodeCamera(r, b.camera);
-    if (tag == format::kLights) detail::decodeLights(r, b.lights);
-    if (tag == format::kTargets) detail::decodeTargets(r, b.targets);
-    if (tag == format::kPrograms) detail::decodePrograms(r, b.programs);
-    if (tag == format::kPasses) detail::decodePasses(r, b.passes);
-    if (tag == format::kNoise) detail::decodeNoise(r, b);
-    if (r.failed()) return failure(r.error());
+  if (std::string e = detail::decodeSections(file, sections, b); !e.empty()) {
+    return failure(std::move(e));
   }
 
   if (b.compilerVersion != headerVersion) {

@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "jcf/bundle/fields.h"
+
 namespace jcf::bundle::detail {
 
 class SectionReader {
@@ -24,7 +26,7 @@ class SectionReader {
   std::size_t remaining() const { return data_.size() - pos_; }
   std::size_t fileOffset() const { return base_ + pos_; }
 
-  // What is being decoded, e.g. "program 2 'ssao' attribute 1"; a stack of parts.
+  // What is being decoded, e.g. "programs[2] 'ssao': attributes[1]"; a stack of parts.
   class Scope {
    public:
     Scope(SectionReader& r, std::string part) : r_(r) { r_.context_.push_back(std::move(part)); }
@@ -35,6 +37,11 @@ class SectionReader {
    private:
     SectionReader& r_;
   };
+
+  // Adds to the innermost part, e.g. the element's name once it has been read.
+  void label(std::string_view text) {
+    if (!context_.empty()) context_.back() += text;
+  }
 
   void fail(const std::string& message) {
     if (failed()) return;
@@ -69,18 +76,18 @@ class SectionReader {
     return v == 1;
   }
 
-  // An enum stored as u32 whose valid values are [lo, hi].
-  template <class E>
-  E enumeration(std::string_view field, std::string_view typeName, std::uint32_t lo,
-                std::uint32_t hi) {
+  // An enum stored as u32; valid values are those EnumTraits<E> lists.
+  template <BundleEnum E>
+  E enumeration(std::string_view field) {
     std::size_t at = fileOffset();
     std::uint32_t v = u32(field);
-    if (failed()) return static_cast<E>(lo);
-    if (v < lo || v > hi) {
+    const E fallback = EnumTraits<E>::values[0].value;
+    if (failed()) return fallback;
+    if (!isValid(static_cast<E>(v))) {
       fail("field '" + std::string(field) + "' at offset " + std::to_string(at) + ": " +
-           std::string(typeName) + " value " + std::to_string(v) + " is out of range [" +
-           std::to_string(lo) + ", " + std::to_string(hi) + "]");
-      return static_cast<E>(lo);
+           std::string(EnumTraits<E>::name) + " value " + std::to_string(v) + " is not one of " +
+           validValues<E>());
+      return fallback;
     }
     return static_cast<E>(v);
   }

@@ -1,16 +1,20 @@
-// validateBundle: cross-references and value shapes. Messages name the element by index and name.
+// validateBundle: enum values (generically, from the field lists), then cross-references and
+// value shapes. Messages name the element by index and name.
 #include "jcf/bundle/validate.h"
 
+#include <concepts>
 #include <cstdint>
 #include <set>
 #include <string>
+#include <string_view>
 
-#include "jcf/bundle/format.h"
+#include "jcf/bundle/fields.h"
 
 namespace jcf::bundle {
 namespace {
 
 std::string q(const std::string& s) { return "'" + s + "'"; }
+std::string n(std::uint64_t v) { return std::to_string(v); }
 
 std::uint64_t components(ValueType t) {
   switch (t) {
@@ -29,10 +33,212 @@ std::uint64_t components(ValueType t) {
   return 0;
 }
 
-template <class E>
-bool inRange(E e, std::uint32_t lo, std::uint32_t hi) {
-  auto v = static_cast<std::uint32_t>(e);
-  return v >= lo && v <= hi;
+// Finds the first enum field holding a value its EnumTraits do not list; the path is the
+// firstDifference spelling, e.g. "passes[2].kind".
+class EnumCheck {
+ public:
+  std::string error;
+
+  template <class Fields>
+  void section(const format::Tag&, Fields&& fields) {
+    fields(*this);
+  }
+
+  template <class T>
+  void operator()(std::string_view name, const T& value) {
+    if (!error.empty()) return;
+    const std::string saved = path_;
+    path_ = path_.empty() ? std::string(name) : path_ + "." + std::string(name);
+    check(value);
+    path_ = saved;
+  }
+
+ private:
+  template <class T>
+  void check(const T& v) {
+    if constexpr (BundleEnum<T>) {
+      if (!isValid(v)) {
+        error = path_ + ": " + std::string(EnumTraits<T>::name) + " value " +
+                n(static_cast<std::uint32_t>(v)) + " is not one of " + validValues<T>();
+      }
+    } else if constexpr (Record<T>) {
+      visitFields(*this, v);
+    } else if constexpr (Vector<T> || FixedArray<T>) {
+      // Only containers of records or enums can hold an enum; skip floats and bytes.
+      using E = typename T::value_type;
+      if constexpr (Record<E> || BundleEnum<E>) {
+        const std::string base = path_;
+        for (std::size_t i = 0; i < v.size() && error.empty(); ++i) {
+          path_ = base + "[" + n(i) + "]";
+          check(v[i]);
+        }
+        path_ = base;
+      }
+    }
+  }
+
+  std::string path_;
+};
+
+const RuntimeLight* lightInSlot(const Bundle& b, std::int64_t slot) {
+  for (const RuntimeLight& l : b.lights) {
+    if (slot >= 0 && l.slot == slot) return &l;
+  }
+  return nullptr;
+}
+
+std::string validateLights(const Bundle& b) {
+  std::set<std::uint32_t> slots;
+  for (std::size_t i = 0; i < b.lights.size(); ++i) {
+    if (!slots.insert(b.lights[i].slot).second) {
+      return "light " + n(i) + ": slot " + n(b.lights[i].slot) + " is used by an earlier light";
+    }
+  }
+  return {};
+}
+
+std::string validateTargets(const Bundle& b) {
+  std::set<std::string> names;
+  std::size_t outputs = 0;
+  for (std::size_t i = 0; i < b.targets.size(); ++i) {
+    const Target& t = b.targets[i];
+    const std::string where = "target " + n(i) + " " + q(t.name);
+    if (t.name.empty()) return where + ": empty name";
+    if (!names.insert(t.name).second) return where + ": duplicate target name";
+    if (t.sizeDivisor == 0) return where + ": sizeDivisor must be at least 1";
+    if (t.fixedSize > 16384) return where + ": fixedSize over 16384";
+    if (t.role == TargetRole::Output) {
+      ++outputs;
+      if (outputs > 1) return where + ": a second target with role output (one is allowed)";
+      if (t.format != TargetFormat::Rgba8 || t.sizeDivisor != 1 || t.fixedSize != 0) {
+        return where + ": the output must be rgba8 at sizeDivisor 1 and fixedSize 0";
+      }
+    }
+    if (t.role == TargetRole::NoiseData) {
+      if (t.format != TargetFormat::Rgba8 || t.fixedSize != b.noiseSize) {
+        return where + ": a noise target must be rgba8 with fixedSize " + n(b.noiseSize) +
+               " (noiseSize), not " + std::string(spelling(t.format)) + " with fixedSize " +
+               n(t.fixedSize);
+      }
+    }
+  }
+  if (outputs == 0) return "no target has role output (exactly one must)";
+  const std::uint64_t noiseBytes = std::uint64_t{b.noiseSize} * b.noiseSize * 4u;
+  if (b.noiseTexture.size() != noiseBytes) {
+    return "noise texture has " + n(b.noiseTexture.size()) + " bytes, noiseSize " + n(b.noiseSize) +
+           " needs " + n(noiseBytes) + " (RGBA8)";
+  }
+  return {};
+}
+
+// The target index or light slot a uniform's meaning names.
+std::string validateArgument(const Bundle& b, const UniformSlot& u, const std::string& where) {
+  switch (u.meaning) {
+    case UniformMeaning::TexelSize:
+      if (u.argument >= b.targets.size()) {
+        return where + ": texel-size of target " + n(u.argument) + ", the bundle has " +
+               n(b.targets.size());
+      }
+      return {};
+    case UniformMeaning::LightPosition:
+    case UniformMeaning::LightColor: {
+      const RuntimeLight* l = lightInSlot(b, u.argument);
+      if (l == nullptr || !l->movable) {
+        return where + ": " + std::string(spelling(u.meaning)) + " of light slot " + n(u.argument) +
+               ", which no movable light has";
+      }
+      return {};
+    }
+    case UniformMeaning::ShadowMatrix: {
+      const RuntimeLight* l = lightInSlot(b, u.argument);
+      if (l == nullptr || !l->castsShadow) {
+        return where + ": shadow-matrix of light slot " + n(u.argument) +
+               ", which no shadow-casting light has";
+      }
+      return {};
+    }
+    default:
+      if (u.argument != 0) {
+        return where + ": " + std::string(spelling(u.meaning)) + " takes no argument, has " +
+               n(u.argument);
+      }
+      return {};
+  }
+}
+
+std::string validatePrograms(const Bundle& b) {
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < b.programs.size(); ++i) {
+    const Program& p = b.programs[i];
+    const std::string where = "program " + n(i) + " " + q(p.name);
+    if (p.name.empty()) return where + ": empty name";
+    if (!names.insert(p.name).second) return where + ": duplicate program name";
+    for (std::size_t k = 0; k < p.uniforms.size(); ++k) {
+      const std::string uw = where + " uniform " + n(k) + " " + q(p.uniforms[k].name);
+      if (std::string e = validateArgument(b, p.uniforms[k], uw); !e.empty()) return e;
+    }
+    for (std::size_t k = 0; k < p.values.size(); ++k) {
+      const UniformValue& v = p.values[k];
+      const std::string vw = where + " value " + n(k) + " " + q(v.name);
+      if (v.arraySize == 0) return vw + ": arraySize must be at least 1";
+      const std::uint64_t expected = std::uint64_t{v.arraySize} * components(v.type);
+      if (v.data.size() != expected) {
+        return vw + ": has " + n(v.data.size()) + " floats, arraySize " + n(v.arraySize) +
+               " of its type needs " + n(expected);
+      }
+    }
+  }
+  return {};
+}
+
+std::string validatePass(const Bundle& b, std::size_t i) {
+  const Pass& p = b.passes[i];
+  const std::string where = "pass " + n(i) + " " + q(p.name);
+  if (p.program >= b.programs.size()) {
+    return where + ": names program " + n(p.program) + ", the bundle has " + n(b.programs.size());
+  }
+  const Program& program = b.programs[p.program];
+  for (std::size_t k = 0; k < p.colorTargets.size(); ++k) {
+    if (p.colorTargets[k].target >= b.targets.size()) {
+      return where + ": colour attachment " + n(k) + " names target " +
+             n(p.colorTargets[k].target) + ", the bundle has " + n(b.targets.size());
+    }
+  }
+  if (p.depthTarget != kNoIndex && p.depthTarget >= b.targets.size()) {
+    return where + ": depth target " + n(p.depthTarget) + ", the bundle has " +
+           n(b.targets.size()) + " (" + n(kNoIndex) + " for none)";
+  }
+  for (std::size_t k = 0; k < p.inputs.size(); ++k) {
+    const PassInput& in = p.inputs[k];
+    if (in.sampler >= program.samplers.size()) {
+      return where + ": input " + n(k) + " names sampler " + n(in.sampler) + ", program " +
+             q(program.name) + " has " + n(program.samplers.size());
+    }
+    if (in.target >= b.targets.size()) {
+      return where + ": input " + n(k) + " names target " + n(in.target) + ", the bundle has " +
+             n(b.targets.size());
+    }
+  }
+  if (p.lightSlot < -1) return where + ": lightSlot " + std::to_string(p.lightSlot) + " < -1";
+  if (p.kind == PassKind::Shadow) {
+    const RuntimeLight* l = lightInSlot(b, p.lightSlot);
+    if (l == nullptr || !l->castsShadow) {
+      return where + ": shadow pass for light slot " + std::to_string(p.lightSlot) +
+             ", which no shadow-casting light has";
+    }
+  }
+  return {};
+}
+
+std::string validatePasses(const Bundle& b) {
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < b.passes.size(); ++i) {
+    const std::string& name = b.passes[i].name;
+    if (name.empty()) return "pass " + n(i) + " '': empty name";
+    if (!names.insert(name).second) return "pass " + n(i) + " " + q(name) + ": duplicate pass name";
+    if (std::string e = validatePass(b, i); !e.empty()) return e;
+  }
+  return {};
 }
 
 }  // namespace
@@ -41,102 +247,11 @@ std::string validateBundle(const Bundle& b) {
   if (b.sourceName.find_first_of("/\\") != std::string::npos) {
     return "sourceName " + q(b.sourceName) + " must be a file name without directories";
   }
-
-  std::set<std::uint32_t> slots;
-  for (std::size_t i = 0; i < b.lights.size(); ++i) {
-    const RuntimeLight& l = b.lights[i];
-    std::string where = "light " + std::to_string(i);
-    if (!inRange(l.kind, 0, 1)) return where + ": bad LightKind";
-    if (!slots.insert(l.slot).second) {
-      return where + ": slot " + std::to_string(l.slot) + " is used by an earlier light";
-    }
-  }
-
-  std::set<std::string> targets;
-  for (std::size_t i = 0; i < b.targets.size(); ++i) {
-    const Target& t = b.targets[i];
-    std::string where = "target " + std::to_string(i) + " " + q(t.name);
-    if (t.name.empty()) return where + ": empty name";
-    if (t.name == format::kOutputTarget) return where + ": 'output' is reserved";
-    if (!targets.insert(t.name).second) return where + ": duplicate target name";
-    if (!inRange(t.format, 1, 4)) return where + ": bad TargetFormat";
-    if (t.sizeDivisor == 0) return where + ": sizeDivisor must be at least 1";
-    if (t.fixedSize > 16384) return where + ": fixedSize over 16384";
-  }
-
-  std::set<std::string> programs;
-  for (std::size_t i = 0; i < b.programs.size(); ++i) {
-    const Program& p = b.programs[i];
-    std::string where = "program " + std::to_string(i) + " " + q(p.name);
-    if (p.name.empty()) return where + ": empty name";
-    if (!programs.insert(p.name).second) return where + ": duplicate program name";
-    for (std::size_t k = 0; k < p.values.size(); ++k) {
-      const UniformValue& v = p.values[k];
-      std::string vw = where + " value " + std::to_string(k) + " " + q(v.name);
-      if (!inRange(v.type, 1, 6)) return vw + ": bad ValueType";
-      if (v.arraySize == 0) return vw + ": arraySize must be at least 1";
-      std::uint64_t expected = std::uint64_t{v.arraySize} * components(v.type);
-      if (v.data.size() != expected) {
-        return vw + ": has " + std::to_string(v.data.size()) + " floats, arraySize " +
-               std::to_string(v.arraySize) + " of its type needs " + std::to_string(expected);
-      }
-    }
-  }
-
-  auto findProgram = [&](const std::string& name) -> const Program* {
-    for (const Program& p : b.programs) {
-      if (p.name == name) return &p;
-    }
-    return nullptr;
-  };
-  auto isTargetOrOutput = [&](const std::string& name) {
-    return name == format::kOutputTarget || targets.count(name) != 0;
-  };
-
-  for (std::size_t i = 0; i < b.passes.size(); ++i) {
-    const Pass& p = b.passes[i];
-    std::string where = "pass " + std::to_string(i) + " " + q(p.name);
-    if (p.name.empty()) return where + ": empty name";
-    if (!inRange(p.kind, 1, 4)) return where + ": bad PassKind";
-    if (!inRange(p.cull, 0, 2)) return where + ": bad CullMode";
-    const Program* program = findProgram(p.program);
-    if (program == nullptr) return where + " names unknown program " + q(p.program);
-    for (const std::string& t : p.colorTargets) {
-      if (!isTargetOrOutput(t)) return where + " names unknown color target " + q(t);
-    }
-    if (!p.depthTarget.empty() && !isTargetOrOutput(p.depthTarget)) {
-      return where + " names unknown depth target " + q(p.depthTarget);
-    }
-    for (const PassInput& in : p.inputs) {
-      if (targets.count(in.target) == 0) {
-        return where + " reads unknown target " + q(in.target) +
-               (in.target == format::kOutputTarget ? " (the output cannot be sampled)" : "");
-      }
-      bool found = false;
-      for (const SamplerBinding& s : program->samplers) found = found || s.name == in.sampler;
-      if (!found) {
-        return where + " binds " + q(in.target) + " to sampler " + q(in.sampler) +
-               ", which program " + q(p.program) + " does not have";
-      }
-    }
-    if (p.lightSlot < -1) return where + ": lightSlot " + std::to_string(p.lightSlot) + " < -1";
-    if (p.kind == PassKind::Shadow) {
-      bool found = false;
-      for (const RuntimeLight& l : b.lights) {
-        found = found || (p.lightSlot >= 0 && l.slot == static_cast<std::uint32_t>(p.lightSlot) &&
-                          l.castsShadow);
-      }
-      if (!found) {
-        return where + ": shadow pass for light slot " + std::to_string(p.lightSlot) +
-               ", which no shadow-casting light has";
-      }
-    }
-  }
-
-  std::uint64_t noiseBytes = std::uint64_t{b.noiseSize} * b.noiseSize * 4u;
-  if (b.noiseTexture.size() != noiseBytes) {
-    return "noise texture has " + std::to_string(b.noiseTexture.size()) + " bytes, noiseSize " +
-           std::to_string(b.noiseSize) + " needs " + std::to_string(noiseBytes) + " (RGBA8)";
+  EnumCheck enums;
+  visitSections(enums, b);
+  if (!enums.error.empty()) return enums.error;
+  for (auto check : {validateLights, validateTargets, validatePrograms, validatePasses}) {
+    if (std::string e = check(b); !e.empty()) return e;
   }
   return {};
 }

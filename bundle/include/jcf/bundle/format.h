@@ -32,12 +32,10 @@ inline constexpr Tag kPrograms{'P', 'R', 'O', 'G'};
 inline constexpr Tag kPasses{'P', 'A', 'S', 'S'};
 inline constexpr Tag kNoise{'N', 'O', 'I', 'S'};
 
-// Every section this version writes, in the order it writes them; all are required.
+// Every section this version writes, in the order it writes them (visitSections in fields.h);
+// all are required.
 inline constexpr std::array<Tag, 7> kRequiredSections{kMeta,     kCamera, kLights, kTargets,
                                                       kPrograms, kPasses, kNoise};
-
-// The pseudo-target naming the default framebuffer.
-inline constexpr const char* kOutputTarget = "output";
 
 constexpr std::size_t alignUp(std::size_t n) {
   return (n + kAlignment - 1) / kAlignment * kAlignment;
