@@ -12,12 +12,15 @@ if(COMMAND jcf_project_warnings)
   jcf_project_warnings(bundle_test_support)
 endif()
 
-add_executable(bundle_tests checksum_test.cpp codec_test.cpp corruption_test.cpp)
+add_executable(bundle_tests checksum_test.cpp codec_test.cpp corruption_test.cpp fields_test.cpp)
 target_link_libraries(bundle_tests PRIVATE bundle_test_support GTest::gtest_main)
+# The version-refusal tests expect the jcfc version the library names.
+target_compile_definitions(bundle_tests PRIVATE JCF_VERSION="${PROJECT_VERSION}")
 if(COMMAND jcf_project_warnings)
   jcf_project_warnings(bundle_tests)
 endif()
-gtest_discover_tests(bundle_tests DISCOVERY_TIMEOUT 60)
+# The prefix makes `ctest -R bundle` select these too.
+gtest_discover_tests(bundle_tests TEST_PREFIX "bundle." DISCOVERY_TIMEOUT 60)
 
 # The seed corpus is written at test time by bundle_seed_writer (a ctest fixture), so it always
 # matches the current format version.

@@ -33,7 +33,18 @@ void expectRoundTrip(const Bundle& b) {
 
 TEST(BundleCodec, RoundTripFullBundle) { expectRoundTrip(fullBundle()); }
 TEST(BundleCodec, RoundTripSmallBundle) { expectRoundTrip(smallBundle()); }
-TEST(BundleCodec, RoundTripDefaultBundle) { expectRoundTrip(Bundle{}); }
+TEST(BundleCodec, RoundTripMinimalBundle) {
+  // The least a valid bundle holds: its output target.
+  Bundle b;
+  b.targets.push_back({"output", TargetFormat::Rgba8, TargetRole::Output, 1, 0});
+  expectRoundTrip(b);
+}
+
+TEST(BundleCodec, DefaultBundleWritesButHasNoOutput) {
+  std::vector<std::uint8_t> bytes = writeBundle(Bundle{});
+  ASSERT_FALSE(bytes.empty());
+  EXPECT_EQ(readBundle(bytes).error, "no target has role output (exactly one must)");
+}
 
 TEST(BundleCodec, RoundTripKeepsFloatBitPatterns) {
   Bundle b = smallBundle();
@@ -74,7 +85,17 @@ TEST(BundleCodec, FirstDifferenceFindsEachKindOfChange) {
   EXPECT_EQ(differs([](Bundle& b) { b.programs[2].values[1].data[3] = 7; }).value_or(""),
             "programs[2].values[1].data[3]: 0 (0x00000000) vs 7 (0x40E00000)");
   EXPECT_EQ(differs([](Bundle& b) { b.passes[4].inputs.clear(); }).value_or(""),
-            "passes[4].inputs.size(): 1 vs 0");
+            "passes[4].inputs.size(): 2 vs 0");
+  EXPECT_EQ(differs([](Bundle& b) { b.passes[2].inputs[0].target = 4; }).value_or(""),
+            "passes[2].inputs[0].target: 0 vs 4");
+  EXPECT_EQ(differs([](Bundle& b) {
+              b.passes[2].inputs[1].state.compare = DepthCompare::None;
+            }).value_or(""),
+            "passes[2].inputs[1].state.compare: 1 (less-or-equal) vs 0 (none)");
+  EXPECT_EQ(differs([](Bundle& b) { b.passes[5].depthTarget = 3; }).value_or(""),
+            "passes[5].depthTarget: 4294967295 vs 3");
+  EXPECT_EQ(differs([](Bundle& b) { b.targets[6].role = TargetRole::Rendered; }).value_or(""),
+            "targets[6].role: 2 (output) vs 1 (rendered)");
   EXPECT_EQ(differs([](Bundle& b) { b.passes[0].depthTest = false; }).value_or(""),
             "passes[0].depthTest: true vs false");
   EXPECT_EQ(differs([](Bundle& b) { b.noiseTexture[63] ^= 1; }).value_or("").substr(0, 16),
@@ -95,12 +116,12 @@ TEST(BundleCodec, DeterministicBytes) {
 }
 
 TEST(BundleCodec, GoldenHeader) {
-  // magic | version 1 | header size 72 | 7 sections | flags 0 | version length 8 | "jcfc 1.0"
+  // magic | version 2 | header size 72 | 7 sections | flags 0 | version length 8 | "jcfc 1.0"
   // | first 28 bytes of SHA-256("abc").
   std::vector<std::uint8_t> bytes = writeBundle(smallBundle());
   EXPECT_EQ(jcf::bundle::testing::hex(bytes, 64),
             "4a4346424e444c00"
-            "01000000"
+            "02000000"
             "48000000"
             "07000000"
             "00000000"
@@ -111,6 +132,40 @@ TEST(BundleCodec, GoldenHeader) {
   EXPECT_EQ(jcf::bundle::testing::hex(
                 std::vector<std::uint8_t>(bytes.begin() + 72, bytes.begin() + 80), 8),
             "4d455441b8000000");
+}
+
+// The payload bytes of a section, written out by hand from docs/bundle.md.
+std::string sectionHex(const std::vector<std::uint8_t>& bytes, const char* tag) {
+  auto s = jcf::bundle::testing::findSection(bytes, tag);
+  if (!s) return "missing";
+  return jcf::bundle::testing::hex(
+      std::vector<std::uint8_t>(bytes.begin() + long(s->offset),
+                                bytes.begin() + long(s->offset + s->size)),
+      s->size);
+}
+
+TEST(BundleCodec, GoldenTargetsAndPasses) {
+  std::vector<std::uint8_t> bytes = writeBundle(smallBundle());
+  EXPECT_EQ(sectionHex(bytes, "TRGT"),
+            "02000000"                            // 2 targets
+            "02000000616f"                        // "ao"
+            "04000000010000000200000000000000"    // r8, rendered, divisor 2, fixed 0
+            "060000006f7574707574"                // "output"
+            "01000000020000000100000000000000");  // rgba8, output, divisor 1, fixed 0
+  EXPECT_EQ(sectionHex(bytes, "PASS"),
+            "01000000"                  // 1 pass
+            "04000000706f7374"          // "post"
+            "04000000"                  // kind fullscreen
+            "00000000"                  // program 0
+            "00000000"                  // object fullscreen triangle
+            "010000000100000001000000"  // 1 colour target: target 1, background
+            "ffffffff"                  // depthTarget kNoIndex
+            "01000000"                  // 1 input:
+            "0000000000000000"          //   sampler 0, target 0
+            "010000000000000000000000"  //   linear, clamp-to-edge, no compare
+            "000101"                    // clearDepth, depthTest, depthWrite
+            "01000000"                  // cull back
+            "ffffffff");                // lightSlot -1
 }
 
 TEST(BundleCodec, SectionsAreAlignedAndPaddingIsZero) {

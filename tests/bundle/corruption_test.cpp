@@ -7,6 +7,7 @@
 
 #include "jcf/bundle/codec.h"
 #include "jcf/bundle/format.h"
+#include "jcf/bundle/validate.h"
 #include "samples.h"
 #include "support.h"
 
@@ -69,10 +70,29 @@ TEST(BundleCorruption, WrongMagic) {
   EXPECT_ERROR(bad, "bad magic: not a jcf bundle (expected \"JCFBNDL\\0\", got \"JCFXNDL\\x00\")");
 }
 
-TEST(BundleCorruption, WrongVersion) {
+TEST(BundleCorruption, OlderVersionIsRefusedWithTheFix) {
+  Bytes old = writeBundle(smallBundle());
+  storeU32(old, format::kHeaderFormatVersion, 1);
+  EXPECT_EQ(errorOf(old),
+            "bundle format version 1 (written by jcfc 1.0) is older than this runtime's version 2: "
+            "recompile the JCF with jcfc " JCF_VERSION);
+}
+
+TEST(BundleCorruption, NewerVersionIsRefusedWithTheFix) {
+  Bytes newer = writeBundle(smallBundle());
+  storeU32(newer, format::kHeaderFormatVersion, 3);
+  EXPECT_EQ(errorOf(newer),
+            "bundle format version 3 (written by jcfc 1.0) is newer than this runtime's version 2: "
+            "update the runtime or compile with a jcfc that writes version 2");
+}
+
+TEST(BundleCorruption, RefusedVersionShowsOnlyPrintableCompilerText) {
   Bytes bad = writeBundle(smallBundle());
-  storeU32(bad, format::kHeaderFormatVersion, 2);
-  EXPECT_ERROR(bad, "unsupported format version 2; this runtime reads version 1");
+  storeU32(bad, format::kHeaderFormatVersion, 3);
+  bad[format::kHeaderVersionText + 2] = 0x07;  // a control byte in "jcfc 1.0"
+  EXPECT_EQ(errorOf(bad).substr(0, 34), "bundle format version 3 is newer t");
+  storeU32(bad, format::kHeaderVersionLength, 0xFFFFFFFFu);  // and a length past the file
+  EXPECT_EQ(errorOf(bad).substr(0, 34), "bundle format version 3 is newer t");
 }
 
 TEST(BundleCorruption, NonzeroFlags) {
@@ -186,9 +206,9 @@ TEST(BundleCorruption, BadEnumValue) {
   ASSERT_EQ(loadU32(bad, formatAt), 4u);  // R8
   storeU32(bad, formatAt, 99);
   fixupChecksums(bad);
-  EXPECT_ERROR(bad, "section TRGT: target 0: 'ao': field 'format' at offset " +
-                        std::to_string(formatAt) +
-                        ": TargetFormat value 99 is out of range [1, 4]");
+  EXPECT_ERROR(
+      bad, "section TRGT: targets[0] 'ao': field 'format' at offset " + std::to_string(formatAt) +
+               ": TargetFormat value 99 is not one of 1 rgba8, 2 rgba16f, 3 depth24, 4 r8");
 }
 
 TEST(BundleCorruption, BoolByteOfTwo) {
@@ -196,48 +216,148 @@ TEST(BundleCorruption, BoolByteOfTwo) {
   SectionSpan camr = section(bad, "CAMR");
   bad[camr.offset] = 2;  // orthographic
   fixupChecksums(bad);
-  EXPECT_ERROR(bad, "section CAMR: bool field 'orthographic' at offset " +
+  EXPECT_ERROR(bad, "section CAMR: camera: bool field 'orthographic' at offset " +
                         std::to_string(camr.offset) + " is 2 (must be 0 or 1)");
 }
 
-TEST(BundleCorruption, PassNamesMissingProgram) {
-  Bundle b = smallBundle();
-  b.passes[0].program = "x";
-  EXPECT_ERROR(writeBundle(b), "pass 0 'post' names unknown program 'x'");
+TEST(BundleCorruption, HugeCountOfNestedElements) {
+  // PASS: count, then pass 0: name "post", kind, program, object, then the colour target count.
+  Bytes bad = writeBundle(smallBundle());
+  SectionSpan pass = section(bad, "PASS");
+  std::size_t countAt = pass.offset + 4 + 4 + 4 + 4 + 4 + 4;
+  ASSERT_EQ(loadU32(bad, countAt), 1u);
+  storeU32(bad, countAt, 1000000);
+  fixupChecksums(bad);
+  EXPECT_ERROR(bad, "section PASS: passes[0] 'post': count 1000000 of 'colorTargets' at offset " +
+                        std::to_string(countAt) + " needs at least 8000000 bytes");
 }
 
-TEST(BundleCorruption, PassNamesMissingTargets) {
-  Bundle b = smallBundle();
-  b.passes[0].colorTargets = {"output", "nope"};
-  EXPECT_ERROR(writeBundle(b), "pass 0 'post' names unknown color target 'nope'");
-  b = smallBundle();
-  b.passes[0].depthTarget = "deep";
-  EXPECT_ERROR(writeBundle(b), "pass 0 'post' names unknown depth target 'deep'");
-  b = smallBundle();
-  b.passes[0].inputs[0].target = "output";
-  EXPECT_ERROR(writeBundle(b), "pass 0 'post' reads unknown target 'output' (the output cannot");
-  b = smallBundle();
-  b.passes[0].inputs[0].sampler = "uOther";
-  EXPECT_ERROR(writeBundle(b), "binds 'ao' to sampler 'uOther', which program 'post' does not");
+TEST(BundleCorruption, BadNestedEnumValue) {
+  // The input's sampler state follows its sampler and target indices; filter comes first.
+  Bytes bad = writeBundle(smallBundle());
+  SectionSpan pass = section(bad, "PASS");
+  std::size_t filterAt = pass.offset + 4 + 8 + 4 + 4 + 4 + 4 + 8 + 4 + 4 + 8;
+  ASSERT_EQ(loadU32(bad, filterAt), 1u);  // linear
+  storeU32(bad, filterAt, 5);
+  fixupChecksums(bad);
+  EXPECT_ERROR(bad, "section PASS: passes[0] 'post': inputs[0]: state: field 'filter' at offset " +
+                        std::to_string(filterAt) +
+                        ": Filter value 5 is not one of 0 nearest, 1 linear");
 }
 
-TEST(BundleCorruption, SemanticErrors) {
+TEST(BundleValidation, IndicesOutOfRange) {
+  Bundle b = smallBundle();
+  b.passes[0].program = 1;
+  EXPECT_ERROR(writeBundle(b), "pass 0 'post': names program 1, the bundle has 1");
+  b = smallBundle();
+  b.passes[0].colorTargets.push_back({2, ColorClear::Keep});
+  EXPECT_ERROR(writeBundle(b),
+               "pass 0 'post': colour attachment 1 names target 2, the bundle has 2");
+  b = smallBundle();
+  b.passes[0].depthTarget = 2;
+  EXPECT_ERROR(writeBundle(b), "pass 0 'post': depth target 2, the bundle has 2 (4294967295 for");
+  b = smallBundle();
+  b.passes[0].inputs[0].target = 9;
+  EXPECT_ERROR(writeBundle(b), "pass 0 'post': input 0 names target 9, the bundle has 2");
+  b = smallBundle();
+  b.passes[0].inputs.push_back({4, 0, {}});
+  EXPECT_ERROR(writeBundle(b), "pass 0 'post': input 1 names sampler 4, program 'post' has 1");
+}
+
+TEST(BundleValidation, Names) {
   Bundle b = smallBundle();
   b.targets.push_back(b.targets[0]);
-  EXPECT_ERROR(writeBundle(b), "target 1 'ao': duplicate target name");
+  EXPECT_ERROR(writeBundle(b), "target 2 'ao': duplicate target name");
   b = smallBundle();
-  b.targets[0].name = "output";
-  EXPECT_ERROR(writeBundle(b), "'output' is reserved");
+  b.targets[0].name = "";
+  EXPECT_ERROR(writeBundle(b), "target 0 '': empty name");
   b = smallBundle();
-  b.programs[0].values[0].data.pop_back();
-  EXPECT_ERROR(writeBundle(b), "value 0 'uK': has 1 floats, arraySize 1 of its type needs 2");
+  b.programs.push_back(b.programs[0]);
+  EXPECT_ERROR(writeBundle(b), "program 1 'post': duplicate program name");
+  b = smallBundle();
+  b.passes.push_back(b.passes[0]);
+  EXPECT_ERROR(writeBundle(b), "pass 1 'post': duplicate pass name");
+  b = smallBundle();
+  b.passes[0].name = "";
+  EXPECT_ERROR(writeBundle(b), "pass 0 '': empty name");
+}
+
+TEST(BundleValidation, OutputAndNoiseTargets) {
+  Bundle b = smallBundle();
+  b.targets[1].role = TargetRole::Rendered;
+  EXPECT_ERROR(writeBundle(b), "no target has role output (exactly one must)");
+  b = smallBundle();
+  b.targets[0] = {"second", TargetFormat::Rgba8, TargetRole::Output, 1, 0};
+  EXPECT_ERROR(writeBundle(b), "target 1 'output': a second target with role output");
+  b = smallBundle();
+  b.targets[1].sizeDivisor = 2;
+  EXPECT_ERROR(writeBundle(b), "target 1 'output': the output must be rgba8 at sizeDivisor 1");
+  b = smallBundle();
+  b.targets[1].format = TargetFormat::Rgba16F;
+  EXPECT_ERROR(writeBundle(b), "target 1 'output': the output must be rgba8");
+  b = smallBundle();
+  b.targets.push_back({"noise", TargetFormat::Rgba8, TargetRole::NoiseData, 1, 1});
+  EXPECT_EQ(readBundle(writeBundle(b)).error, "");
+  b.targets[2].fixedSize = 4;
+  EXPECT_ERROR(writeBundle(b),
+               "target 2 'noise': a noise target must be rgba8 with fixedSize 1 "
+               "(noiseSize), not rgba8 with fixedSize 4");
   b = smallBundle();
   b.noiseSize = 2;
   EXPECT_ERROR(writeBundle(b), "noise texture has 4 bytes, noiseSize 2 needs 16");
+}
+
+TEST(BundleValidation, UniformMeaningArguments) {
+  Bundle b = smallBundle();  // light slot 1 is movable and casts no shadow
+  b.programs[0].uniforms[0].argument = 2;
+  EXPECT_ERROR(writeBundle(b),
+               "program 0 'post' uniform 0 'uTexel': texel-size of target 2, the bundle has 2");
+  b = smallBundle();
+  b.programs[0].uniforms[0] = {"uLight", "vec3", 0, UniformMeaning::LightPosition, 1};
+  EXPECT_EQ(readBundle(writeBundle(b)).error, "");
+  b.programs[0].uniforms[0].argument = 0;
+  EXPECT_ERROR(writeBundle(b),
+               "uniform 0 'uLight': light-position of light slot 0, which no "
+               "movable light has");
+  b.lights[0].movable = false;
+  b.programs[0].uniforms[0] = {"uLight", "vec3", 0, UniformMeaning::LightColor, 1};
+  EXPECT_ERROR(writeBundle(b), "light-color of light slot 1, which no movable light has");
+  b = smallBundle();
+  b.programs[0].uniforms[0] = {"uShadow", "mat4", 0, UniformMeaning::ShadowMatrix, 1};
+  EXPECT_ERROR(writeBundle(b), "shadow-matrix of light slot 1, which no shadow-casting light has");
+  b.lights[0].castsShadow = true;
+  EXPECT_EQ(readBundle(writeBundle(b)).error, "");
+  b.programs[0].uniforms[0] = {"uNearFar", "vec2", 0, UniformMeaning::NearFar, 3};
+  EXPECT_ERROR(writeBundle(b), "'uNearFar': near-far takes no argument, has 3");
+}
+
+TEST(BundleValidation, EnumValuesInMemory) {
+  Bundle b = smallBundle();
+  b.passes[0].colorTargets[0].clear = static_cast<ColorClear>(7);
+  EXPECT_EQ(validateBundle(b),
+            "passes[0].colorTargets[0].clear: ColorClear value 7 is not one of 0 keep, "
+            "1 background, 2 transparent");
+  b = smallBundle();
+  b.programs[0].uniforms[0].meaning = static_cast<UniformMeaning>(0);
+  EXPECT_NE(validateBundle(b).find("programs[0].uniforms[0].meaning: UniformMeaning value 0"),
+            std::string::npos);
+}
+
+TEST(BundleValidation, ValuesLightsAndShadowPasses) {
+  Bundle b = smallBundle();
+  b.programs[0].values[0].data.pop_back();
+  EXPECT_ERROR(writeBundle(b), "value 0 'uK': has 1 floats, arraySize 1 of its type needs 2");
+  b = smallBundle();
+  b.lights.push_back(b.lights[0]);
+  EXPECT_ERROR(writeBundle(b), "light 1: slot 1 is used by an earlier light");
   b = smallBundle();
   b.passes[0].kind = PassKind::Shadow;
   b.passes[0].lightSlot = 1;  // light 1 casts no shadow
-  EXPECT_ERROR(writeBundle(b), "shadow pass for light slot 1, which no shadow-casting light has");
+  EXPECT_ERROR(writeBundle(b),
+               "pass 0 'post': shadow pass for light slot 1, which no shadow-casting light has");
+  b = smallBundle();
+  b.passes[0].lightSlot = -2;
+  EXPECT_ERROR(writeBundle(b), "pass 0 'post': lightSlot -2 < -1");
   b = smallBundle();
   b.sourceName = "dir/a.json";
   EXPECT_ERROR(writeBundle(b), "without directories");
@@ -287,7 +407,7 @@ TEST(BundleSections, ShortSectionPayload) {
   std::vector<RawSection> sections = splitSections(good);
   sections[1].payload.resize(10);
   EXPECT_ERROR(assemble(good, sections),
-               "section CAMR: truncated: field 'background' needs 4 bytes");
+               "section CAMR: camera: truncated: field 'background' needs 4 bytes");
 }
 
 TEST(BundleSections, HeaderAndMetaMustAgree) {

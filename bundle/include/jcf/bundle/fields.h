@@ -397,7 +397,7 @@ constexpr std::size_t minEncodedSize() {
   } else {
     static_assert(Record<T>, "a field type the bundle format does not encode");
     fields_detail::MinSize size;
-    const T value{};
+    T value{};  // not const: GCC 12 rejects a const std::string in constant evaluation
     visitFields(size, value);
     return size.total;
   }
