@@ -1,16 +1,31 @@
 #include "cli/inspect_command.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstdio>
 #include <ostream>
+#include <string>
 
 #include "cli/bundle_json.h"
 #include "jcf/bundle/codec.h"
+#include "jcf/bundle/fields.h"
 
 namespace jcf::cli {
 namespace {
 
 std::size_t lineCount(const std::string& s) {
   return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
+
+std::string hexPrefix(const std::array<std::uint8_t, 32>& hash) {
+  std::string out;
+  char buffer[3];
+  for (std::size_t i = 0; i < 8; ++i) {
+    std::snprintf(buffer, sizeof buffer, "%02x", hash[i]);
+    out += buffer;
+  }
+  return out;
 }
 
 }  // namespace
@@ -35,25 +50,42 @@ int runInspect(const InspectOptions& options, std::ostream& out, std::ostream& e
     err << "\n";
     return 1;
   }
-  nlohmann::ordered_json j = toJson(b);
   if (options.json) {
-    out << j.dump(2) << "\n";
+    // Bundle strings are bytes: invalid UTF-8 becomes U+FFFD instead of an exception.
+    out << toJson(b).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
   out << options.bundle << ": " << b.compilerVersion << ", from " << b.sourceName << " (sha256 "
-      << j["source"]["sha256"].get<std::string>().substr(0, 16) << "...)\n";
+      << hexPrefix(b.sourceHash) << "...)\n";
   out << "camera: " << (b.camera.orthographic ? "orthographic" : "perspective") << "\n";
   out << "targets:\n";
-  if (b.targets.empty()) out << "  (none: every pass draws into the output)\n";
-  for (const auto& t : j["targets"])
-    out << "  " << t["name"].get<std::string>() << " " << t["format"].get<std::string>() << "\n";
+  for (const auto& t : b.targets) {
+    out << "  " << t.name << " " << bundle::spelling(t.format) << " " << bundle::spelling(t.role);
+    if (t.fixedSize != 0) {
+      out << " " << t.fixedSize << "x" << t.fixedSize;
+    } else if (t.sizeDivisor != 1) {
+      out << " 1/" << t.sizeDivisor;
+    }
+    out << "\n";
+  }
   out << "passes:\n";
-  for (const auto& p : j["passes"]) {
-    out << "  " << p["name"].get<std::string>() << " [" << p["kind"].get<std::string>() << "] "
-        << p["program"].get<std::string>() << " -> " << p["colorTargets"].dump();
-    if (!p["depthTarget"].get<std::string>().empty())
-      out << " depth " << p["depthTarget"].get<std::string>();
-    if (!p["inputs"].empty()) out << " reads " << p["inputs"].dump();
+  for (const auto& p : b.passes) {
+    const bundle::Program& program = b.programs[p.program];  // validated on reading
+    out << "  " << p.name << " [" << bundle::spelling(p.kind) << " " << bundle::spelling(p.object)
+        << "] " << program.name << " ->";
+    for (const auto& c : p.colorTargets) {
+      out << " " << b.targets[c.target].name;
+      if (c.clear != bundle::ColorClear::Keep)
+        out << " (clear " << bundle::spelling(c.clear) << ")";
+    }
+    if (p.depthTarget != bundle::kNoIndex) out << " depth " << b.targets[p.depthTarget].name;
+    if (!p.inputs.empty()) {
+      out << " reads";
+      for (const auto& in : p.inputs) {
+        out << " " << program.samplers[in.sampler].name << "=" << b.targets[in.target].name;
+      }
+    }
+    if (p.lightSlot >= 0) out << " from light " << p.lightSlot;
     out << "\n";
   }
   out << "programs:\n";
