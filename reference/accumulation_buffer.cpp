@@ -24,7 +24,7 @@ ColorImage accumulateThinLens(render::Renderer& sharp, const render::Scene& scen
                         static_cast<float>(lens.focusDistance));
     error = sharp.render(scene);
     if (!error.empty()) break;
-    ColorImage frame = colorImageOf(sharp.readTarget("output"));
+    ColorImage frame = colorImageOf(sharp.readOutputImage());
     if (linear.empty()) {
       linear.assign(frame.rgb.size(), 0.0);
       out.width = frame.width;

@@ -1,13 +1,15 @@
 #include "jcf/reference/post_readback.h"
 
+#include "jcf/render/readback.h"
+
 #include <algorithm>
 
 namespace jcf::reference {
 
 AppliedOcclusion appliedOcclusion(const render::Renderer& renderer, const std::string& sceneColor,
                                   int minColor) {
-  render::TargetImage colour = renderer.readTarget(sceneColor);
-  render::TargetImage output = renderer.readTarget("output");
+  render::TargetImage colour = render::readTargetNamed(renderer, sceneColor);
+  render::TargetImage output = renderer.readOutputImage();
   AppliedOcclusion out;
   if (colour.rgba.size() != output.rgba.size() || colour.rgba.empty()) return out;
   out.width = output.width;
@@ -28,7 +30,7 @@ AppliedOcclusion appliedOcclusion(const render::Renderer& renderer, const std::s
 }
 
 NormalImage readNormals(const render::Renderer& renderer, const std::string& target) {
-  render::TargetImage image = renderer.readTarget(target);
+  render::TargetImage image = render::readTargetNamed(renderer, target);
   NormalImage out{image.width, image.height, {}, {}};
   for (std::size_t i = 0; i + 3 < image.rgba.size(); i += 4) {
     out.normal.push_back({image.rgba[i] / 127.5 - 1.0, image.rgba[i + 1] / 127.5 - 1.0,

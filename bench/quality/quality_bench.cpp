@@ -7,6 +7,8 @@
 //
 //   build/bin/quality_bench [--out DIR] [--frames N] [--quick]
 #include <chrono>
+
+#include "jcf/render/readback.h"
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -139,7 +141,7 @@ struct Bench {
     auto sharp = rendererOf(sharpBundle, kErrorSize);
     render::FrameCamera camera = render::frameScene(sharpBundle.camera, scene, 1.0f);
     if (std::string e = sharp->render(scene); !e.empty()) throw std::runtime_error(e);
-    reference::ColorImage pinhole = reference::colorImageOf(sharp->readTarget("output"));
+    reference::ColorImage pinhole = reference::colorImageOf(sharp->readOutputImage());
     std::vector<std::pair<std::string, std::array<double, 4>>> layerSets{
         {"paper [0,0,0.7,0.9]", {0, 0, 0.7, 0.9}},
         {"near+far [0.1,0.2,0.4,0.6]", {0.1, 0.2, 0.4, 0.6}}};
@@ -178,7 +180,7 @@ struct Bench {
               compileJcf(text(withPostEffect(base, effect)), "dof.json").bundle;
           auto r = rendererOf(measured, kErrorSize);
           if (std::string e = r->render(scene); !e.empty()) throw std::runtime_error(e);
-          p.error = reference::compareRgb(reference::colorImageOf(r->readTarget("output")).rgb,
+          p.error = reference::compareRgb(reference::colorImageOf(r->readOutputImage()).rgb,
                                           truth.rgb, {}, kDofTolerance);
           std::printf("dof %-40s time x%.3f (%.2f / %.2f ms)  cycles/px %.1f  RMSE %.4f\n",
                       p.label.c_str(), p.timeRatio, p.frameMs, p.baselineMs, p.effectCyclesPerPixel,
@@ -201,7 +203,7 @@ struct Bench {
       auto r = rendererOf(b, kErrorSize);
       if (std::string e = r->render(scene); !e.empty()) throw std::runtime_error(e);
       reference::NormalImage gpu = reference::readNormals(*r);
-      render::TargetImage colour = r->readTarget("scene.color");
+      render::TargetImage colour = render::readTargetNamed(*r, "scene.color");
       for (std::size_t i = 0; i < gpu.covered.size(); ++i)
         gpu.covered[i] =
             (colour.rgba[i * 4] | colour.rgba[i * 4 + 1] | colour.rgba[i * 4 + 2]) != 0;

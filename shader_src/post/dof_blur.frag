@@ -16,7 +16,7 @@ precision highp int;
 #error "DoF with neither near nor far layer is the identity: do not plan the pass"
 #endif
 
-layout(constant_id = 24) const bool DOF_VERTICAL = false;
+layout(constant_id = 114) const bool DOF_VERTICAL = false;
 
 uniform highp vec2 uTexelSize;  // 1 / size of the layer buffers (source and target alike)
 in highp vec2 vUv;

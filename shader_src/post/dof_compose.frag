@@ -16,13 +16,13 @@ precision highp int;
 
 layout(constant_id = 0) const bool ORTHOGRAPHIC = false;
 #if DOF_HAS_NEAR
-layout(constant_id = 20) const float DOF_TR0 = 0.0;
-layout(constant_id = 21) const float DOF_TR1 = 0.0;
+layout(constant_id = 110) const float DOF_TR0 = 0.0;
+layout(constant_id = 111) const float DOF_TR1 = 0.0;
 uniform highp sampler2D uNear;  // blurred near layer, premultiplied, LINEAR
 #endif
 #if DOF_HAS_FAR
-layout(constant_id = 22) const float DOF_TR2 = 0.7;
-layout(constant_id = 23) const float DOF_TR3 = 0.9;
+layout(constant_id = 112) const float DOF_TR2 = 0.7;
+layout(constant_id = 113) const float DOF_TR3 = 0.9;
 uniform highp sampler2D uFar;  // blurred far layer, premultiplied, LINEAR
 #endif
 

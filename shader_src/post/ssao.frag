@@ -7,9 +7,9 @@ precision highp float;
 precision highp int;
 
 layout(constant_id = 0) const bool ORTHOGRAPHIC = false;
-layout(constant_id = 10) const float SSAO_RADIUS = 1.0;  // view units (angstrom)
-layout(constant_id = 11) const float SSAO_BIAS = 0.05;   // view units
-layout(constant_id = 12) const int SSAO_NOISE_SIZE = 4;  // uNoise is NOISE x NOISE texels
+layout(constant_id = 100) const float SSAO_RADIUS = 1.0;  // view units (angstrom)
+layout(constant_id = 101) const float SSAO_BIAS = 0.05;   // view units
+layout(constant_id = 102) const int SSAO_NOISE_SIZE = 4;  // uNoise is NOISE x NOISE texels
 
 // Kernel from compiler/effects (ssaoKernel + glslVec3List): "vec3(..),vec3(..),..".
 #ifndef SSAO_KERNEL

@@ -5,8 +5,8 @@
 precision highp float;
 precision highp int;
 
-layout(constant_id = 13) const int SSAO_BLUR = 4;            // 0 or 1: no blur
-layout(constant_id = 14) const float SSAO_INTENSITY = 1.0;
+layout(constant_id = 103) const int SSAO_BLUR = 4;            // 0 or 1: no blur
+layout(constant_id = 104) const float SSAO_INTENSITY = 1.0;
 
 uniform highp sampler2D uColor;   // RGBA8 scene colour
 uniform highp sampler2D uAo;      // R8 AO (.r), LINEAR, CLAMP_TO_EDGE; may be half resolution

@@ -35,7 +35,7 @@ class DofAccuracy : public PostAccuracy {
     auto renderer = rendererFor(jcf);
     if (!renderer) return {};
     EXPECT_EQ(renderer->render(latticeScene(true)), "");
-    return reference::colorImageOf(renderer->readTarget("output"));
+    return reference::colorImageOf(renderer->readOutputImage());
   }
   static std::string dofConfig(const reference::DofLayers& l, const char* resolution) {
     char properties[256];

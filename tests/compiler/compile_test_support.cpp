@@ -39,6 +39,26 @@ bool hasTarget(const bundle::Bundle& b, const std::string& name) {
   return false;
 }
 
+std::string programOf(const bundle::Bundle& b, const bundle::Pass& pass) {
+  return b.programs.at(pass.program).name;
+}
+
+std::vector<std::string> colorTargetsOf(const bundle::Bundle& b, const bundle::Pass& pass) {
+  std::vector<std::string> names;
+  for (const auto& a : pass.colorTargets) names.push_back(b.targets.at(a.target).name);
+  return names;
+}
+
+std::string depthTargetOf(const bundle::Bundle& b, const bundle::Pass& pass) {
+  return pass.depthTarget == bundle::kNoIndex ? "" : b.targets.at(pass.depthTarget).name;
+}
+
+std::vector<std::string> inputTargetsOf(const bundle::Bundle& b, const bundle::Pass& pass) {
+  std::vector<std::string> names;
+  for (const auto& in : pass.inputs) names.push_back(b.targets.at(in.target).name);
+  return names;
+}
+
 std::size_t countOf(const std::string& haystack, const std::string& needle) {
   std::size_t n = 0;
   for (auto at = haystack.find(needle); at != std::string::npos; at = haystack.find(needle, at + 1))

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "jcf/bundle/bundle.h"
 #include "jcf/validate.h"
@@ -22,6 +23,11 @@ pipeline::CompileOutput compilePaperConfig(const std::string& name);
 const bundle::Program* findProgram(const bundle::Bundle& b, const std::string& name);
 const bundle::Pass* findPass(const bundle::Bundle& b, const std::string& name);
 bool hasTarget(const bundle::Bundle& b, const std::string& name);
+// Names behind a pass's indices, for readable expectations.
+std::string programOf(const bundle::Bundle& b, const bundle::Pass& pass);
+std::vector<std::string> colorTargetsOf(const bundle::Bundle& b, const bundle::Pass& pass);
+std::string depthTargetOf(const bundle::Bundle& b, const bundle::Pass& pass);  // "" for none
+std::vector<std::string> inputTargetsOf(const bundle::Bundle& b, const bundle::Pass& pass);
 std::size_t countOf(const std::string& haystack, const std::string& needle);
 
 // A one-shader JCF: `shader` is the JSON of the definition named "s", mapped to both objects.

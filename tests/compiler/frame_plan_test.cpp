@@ -25,10 +25,11 @@ TEST(FramePlan, PaperConfigsCompileToValidBundles) {
 TEST(FramePlan, ScientificIsOneSurfacePassPerObjectStraightIntoTheOutput) {
   auto b = compilePaperConfig("scientific").bundle;
   EXPECT_EQ(passNames(b), (std::vector<std::string>{"atom", "connector"}));
-  EXPECT_TRUE(b.targets.empty());
+  ASSERT_EQ(b.targets.size(), 2u);  // the output and its depth, nothing else
+  EXPECT_EQ(b.targets[0].role, bundle::TargetRole::Output);
   for (const auto& pass : b.passes) {
-    EXPECT_EQ(pass.colorTargets, (std::vector<std::string>{"output"}));
-    EXPECT_EQ(pass.depthTarget, "output");
+    EXPECT_EQ(colorTargetsOf(b, pass), (std::vector<std::string>{"output"}));
+    EXPECT_EQ(depthTargetOf(b, pass), "output.depth");
     EXPECT_TRUE(pass.inputs.empty());
   }
   for (const auto& p : b.programs) EXPECT_EQ(countOf(p.fragmentSource, "oNormal ="), 0u) << p.name;
@@ -63,10 +64,10 @@ TEST(FramePlan, PostEffectsRunInTheOrderListed) {
   const bundle::Pass* compose = findPass(b, "dof.compose");
   const bundle::Pass* apply = findPass(b, "ssao.apply");
   ASSERT_TRUE(compose && apply);
-  EXPECT_EQ(apply->colorTargets, (std::vector<std::string>{"output"}));
+  EXPECT_EQ(colorTargetsOf(b, *apply), (std::vector<std::string>{"output"}));
   ASSERT_EQ(compose->colorTargets.size(), 1u);
   bool applyReadsDof = false;
-  for (const auto& in : apply->inputs) applyReadsDof |= in.target == compose->colorTargets[0];
+  for (const auto& in : apply->inputs) applyReadsDof |= in.target == compose->colorTargets[0].target;
   EXPECT_TRUE(applyReadsDof) << "ssao must shade the DoF result";
 }
 
@@ -104,7 +105,11 @@ TEST(FramePlan, DofWithEverythingInFocusIsSkipped) {
       R"(, {"name": "d", "shader": "dofPost", "properties": {"layers": [0, 0, 1, 1]}})",
       R"(["d"])"));
   EXPECT_EQ(findPass(out.bundle, "d.separate"), nullptr);
-  ASSERT_NE(findPass(out.bundle, "copy"), nullptr);  // the scene still reaches the output
+  // The identity effect is nothing at all: the surfaces draw straight into the output.
+  EXPECT_EQ(out.bundle.passes.size(), 2u);
+  for (const auto& pass : out.bundle.passes)
+    EXPECT_EQ(colorTargetsOf(out.bundle, pass), (std::vector<std::string>{"output"}));
+  EXPECT_FALSE(hasTarget(out.bundle, "scene.color"));
 }
 
 TEST(FramePlan, ShadowMapsOnlyForShadowCastingLights) {
@@ -124,7 +129,7 @@ TEST(FramePlan, IdenticalVariantsAreStoredOnce) {
   ASSERT_TRUE(out.ok());
   EXPECT_NE(findProgram(out.bundle, "ao1.occlusion"), nullptr);
   EXPECT_EQ(findProgram(out.bundle, "ao2.occlusion"), nullptr);
-  EXPECT_EQ(findPass(out.bundle, "ao2.occlusion")->program, "ao1.occlusion");
+  EXPECT_EQ(programOf(out.bundle, *findPass(out.bundle, "ao2.occlusion")), "ao1.occlusion");
   EXPECT_EQ(bundle::validateBundle(out.bundle), "");
 }
 

@@ -4,6 +4,8 @@
 // darker SSAO creases than open surfaces, blurred edges outside the DoF focus range.
 #include <gtest/gtest.h>
 
+#include "jcf/render/readback.h"
+
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -182,12 +184,12 @@ TEST_F(StylePixels, TheSsaoNormalTargetMarksTheBackgroundWithAlphaZero) {
   auto renderer = Renderer::create(committed("advertisement"), 64, 48, error);
   ASSERT_NE(renderer, nullptr) << error;
   ASSERT_EQ(renderer->render(oneSphere(1.0f)), "");
-  const TargetImage normal = renderer->readTarget("scene.normal");
+  const TargetImage normal = render::readTargetNamed(*renderer, "scene.normal");
   ASSERT_EQ(normal.width, 64);
   EXPECT_EQ(normal.rgba[3], 0) << "corner: background";
   EXPECT_EQ(normal.rgba[static_cast<std::size_t>((24 * 64 + 32) * 4 + 3)], 255)
       << "centre: the sphere";
-  const TargetImage color = renderer->readTarget("scene.color");
+  const TargetImage color = render::readTargetNamed(*renderer, "scene.color");
   EXPECT_EQ(color.rgba[3], 255) << "the colour target keeps the opaque background";
 }
 

@@ -2,7 +2,6 @@
 
 #include <memory>
 #include <regex>
-#include <set>
 
 #include "jcf/render/renderer.h"
 
@@ -66,28 +65,13 @@ bundle::Bundle probeBundle(const bundle::Bundle& b, std::size_t pass) {
   // Cleared pixels read 0 (not flagged); pixels an earlier pass drew into the same target
   // are cleared too so that they cannot look flagged.
   out.camera.background = {0, 0, 0};
-  probed.clearColor = !probed.colorTargets.empty();
-  std::set<std::string> used;
-  for (const auto& p : out.passes) used.insert(p.program);
-  std::vector<bundle::Program> programs;
-  for (const auto& p : b.programs) {
-    if (p.name == probed.program) {
-      bundle::Program copy = p;
-      copy.name += ".probe";
-      copy.fragmentSource = probeFragment(p.fragmentSource);
-      programs.push_back(std::move(copy));
-    }
-    if (used.count(p.name) != 0 && p.name != probed.program) programs.push_back(p);
-  }
-  // The probed program may also serve an earlier pass: keep the original for that one.
-  for (std::size_t i = 0; i < pass; ++i)
-    if (out.passes[i].program == probed.program) {
-      for (const auto& p : b.programs)
-        if (p.name == probed.program) programs.push_back(p);
-      break;
-    }
-  probed.program += ".probe";
-  out.programs = std::move(programs);
+  for (auto& a : probed.colorTargets) a.clear = bundle::ColorClear::Background;
+  // The probe is a program of its own: an earlier pass may still use the original.
+  bundle::Program copy = b.programs.at(probed.program);
+  copy.name += ".probe";
+  copy.fragmentSource = probeFragment(copy.fragmentSource);
+  probed.program = static_cast<std::uint32_t>(out.programs.size());
+  out.programs.push_back(std::move(copy));
   return out;
 }
 
@@ -120,8 +104,8 @@ ProbeReport probeAllPasses(const bundle::Bundle& b, const render::Scene& scene, 
         report.error = "probe of " + probe.pass + ": " + e;
         return report;
       }
-      for (const auto& target : b.passes[i].colorTargets) {
-        std::vector<std::uint8_t> rgba = renderer->readTarget(target).rgba;
+      for (const auto& attachment : b.passes[i].colorTargets) {
+        std::vector<std::uint8_t> rgba = renderer->readTarget(attachment.target).rgba;
         for (std::size_t p = 0; p < rgba.size(); p += 4) probe.nonFinite += rgba[p] > 127;
       }
     }

@@ -63,6 +63,7 @@ class Renderer {
   // Moves a movable light (view space, bounding radii); false if the slot is not movable.
   bool setLight(std::uint32_t slot, const std::array<float, 3>& position,
                 const std::array<float, 3>& linearColor);
+  const bundle::Bundle& bundle() const { return bundle_; }
   int width() const { return width_; }
   int height() const { return height_; }
   gles::ProgramBinaryCache* programCache() const { return programCache_; }
