@@ -28,6 +28,12 @@ add_test(NAME jcfc_budget_cli
 add_test(NAME molrender_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/molrender_test.sh $<TARGET_FILE:molrender> ${PROJECT_SOURCE_DIR})
 
+# The pass executor never compares a name (the bundle is the contract; docs/runtime.md).
+file(GLOB renderer_sources ${PROJECT_SOURCE_DIR}/runtime/render/*.cpp
+     ${PROJECT_SOURCE_DIR}/runtime/render/include/jcf/render/*.h)
+add_test(NAME renderer_matches_no_names
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/renderer_matches_no_names.sh ${renderer_sources})
+
 add_subdirectory(fuzz)
 add_subdirectory(spirv)
 add_subdirectory(post)

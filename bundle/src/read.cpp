@@ -1,5 +1,5 @@
 // readBundle: the container (header, section table, layout, checksums), then the section
-// payloads, then validateBundle and checkExecutable. Checks run in file order so the first error is the earliest
+// payloads, then validateBundle. Checks run in file order so the first error is the earliest
 // problem; nothing is allocated from a size field before that size is checked against the file.
 #include <array>
 #include <cstddef>
@@ -13,7 +13,6 @@
 #include "decode.h"
 #include "jcf/bundle/checksum.h"
 #include "jcf/bundle/codec.h"
-#include "jcf/bundle/executable.h"
 #include "jcf/bundle/format.h"
 #include "jcf/bundle/validate.h"
 
@@ -252,8 +251,6 @@ ReadResult readBundle(std::span<const std::uint8_t> file) {
   }
   if (b.sourceHash != headerHash) return failure("header source hash differs from section META's");
   if (std::string e = validateBundle(b); !e.empty()) return failure(std::move(e));
-  if (std::string e = checkExecutable(b); !e.empty())
-    return failure("the bundle would not run: " + e);
   return ReadResult{std::move(b), {}};
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "jcf/bundle/executable.h"
 #include "jcf/bundle/vertex_layout.h"
 #include "jcf/gles/program_builder.h"
 
@@ -103,6 +104,12 @@ std::unique_ptr<Renderer> Renderer::create(const bundle::Bundle& bundle, int wid
   if (width <= 0 || height <= 0 || width > 16384 || height > 16384) {
     error = "output size " + std::to_string(width) + "x" + std::to_string(height) +
             " is outside 1..16384";
+    return nullptr;
+  }
+  // What the compiler proved before writing, checked again: a bundle from elsewhere (or
+  // damaged in memory) that could not run is refused here, never drawn wrongly.
+  if (std::string problem = bundle::checkExecutable(bundle); !problem.empty()) {
+    error = "the bundle would not run: " + problem;
     return nullptr;
   }
   std::unique_ptr<Renderer> r(new Renderer());

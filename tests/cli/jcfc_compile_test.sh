@@ -26,14 +26,19 @@ check "inspect --json exits 0" "[[ $? -eq 0 ]]"
 python3 - "$work/ad.json" <<'PY' && echo "ok: inspect --json has the documented fields" || fail=1
 import json, sys
 d = json.load(open(sys.argv[1]))
-for key in ("passes", "programs", "targets", "camera", "lights", "source", "compiler"):
+for key in ("passes", "programs", "targets", "camera", "lights", "compilerVersion", "sourceName",
+            "sourceHash"):
     assert key in d, key
 p = d["passes"][0]
-assert {"name", "program", "colorTargets", "depthTarget", "inputs"} <= set(p), p
+assert {"name", "program", "programName", "colorTargets", "depthTarget", "inputs"} <= set(p), p
 prog = d["programs"][0]
 assert prog["vertexSource"].startswith("#version 300 es") and prog["fragmentSource"].startswith("#version 300 es")
-names = {p["name"] for p in d["programs"]}
-assert all(p["program"] in names for p in d["passes"])
+names = [p["name"] for p in d["programs"]]
+assert all(names[p["program"]] == p["programName"] for p in d["passes"])
+assert sum(t["role"] == "output" for t in d["targets"]) == 1
+for prog in d["programs"]:
+    for u in prog["uniforms"]:
+        assert u["meaning"], u
 PY
 "$jcfc" inspect --source atom.advert "$work/ad.bundle" >"$work/src.txt"
 check "inspect --source prints both stages" "[[ \$(grep -c '#version 300 es' '$work/src.txt') -eq 2 ]]"

@@ -17,10 +17,11 @@
 namespace jcf::testing {
 namespace {
 
-// A bundle that survives the trip the device makes: written, read back, fully checked.
+// A bundle that survives the trip the device makes: written, read back, proven to run.
 void expectAccepted(const bundle::Bundle& b) {
   auto read = bundle::readBundle(bundle::writeBundle(b));
-  EXPECT_EQ(read.error, "");
+  ASSERT_EQ(read.error, "");
+  EXPECT_EQ(bundle::checkExecutable(*read.bundle), "");
 }
 
 std::string withLight(const std::string& shader, const std::string& light,
@@ -156,7 +157,6 @@ class Executable : public ::testing::Test {
   void expectRefused(const std::string& fragment) {
     std::string e = bundle::checkExecutable(b_);
     EXPECT_NE(e.find(fragment), std::string::npos) << e;
-    EXPECT_NE(bundle::readBundle(bundle::writeBundle(b_)).error, "");
   }
   bundle::Bundle b_;
 };

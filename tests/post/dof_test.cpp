@@ -30,12 +30,12 @@ Defines layerDefines(const Layers& l) {
 SpecMap borderSpec(const Layers& l, bool orthographic) {
   SpecMap m{{0u, SpecValue{orthographic}}};
   if (l.hasNear()) {
-    m[20u] = SpecValue{l.tr[0]};
-    m[21u] = SpecValue{l.tr[1]};
+    m[110u] = SpecValue{l.tr[0]};
+    m[111u] = SpecValue{l.tr[1]};
   }
   if (l.hasFar()) {
-    m[22u] = SpecValue{l.tr[2]};
-    m[23u] = SpecValue{l.tr[3]};
+    m[112u] = SpecValue{l.tr[2]};
+    m[113u] = SpecValue{l.tr[3]};
   }
   return m;
 }
@@ -104,7 +104,7 @@ TEST_P(DofVariants, BlurBothDirections) {
   if (c.layers.hasNear()) defines.emplace_back("DOF_NEAR_TAPS", effects::glslTapList(nearTaps));
   if (c.layers.hasFar()) defines.emplace_back("DOF_FAR_TAPS", effects::glslTapList(farTaps));
   for (bool vertical : {false, true}) {
-    const Variant v = buildVariant("dof_blur.frag", defines, {{24u, SpecValue{vertical}}});
+    const Variant v = buildVariant("dof_blur.frag", defines, {{114u, SpecValue{vertical}}});
     ASSERT_FALSE(v.fragmentEssl.empty());
     expectClean(v);
     expectLayerInterface(v, c.layers, "sampler2D uNear;", "sampler2D uFar;");

@@ -49,9 +49,9 @@ TEST_P(SsaoVariants, UnrolledToExactlyNDepthLookups) {
   const SsaoCase c = GetParam();
   const Variant v = buildVariant("ssao.frag", kernelDefines(c.samples),
                                  {{0u, SpecValue{c.orthographic}},
-                                  {10u, SpecValue{0.8f}},
-                                  {11u, SpecValue{0.05f}},
-                                  {12u, SpecValue{int32_t{4}}}});
+                                  {100u, SpecValue{0.8f}},
+                                  {101u, SpecValue{0.05f}},
+                                  {102u, SpecValue{int32_t{4}}}});
   ASSERT_FALSE(v.fragmentEssl.empty());
   expectNoLoops(v.fragmentEssl);
   EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uDepth"), c.samples + 1) << v.fragmentEssl;
@@ -102,7 +102,7 @@ class SsaoApplyVariants : public ::testing::TestWithParam<int32_t> {};
 TEST_P(SsaoApplyVariants, BlurUnrolledToBTimesBTaps) {
   const int32_t blur = GetParam();
   const Variant v =
-      buildVariant("ssao_apply.frag", {}, {{13u, SpecValue{blur}}, {14u, SpecValue{0.9f}}});
+      buildVariant("ssao_apply.frag", {}, {{103u, SpecValue{blur}}, {104u, SpecValue{0.9f}}});
   ASSERT_FALSE(v.fragmentEssl.empty());
   expectNoLoops(v.fragmentEssl);
   expectNoSpecConstants(v);

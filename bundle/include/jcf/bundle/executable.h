@@ -1,8 +1,9 @@
 #pragma once
 // The proof that a bundle runs on any OpenGL ES 3.0 device: what the runtime will do with it is
 // legal and fully determined. jcfc runs it before writing (a failure is a compiler bug, never a
-// bundle on disk); readBundle runs it after validateBundle, so the runtime refuses what it
-// could not execute instead of drawing a wrong picture.
+// bundle on disk); Renderer::create runs it again, so the runtime refuses what it could not
+// execute instead of drawing a wrong picture. (readBundle does not: tools read and inspect
+// any well-formed bundle.)
 
 #include <string>
 
