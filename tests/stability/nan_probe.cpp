@@ -3,6 +3,7 @@
 #include <memory>
 #include <regex>
 
+#include "jcf/bundle/lookup.h"
 #include "jcf/render/renderer.h"
 
 namespace jcf::stability {
@@ -72,6 +73,29 @@ bundle::Bundle probeBundle(const bundle::Bundle& b, std::size_t pass) {
   copy.fragmentSource = probeFragment(copy.fragmentSource);
   probed.program = static_cast<std::uint32_t>(out.programs.size());
   out.programs.push_back(std::move(copy));
+  // Cut short, the frame may no longer reach the output, which a runnable bundle must write:
+  // then a last pass fills it with black (the probe reads the probed pass's own targets).
+  const std::uint32_t output = bundle::outputTarget(out);
+  for (const auto& p : out.passes)
+    for (const auto& a : p.colorTargets)
+      if (a.target == output) return out;
+  bundle::Program black;
+  black.name = "probe.output";
+  black.vertexSource =
+      "#version 300 es\nvoid main() { gl_Position = vec4(vec2(gl_VertexID == 1 ? 3.0 : -1.0, "
+      "gl_VertexID == 2 ? 3.0 : -1.0), 0.0, 1.0); }\n";
+  black.fragmentSource =
+      "#version 300 es\nprecision mediump float;\nlayout(location = 0) out vec4 o;\nvoid main() "
+      "{ o = vec4(0.0, 0.0, 0.0, 1.0); }\n";
+  bundle::Pass fill;
+  fill.name = "probe.output";
+  fill.kind = bundle::PassKind::Fullscreen;
+  fill.program = static_cast<std::uint32_t>(out.programs.size());
+  fill.colorTargets = {{output, bundle::ColorClear::Keep}};
+  fill.depthTest = fill.depthWrite = false;
+  fill.cull = bundle::CullMode::None;
+  out.programs.push_back(std::move(black));
+  out.passes.push_back(fill);
   return out;
 }
 
