@@ -1,0 +1,46 @@
+// The property over the whole JCF schema on a real GLES context (Mesa llvmpipe): every
+// generated config compiles, round-trips through the bundle codec, builds a renderer, draws
+// ethanol without an error and without a non-finite pixel. Failures print the seed, the stage
+// and its message, and the first failure of each kind shrunk to a minimal JCF.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include "property_run.h"
+#include "with_context.h"
+
+namespace jcf::property {
+namespace {
+
+// JCF_PROPERTY_CONFIGS / JCF_PROPERTY_SEED in the environment override the built-in count
+// (the CMake define: fewer under sanitizers) and the first seed.
+std::uint64_t fromEnvironment(const char* name, std::uint64_t fallback) {
+  const char* value = std::getenv(name);
+  return value && *value ? std::strtoull(value, nullptr, 10) : fallback;
+}
+
+class Property : public gles::test::WithGlesContext<> {};
+
+TEST_F(Property, EveryGeneratedJcfCompilesLoadsAndRendersFinite) {
+  RunOptions options;
+  options.firstSeed = fromEnvironment("JCF_PROPERTY_SEED", 1);
+  options.count = static_cast<int>(fromEnvironment("JCF_PROPERTY_CONFIGS", JCF_PROPERTY_CONFIGS));
+  RunTally tally = runProperty(options);
+  ASSERT_EQ(tally.tried, options.count);
+  for (const Failure& f : tally.failures) {
+    if (f.stage == Stage::Validate)
+      ADD_FAILURE() << "generator bug: seed " << f.seed << " made a JCF the validator rejects:\n"
+                    << f.message << f.config.dump(2);
+    else
+      ADD_FAILURE() << describeFailure(f) << "\nreproduce: JCF_PROPERTY_SEED=" << f.seed
+                    << " JCF_PROPERTY_CONFIGS=1";
+  }
+  std::cout << tally.passed << " of " << tally.tried << " configs hold the property ("
+            << tally.checkSeconds / tally.tried << " s per config; shrinking "
+            << tally.shrinkSeconds << " s)\n";
+}
+
+}  // namespace
+}  // namespace jcf::property
