@@ -43,6 +43,9 @@ std::set<std::string> featuresOf(const json& c) {
     for (const auto& [key, value] : p.items()) f.insert(kind + "." + key);
     if (kind == "toon" && p.value("steps", 0) == 1) f.insert("toon steps 1");
     if (kind == "toon" && p.contains("hull_size") && p["hull_size"] == 0) f.insert("hull_size 0");
+    if (kind == "ssaoPost" && p.value("samples", 0) == 256) f.insert("ssao samples 256");
+    if (kind == "ssaoPost" && p.value("blur", 0) == 16) f.insert("ssao blur 16");
+    if (kind == "dofPost" && p.value("near_blur", 0.0) == 32) f.insert("dof near_blur 32");
     if (kind == "ssaoPost" && p.contains("intensity") && p["intensity"] == 0)
       f.insert("ssao intensity 0");
     if (p.contains("layers")) {

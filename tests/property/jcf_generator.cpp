@@ -17,6 +17,11 @@ using json = nlohmann::json;
 constexpr double kKeyPresent = 0.6;
 // How often a number is one of its edge values rather than a random interior one.
 constexpr double kEdgeValue = 0.4;
+// How often a value from the costly end of a range is drawn. jcfc unrolls the SSAO kernel and
+// the blur loops, so its compile time grows faster than linearly there (in-process, about
+// 3.5 s for 256 SSAO samples against 0.2 s for 16): drawn this rarely, the ctest run of 100
+// configs stays short, and the soak still reaches those values hundreds of times.
+constexpr double kCostlyValue = 0.04;
 
 struct Interval {
   double lo, hi;
@@ -58,6 +63,18 @@ class Generator {
   }
   int integer(const std::vector<int>& edges, int lo, int hi) {
     return random_.chance(kEdgeValue) ? random_.pick(edges) : random_.between(lo, hi);
+  }
+  // Like integer() and number(), but values above `cheapHi` (up to and including the maximum `hi`)
+  // only kCostlyValue of the time.
+  int costlyIntegerAbove(const std::vector<int>& edges, int lo, int cheapHi, int hi) {
+    if (random_.chance(kCostlyValue))
+      return random_.chance(0.5) ? hi : random_.between(cheapHi, hi);
+    return integer(edges, lo, cheapHi);
+  }
+  double costlyNumberAbove(const std::vector<double>& edges, Interval cheap, double hi) {
+    if (random_.chance(kCostlyValue))
+      return random_.chance(0.5) ? hi : number({hi}, {cheap.hi, hi});
+    return number(edges, cheap);
   }
   json colour() {
     double choice = random_.unit();
@@ -140,7 +157,7 @@ class Generator {
 
   json ssao() {
     json p = json::object();
-    if (present()) p["samples"] = integer({1, 256, 16}, 1, 256);
+    if (present()) p["samples"] = costlyIntegerAbove({1, 16, 2}, 1, 32, 256);
     bool hasRadius = present();
     double radius = hasRadius ? number({1e-6, 100, 1, 0.025}, {0, 100, true, false}) : 1;
     if (hasRadius) p["radius"] = radius;
@@ -150,7 +167,7 @@ class Generator {
       double bias = random_.chance(kEdgeValue) ? 0.0 : radius * random_.uniform(0, 0.999);
       p["bias"] = bias < radius ? bias : 0.0;
     }
-    if (present()) p["blur"] = integer({0, 16, 4, 1}, 0, 16);
+    if (present()) p["blur"] = costlyIntegerAbove({0, 4, 1}, 0, 6, 16);
     if (present()) p["noise_size"] = integer({1, 16, 4}, 1, 16);
     if (present()) p["resolution"] = random_.chance(0.5) ? "full" : "half";
     return p;
@@ -177,8 +194,8 @@ class Generator {
   json dof() {
     json p = json::object();
     if (present()) p["layers"] = layers();
-    if (present()) p["near_blur"] = number({0, 32, 4}, {0, 32});
-    if (present()) p["far_blur"] = number({0, 32, 4}, {0, 32});
+    if (present()) p["near_blur"] = costlyNumberAbove({0, 4, 1}, {0, 8}, 32);
+    if (present()) p["far_blur"] = costlyNumberAbove({0, 4, 1}, {0, 8}, 32);
     if (present()) p["resolution"] = random_.chance(0.5) ? "full" : "half";
     return p;
   }

@@ -43,7 +43,7 @@ RunTally runProperty(const RunOptions& options) {
       continue;
     }
     ++tally.failuresByStage[std::string(stageName(outcome.stage))];
-    Failure failure{seed, outcome.stage, outcome.message, config, nullptr, 0, 0};
+    Failure failure{seed, outcome.stage, outcome.message, config, nullptr, 0, 0, false};
     std::string kind = failureKind(outcome.stage, outcome.message);
     // A generator bug is reported as generated: shrinking it would only hide which seed it was.
     if (outcome.stage != Stage::Validate && !shrunkKinds.count(kind) &&
@@ -52,14 +52,18 @@ RunTally runProperty(const RunOptions& options) {
       CheckOptions upToFailure = options.check;
       upToFailure.lastStage = outcome.stage;
       auto shrinkStart = std::chrono::steady_clock::now();
-      ShrinkResult shrunk = shrinkJcf(config, [&](const nlohmann::json& candidate) {
-        CheckOutcome o = checkJcf(candidate, scene, upToFailure);
-        return !o.passed() && failureKind(o.stage, o.message) == kind;
-      });
+      ShrinkResult shrunk = shrinkJcf(
+          config,
+          [&](const nlohmann::json& candidate) {
+            CheckOutcome o = checkJcf(candidate, scene, upToFailure);
+            return !o.passed() && failureKind(o.stage, o.message) == kind;
+          },
+          options.maxShrinkEvaluations);
       tally.shrinkSeconds += secondsSince(shrinkStart);
       failure.shrunk = std::move(shrunk.config);
       failure.shrinkSteps = shrunk.steps;
       failure.shrinkEvaluations = shrunk.evaluations;
+      failure.shrinkExhausted = shrunk.exhausted;
     }
     tally.failures.push_back(std::move(failure));
     if (options.afterEachConfig) options.afterEachConfig(tally);
@@ -81,6 +85,7 @@ nlohmann::json tallyJson(const RunTally& tally, const RunOptions& options) {
                       {"kind", failureKind(f.stage, f.message)},
                       {"shrink_steps", f.shrinkSteps},
                       {"shrink_evaluations", f.shrinkEvaluations},
+                      {"shrink_exhausted", f.shrinkExhausted},
                       {"shrunk_config", f.shrunk}});
   }
   return {{"jcfc_version", tally.compilerVersion},
@@ -103,7 +108,9 @@ std::string describeFailure(const Failure& f) {
                   std::string(stageName(f.stage)) + ": " + f.message;
   if (!f.shrunk.is_null())
     s += "\nshrunk in " + std::to_string(f.shrinkSteps) + " steps (" +
-         std::to_string(f.shrinkEvaluations) + " checks) to:\n" + f.shrunk.dump(2);
+         std::to_string(f.shrinkEvaluations) + " checks" +
+         (f.shrinkExhausted ? ", stopped at the limit before a fixed point" : "") + ") to:\n" +
+         f.shrunk.dump(2);
   return s;
 }
 

@@ -18,7 +18,8 @@ struct RunTally;
 struct RunOptions {
   std::uint64_t firstSeed = 1;  // config i is generateJcf(firstSeed + i)
   int count = 100;
-  int maxShrunk = 4;  // failure kinds shrunk at most (shrinking costs many checks)
+  int maxShrunk = 4;               // failure kinds shrunk at most (shrinking costs many checks)
+  int maxShrinkEvaluations = 300;  // checks one shrink may run
   CheckOptions check;
   std::function<void(const RunTally&)> afterEachConfig;  // progress reports; may be empty
 };
@@ -31,6 +32,7 @@ struct Failure {
   // Only for the first failure of its kind: the shrunk config, else null.
   nlohmann::json shrunk;
   int shrinkSteps = 0, shrinkEvaluations = 0;
+  bool shrinkExhausted = false;  // stopped at maxShrinkEvaluations: smaller, maybe not minimal
 };
 
 struct RunTally {

@@ -27,6 +27,10 @@ TEST_F(Property, EveryGeneratedJcfCompilesLoadsAndRendersFinite) {
   RunOptions options;
   options.firstSeed = fromEnvironment("JCF_PROPERTY_SEED", 1);
   options.count = static_cast<int>(fromEnvironment("JCF_PROPERTY_CONFIGS", JCF_PROPERTY_CONFIGS));
+  // Two failure kinds shrunk within a bounded number of checks keep a failing run short; the
+  // soak command shrinks more.
+  options.maxShrunk = 2;
+  options.maxShrinkEvaluations = 200;
   RunTally tally = runProperty(options);
   ASSERT_EQ(tally.tried, options.count);
   for (const Failure& f : tally.failures) {
@@ -40,6 +44,8 @@ TEST_F(Property, EveryGeneratedJcfCompilesLoadsAndRendersFinite) {
   std::cout << tally.passed << " of " << tally.tried << " configs hold the property ("
             << tally.checkSeconds / tally.tried << " s per config; shrinking "
             << tally.shrinkSeconds << " s)\n";
+  for (const auto& [stage, count] : tally.failuresByStage)
+    std::cout << "  " << count << " failed at " << stage << "\n";
 }
 
 }  // namespace

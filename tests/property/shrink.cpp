@@ -1,6 +1,7 @@
 #include "shrink.h"
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -96,8 +97,10 @@ class Candidates {
     emit(std::move(c));
   }
 
-  // Every number below `pointer` (in vectors, colours and layers too) replaced by 0, by 1 and
-  // by itself rounded; integers stay integers (the validator rejects 4.0 for an integer key).
+  // Every number below `pointer` (in vectors, colours and layers too) replaced by a simpler
+  // one: 0 is simplest, then 1, then integers, then one decimal. Only strictly simpler values
+  // are offered, so shrinking cannot cycle (0 -> 1 -> 0). Integers stay integers (the
+  // validator rejects 4.0 for an integer key).
   void simplifyNumbers(const std::string& pointer) {
     const json* v = at(pointer);
     if (!v) return;
@@ -107,11 +110,19 @@ class Candidates {
       for (std::size_t i = 0; i < v->size(); ++i)
         simplifyNumbers(pointer + "/" + std::to_string(i));
     } else if (v->is_number_integer()) {
-      for (int simpler : {0, 1}) replace(pointer, json(simpler));
+      std::int64_t i = v->get<std::int64_t>();
+      if (i != 0) replace(pointer, json(0));
+      if (i != 0 && i != 1) replace(pointer, json(1));
     } else if (v->is_number_float()) {
       double d = v->get<double>();
-      for (double simpler : {0.0, 1.0, std::round(d), std::round(d * 10) / 10})
-        if (simpler != d) replace(pointer, json(simpler));
+      if (d == 0) return;
+      replace(pointer, json(0.0));
+      if (d == 1) return;
+      replace(pointer, json(1.0));
+      if (d != std::round(d)) replace(pointer, json(std::round(d)));
+      double oneDecimal = std::round(d * 10) / 10;
+      if (d != std::round(d) && oneDecimal != d && oneDecimal != std::round(d))
+        replace(pointer, json(oneDecimal));
     }
   }
 
@@ -134,22 +145,30 @@ bool isValidJcf(const nlohmann::json& config) {
 ShrinkResult shrinkJcf(const nlohmann::json& failing, const StillFails& stillFails,
                        int maxEvaluations) {
   ShrinkResult result{failing};
-  bool progressed = true;
-  while (progressed) {
-    progressed = false;
-    for (json& candidate : Candidates(result.config).all()) {
-      if (result.evaluations >= maxEvaluations) {
-        result.exhausted = true;
-        return result;
-      }
-      if (!isValidJcf(candidate)) continue;
-      ++result.evaluations;
-      if (!stillFails(candidate)) continue;
-      result.config = std::move(candidate);
-      ++result.steps;
-      progressed = true;
-      break;  // restart from the coarse steps on the smaller config
+  // After a step is accepted the scan goes on from the same position in the new config's
+  // candidates instead of from the start: the coarser ones before it have just been tried and
+  // mostly still pass, so restarting would re-run them after every step. A full pass without
+  // an accepted step is the fixed point.
+  std::size_t position = 0;
+  std::size_t sinceLastStep = 0;
+  std::vector<json> candidates = Candidates(result.config).all();
+  while (!candidates.empty() && sinceLastStep < candidates.size()) {
+    if (position >= candidates.size()) position = 0;
+    json& candidate = candidates[position];
+    ++position;
+    ++sinceLastStep;
+    if (!isValidJcf(candidate)) continue;
+    if (result.evaluations >= maxEvaluations) {
+      result.exhausted = true;
+      break;
     }
+    ++result.evaluations;
+    if (!stillFails(candidate)) continue;
+    result.config = std::move(candidate);
+    ++result.steps;
+    candidates = Candidates(result.config).all();
+    --position;  // the candidate now at the accepted one's place is new
+    sinceLastStep = 0;
   }
   return result;
 }
