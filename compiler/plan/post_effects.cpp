@@ -1,5 +1,7 @@
 #include "plan/post_effects.h"
 
+#include <map>
+
 #include "jcf/effects/gaussian.hpp"
 #include "jcf/effects/glsl_format.hpp"
 #include "jcf/effects/ssao_kernel.hpp"
@@ -50,6 +52,8 @@ class PostPlanner {
   void run() {
     for (std::size_t i = 0; i < active_.size(); ++i) {
       std::string next = i + 1 == active_.size() ? kOutputTarget : pingPong();
+      current_ = active_[i]->name;
+      ++uses_[current_];
       if (active_[i]->kind == ShaderKind::SsaoPost)
         planSsao(*active_[i], next);
       else
@@ -59,6 +63,13 @@ class PostPlanner {
   }
 
  private:
+  // Pass names are unique: an effect listed again gets "#2", "#3", ... (its programs and
+  // targets are shared, the passes run one after the other).
+  std::string passPrefix() const {
+    int use = uses_.at(current_);
+    return use == 1 ? current_ : current_ + "#" + std::to_string(use);
+  }
+
   std::string pingPong() {
     std::string name = usedA_ ? "post.b" : "post.a";
     usedA_ = !usedA_;
@@ -103,7 +114,7 @@ class PostPlanner {
                     (config_.camera.orthographic ? " ortho" : " persp"),
                 n});
     plan_.passes.push_back(
-        fullscreenPass(n + ".occlusion", n + ".occlusion", {ao},
+        fullscreenPass(passPrefix() + ".occlusion", n + ".occlusion", {ao},
                        {{"uDepth", depth_, depthSampler()},
                         {"uNormal", normals_, colorSampler()},
                         {"uNoise", "noise", noiseSampler()}}));
@@ -117,7 +128,7 @@ class PostPlanner {
                 "ssao apply, blur " + std::to_string(s.blur) + "x" + std::to_string(s.blur),
                 n});
     plan_.passes.push_back(
-        fullscreenPass(n + ".apply", n + ".apply", {next},
+        fullscreenPass(passPrefix() + ".apply", n + ".apply", {next},
                        {{"uColor", color_, colorSampler()}, {"uAo", ao, colorSampler()}}));
     if (s.blur <= 1)
       plan_.skipped.push_back("\"" + n + "\" blur " + std::to_string(s.blur) + ": no AO blur taps");
@@ -185,7 +196,7 @@ class PostPlanner {
                 nearFar,
                 key + " separate",
                 n});
-    plan_.passes.push_back(fullscreenPass(n + ".separate", n + ".separate", layers,
+    plan_.passes.push_back(fullscreenPass(passPrefix() + ".separate", n + ".separate", layers,
                                           {{"uColor", color_, colorSampler()},
                                            {"uDepth", depth_, depthSampler()}}));
     addProgram({n + ".blur.h",
@@ -198,7 +209,7 @@ class PostPlanner {
                 key + " horizontal blur",
                 n});
     plan_.passes.push_back(
-        fullscreenPass(n + ".blur.h", n + ".blur.h", blurred, samplersOf(layers)));
+        fullscreenPass(passPrefix() + ".blur.h", n + ".blur.h", blurred, samplersOf(layers)));
     addProgram({n + ".blur.v",
                 kFullscreen,
                 "post/dof_blur.frag",
@@ -209,7 +220,7 @@ class PostPlanner {
                 key + " vertical blur",
                 n});
     plan_.passes.push_back(
-        fullscreenPass(n + ".blur.v", n + ".blur.v", layers, samplersOf(blurred)));
+        fullscreenPass(passPrefix() + ".blur.v", n + ".blur.v", layers, samplersOf(blurred)));
     std::vector<PlanInput> composeInputs{{"uColor", color_, colorSampler()},
                                          {"uDepth", depth_, depthSampler()}};
     for (const auto& in : samplersOf(layers)) composeInputs.push_back(in);
@@ -222,7 +233,7 @@ class PostPlanner {
                 nearFar,
                 key + " compose",
                 n});
-    plan_.passes.push_back(fullscreenPass(n + ".compose", n + ".compose", {next}, composeInputs));
+    plan_.passes.push_back(fullscreenPass(passPrefix() + ".compose", n + ".compose", {next}, composeInputs));
   }
 
   const Config& config_;
@@ -230,6 +241,8 @@ class PostPlanner {
   std::string color_, depth_, normals_;
   FramePlan& plan_;
   bool usedA_ = false;
+  std::string current_;
+  std::map<std::string, int> uses_;
 };
 
 }  // namespace

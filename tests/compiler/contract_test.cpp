@@ -66,6 +66,18 @@ TEST(Contract, SsaoOfIntensityZeroIsNoSsaoAtAll) {
   expectAccepted(out.bundle);
 }
 
+// Found by the property test: an effect listed twice gave two passes one name.
+TEST(Contract, AnEffectListedTwiceGetsUniquePassNames) {
+  auto out = compileText(withLight(R"("shader": "basic")",
+                                   R"({"type": "directional", "position": [1, 1, 1]})",
+                                   R"(["ao", "ao"])", R"(, {"name": "ao", "shader": "ssaoPost"})"));
+  ASSERT_TRUE(out.ok());
+  std::set<std::string> names;
+  for (const auto& p : out.bundle.passes) EXPECT_TRUE(names.insert(p.name).second) << p.name;
+  EXPECT_NE(findPass(out.bundle, "ao#2.apply"), nullptr);
+  expectAccepted(out.bundle);
+}
+
 TEST(Contract, EveryUniformOfThePaperBundlesHasTheMeaningOfItsName) {
   for (const char* name : {"advertisement", "education", "scientific", "future"}) {
     auto b = compilePaperConfig(name).bundle;

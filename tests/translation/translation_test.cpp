@@ -44,7 +44,9 @@ render::Scene ring() {
 struct Comparison {
   std::size_t channelsOff = 0, channels = 0;
   int maxDifference = 0;
-  double share() const { return channels ? static_cast<double>(channelsOff) / channels : 0; }
+  double share() const {
+    return channels ? static_cast<double>(channelsOff) / static_cast<double>(channels) : 0;
+  }
 };
 
 class Translation : public gles::test::WithGlesContext<> {
@@ -59,6 +61,19 @@ class Translation : public gles::test::WithGlesContext<> {
     return renderer->readOutput();
   }
 
+  static Comparison differences(const std::vector<std::uint8_t>& a,
+                                const std::vector<std::uint8_t>& b) {
+    Comparison c;
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+      if (i % 4 == 3) continue;  // alpha is 1 everywhere
+      int d = std::abs(int{a[i]} - int{b[i]});
+      c.maxDifference = std::max(c.maxDifference, d);
+      c.channelsOff += d > 1;
+      ++c.channels;
+    }
+    return c;
+  }
+
   Comparison compare(const std::string& jcf, const std::string& label) {
     LoadResult loaded = loadConfigText(jcf, label);
     EXPECT_TRUE(loaded.config) << label << "\n" << formatText(loaded.diagnostics);
@@ -71,18 +86,11 @@ class Translation : public gles::test::WithGlesContext<> {
     EXPECT_EQ(bundle::checkExecutable(reference.bundle), "") << label;
     auto specialized = render(compiled.bundle);
     auto unspecialized = render(reference.bundle);
-    Comparison c;
     if (specialized.size() != unspecialized.size() || specialized.empty()) {
       ADD_FAILURE() << label << ": no picture to compare";
-      return c;
+      return {};
     }
-    for (std::size_t i = 0; i < specialized.size(); ++i) {
-      if (i % 4 == 3) continue;  // alpha is 1 everywhere
-      int d = std::abs(int{specialized[i]} - int{unspecialized[i]});
-      c.maxDifference = std::max(c.maxDifference, d);
-      c.channelsOff += d > 1;
-      ++c.channels;
-    }
+    Comparison c = differences(specialized, unspecialized);
     EXPECT_LE(c.share(), kMaxShareOff) << label << ": " << c.channelsOff << " of " << c.channels
                                        << " channels off by more than 1/255 (max "
                                        << c.maxDifference << ")\n"
@@ -105,6 +113,27 @@ TEST_F(Translation, PaperConfigsRenderTheSameUnspecialized) {
     std::cout << name << ": " << c.channelsOff << "/" << c.channels << " channels off, max "
               << c.maxDifference << "\n";
   }
+}
+
+// The comparison can fail: the reference fed one wrong constant (a light's red, 0.8 of what the
+// JCF says) is caught.
+TEST_F(Translation, AWrongConstantIsCaught) {
+  std::string jcf = readFile(std::string(JCF_SOURCE_DIR) + "/configs/scientific.json");
+  LoadResult loaded = loadConfigText(jcf, "scientific.json");
+  ASSERT_TRUE(loaded.config);
+  pipeline::CompileOutput compiled = pipeline::compileConfig(*loaded.config, jcf, "s.json");
+  UnspecializedResult reference = unspecializedBundle(compiled);
+  ASSERT_EQ(reference.error, "");
+  int changed = 0;
+  for (auto& p : reference.bundle.programs)
+    for (auto& v : p.values)
+      if (v.name == "L0_R") {
+        v.data[0] *= 0.8f;
+        ++changed;
+      }
+  ASSERT_GT(changed, 0);
+  Comparison c = differences(render(compiled.bundle), render(reference.bundle));
+  EXPECT_GT(c.share(), kMaxShareOff) << c.channelsOff << " of " << c.channels;
 }
 
 TEST_F(Translation, RandomConfigsRenderTheSameUnspecialized) {

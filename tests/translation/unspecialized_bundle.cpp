@@ -71,6 +71,25 @@ void addConstantValues(const std::string& path, const variants::ProgramRequest& 
   }
 }
 
+// The uber-shader's fragment stage declares every varying of both objects; the vertex stage of
+// one object writes only its own. Declaring the others (unwritten: their branches are off)
+// lets the two stages link; the values are never read.
+std::string declareMissingOutputs(std::string vertex, const spirv::Reflection& vs,
+                                  const spirv::Reflection& fs) {
+  std::string declarations;
+  for (const auto& in : fs.inputs) {
+    bool present = false;
+    for (const auto& out : vs.outputs) present = present || out.name == in.name;
+    if (present) continue;
+    declarations += std::string(in.flat ? "flat " : "") + "out " +
+                    (in.relaxedPrecision ? "mediump " : "highp ") + in.type + " " + in.name +
+                    ";\n";
+  }
+  std::size_t afterVersion = vertex.find('\n') + 1;
+  vertex.insert(afterVersion, declarations);
+  return vertex;
+}
+
 }  // namespace
 
 UnspecializedResult unspecializedBundle(const pipeline::CompileOutput& compiled) {
@@ -110,7 +129,7 @@ UnspecializedResult unspecializedBundle(const pipeline::CompileOutput& compiled)
 
     bundle::Program p = specialized;
     p.name += ".unspecialized";
-    p.vertexSource = vs.value;
+    p.vertexSource = declareMissingOutputs(vs.value, vsReflection.value, fsReflection.value);
     p.fragmentSource = fs.value;
     p.values.clear();
     for (auto& [name, v] : values) p.values.push_back(v);
