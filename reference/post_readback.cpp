@@ -1,8 +1,8 @@
 #include "jcf/reference/post_readback.h"
 
-#include "jcf/render/readback.h"
-
 #include <algorithm>
+
+#include "jcf/render/readback.h"
 
 namespace jcf::reference {
 

@@ -7,8 +7,6 @@
 //
 //   build/bin/quality_bench [--out DIR] [--frames N] [--quick]
 #include <chrono>
-
-#include "jcf/render/readback.h"
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -24,6 +22,7 @@
 #include "jcf/reference/accumulation_buffer.h"
 #include "jcf/reference/ambient_occlusion.h"
 #include "jcf/reference/post_readback.h"
+#include "jcf/render/readback.h"
 #include "molecule_scene.h"
 #include "quality_report.h"
 #include "static_cost.h"

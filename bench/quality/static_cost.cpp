@@ -37,8 +37,7 @@ StaticCost staticCost(const pipeline::CompileOutput& compiled, const std::string
     budget::Verdict v = budget::checkProgram(cost, profile);
     for (const auto& limit : v.exceeded()) over.push_back(p.name + " " + limit);
   }
-  budget::FrameCost frame =
-      budget::frameCost(compiled.bundle, costs, profile);
+  budget::FrameCost frame = budget::frameCost(compiled.bundle, costs, profile);
   for (const auto& row : frame.rows)
     if (row.program.rfind(effectPrefix, 0) == 0) {
       out.effectCyclesPerPixel += row.cyclesPerPixel;

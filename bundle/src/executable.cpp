@@ -49,7 +49,9 @@ class Checker {
     for (std::size_t i = 0; i < b_.passes.size(); ++i) {
       const Pass& pass = b_.passes[i];
       std::string where = "pass " + n(i) + " " + q(pass.name);
-      if (pass.program >= b_.programs.size()) return where + ": names program " + n(pass.program) + ", the bundle has " + n(b_.programs.size());
+      if (pass.program >= b_.programs.size())
+        return where + ": names program " + n(pass.program) + ", the bundle has " +
+               n(b_.programs.size());
       const Program& program = b_.programs[pass.program];
       where += " (program " + q(program.name) + ")";
       if (std::string e = checkPass(pass, program); !e.empty()) return where + ": " + e;
@@ -115,12 +117,14 @@ class Checker {
              n(kEs3MaxDrawBuffers);
     const Target* first = nullptr;
     auto attach = [&](std::uint32_t index, bool depthSlot) -> std::string {
-      if (index >= b_.targets.size()) return "attaches target " + n(index) + ", which does not exist";
+      if (index >= b_.targets.size())
+        return "attaches target " + n(index) + ", which does not exist";
       const Target& t = b_.targets[index];
       if (t.role == TargetRole::NoiseData) return "draws into uploaded data " + q(t.name);
       if (isDepth(t.format) != depthSlot)
-        return "attaches " + q(t.name) + (depthSlot ? " as depth, but it is a colour target"
-                                                     : " as colour, but it is a depth target");
+        return "attaches " + q(t.name) +
+               (depthSlot ? " as depth, but it is a colour target"
+                          : " as colour, but it is a depth target");
       if (t.format == TargetFormat::Rgba16F)
         return "draws into RGBA16F " + q(t.name) + ", not renderable in core ES 3.0";
       if (first && !sameSize(*first, t))
@@ -141,8 +145,8 @@ class Checker {
     if (fullscreen != (pass.object == DrawObject::FullscreenTriangle))
       return fullscreen ? "a full-screen pass must draw the full-screen triangle"
                         : "a draw pass must draw atoms or connectors";
-    if (pass.kind == PassKind::Shadow && (pass.lightSlot < 0 || !pass.colorTargets.empty() ||
-                                          pass.depthTarget == kNoIndex))
+    if (pass.kind == PassKind::Shadow &&
+        (pass.lightSlot < 0 || !pass.colorTargets.empty() || pass.depthTarget == kNoIndex))
       return "a shadow pass draws depth only, from a light";
     if (pass.lightSlot >= 0 && !hasLight(static_cast<std::uint32_t>(pass.lightSlot), false, true))
       return "views from light slot " + n(static_cast<std::uint32_t>(pass.lightSlot)) +
@@ -150,7 +154,8 @@ class Checker {
     auto layout = vertexLayout(pass.object);
     for (const Attribute& a : program.attributes) {
       bool fed = false;
-      for (const VertexAttribute& v : layout) fed = fed || (v.location == a.location && a.type == v.glslType);
+      for (const VertexAttribute& v : layout)
+        fed = fed || (v.location == a.location && a.type == v.glslType);
       if (!fed)
         return "attribute " + q(a.name) + " (" + a.type + " at location " + n(a.location) +
                ") is not fed for this object";
@@ -158,9 +163,11 @@ class Checker {
     return {};
   }
 
-  static std::string checkSampling(const SamplerBinding& s, const Target& t, const SamplerState& st) {
+  static std::string checkSampling(const SamplerBinding& s, const Target& t,
+                                   const SamplerState& st) {
     bool shadowSampler = s.type == "sampler2DShadow";
-    if (s.type != "sampler2D" && !shadowSampler) return "sampler type " + s.type + " is not supported";
+    if (s.type != "sampler2D" && !shadowSampler)
+      return "sampler type " + s.type + " is not supported";
     if (shadowSampler != (st.compare != DepthCompare::None))
       return shadowSampler ? "a sampler2DShadow needs a depth comparison"
                            : "a depth comparison needs a sampler2DShadow";
@@ -181,8 +188,10 @@ class Checker {
       const PassInput& in = pass.inputs[k];
       std::string where = "input " + n(k) + ": ";
       if (in.sampler >= program.samplers.size())
-        return where + "sampler " + n(in.sampler) + ", the program declares " + n(program.samplers.size());
-      if (in.target >= b_.targets.size()) return where + "target " + n(in.target) + " does not exist";
+        return where + "sampler " + n(in.sampler) + ", the program declares " +
+               n(program.samplers.size());
+      if (in.target >= b_.targets.size())
+        return where + "target " + n(in.target) + " does not exist";
       const SamplerBinding& s = program.samplers[in.sampler];
       const Target& t = b_.targets[in.target];
       where += q(s.name) + " <- " + q(t.name) + ": ";
@@ -190,7 +199,8 @@ class Checker {
       if (t.role == TargetRole::Output) return where + "the output cannot be sampled";
       if (!written_.count(in.target)) return where + "read before any pass writes it";
       bool attached = pass.depthTarget == in.target;
-      for (const ColorAttachment& a : pass.colorTargets) attached = attached || a.target == in.target;
+      for (const ColorAttachment& a : pass.colorTargets)
+        attached = attached || a.target == in.target;
       if (attached) return where + "the pass reads a target it draws into";
       if (std::string e = checkSampling(s, t, in.state); !e.empty()) return where + e;
     }

@@ -109,17 +109,17 @@ class Assembler {
       bool isValue = std::any_of(request.values.begin(), request.values.end(),
                                  [&](const bundle::UniformValue& v) { return v.name == u.name; });
       if (isValue) continue;
-      auto declared = std::find_if(request.frameUniforms.begin(), request.frameUniforms.end(),
-                                   [&](const variants::FrameUniform& f) { return f.name == u.name; });
+      auto declared =
+          std::find_if(request.frameUniforms.begin(), request.frameUniforms.end(),
+                       [&](const variants::FrameUniform& f) { return f.name == u.name; });
       if (declared == request.frameUniforms.end()) {
         out_.diagnostics.push_back(internalError("program " + request.name + " reads uniform " +
                                                  u.name + ", which has no declared meaning"));
         continue;
       }
       u.meaning = declared->meaning;
-      u.argument = declared->meaning == bundle::UniformMeaning::TexelSize
-                       ? target(declared->target)
-                       : declared->lightSlot;
+      u.argument = declared->meaning == bundle::UniformMeaning::TexelSize ? target(declared->target)
+                                                                          : declared->lightSlot;
       fed.push_back(std::move(u));
     }
     program.uniforms = std::move(fed);

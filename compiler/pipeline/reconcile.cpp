@@ -33,8 +33,9 @@ void dropDeadPasses(plan::FramePlan& plan) {
   std::vector<bool> live(plan.passes.size(), false);
   for (std::size_t i = plan.passes.size(); i-- > 0;) {
     const plan::PlanPass& pass = plan.passes[i];
-    bool writesRead = std::any_of(pass.colorTargets.begin(), pass.colorTargets.end(),
-                                  [&](const plan::PlanAttachment& a) { return read.count(a.target); });
+    bool writesRead =
+        std::any_of(pass.colorTargets.begin(), pass.colorTargets.end(),
+                    [&](const plan::PlanAttachment& a) { return read.count(a.target); });
     if (pass.depthWrite && !pass.depthTarget.empty() && read.count(pass.depthTarget))
       writesRead = true;
     if (!writesRead) continue;

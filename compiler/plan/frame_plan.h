@@ -62,9 +62,9 @@ struct FramePlan {
 FramePlan planFrame(const Config& config);
 
 // The sampler states the planner gives each kind of texture it reads.
-bundle::SamplerState colorSampler();     // LINEAR, CLAMP_TO_EDGE
-bundle::SamplerState depthSampler();     // NEAREST (depth is not filterable without compare)
-bundle::SamplerState shadowSampler();    // LINEAR + LEQUAL compare: hardware 2x2 PCF
-bundle::SamplerState noiseSampler();     // NEAREST, REPEAT: tiled over the screen
+bundle::SamplerState colorSampler();   // LINEAR, CLAMP_TO_EDGE
+bundle::SamplerState depthSampler();   // NEAREST (depth is not filterable without compare)
+bundle::SamplerState shadowSampler();  // LINEAR + LEQUAL compare: hardware 2x2 PCF
+bundle::SamplerState noiseSampler();   // NEAREST, REPEAT: tiled over the screen
 
 }  // namespace jcf::plan

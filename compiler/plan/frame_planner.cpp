@@ -133,8 +133,7 @@ class Planner {
     } else {
       sceneColor_ = kOutputTarget;
       sceneDepth_ = kOutputDepthTarget;
-      plan_.targets.push_back(
-          {sceneDepth_, TargetFormat::Depth24, TargetRole::Rendered, 1, 0});
+      plan_.targets.push_back({sceneDepth_, TargetFormat::Depth24, TargetRole::Rendered, 1, 0});
       plan_.skipped.push_back(
           "no post effect changes the picture: surfaces draw straight into the output, no extra "
           "render targets");
@@ -176,8 +175,8 @@ class Planner {
   void addShadowInputs(PlanPass& pass) const {
     for (std::size_t slot = 0; slot < config_.lights.size(); ++slot)
       if (castsShadow(config_.lights[slot]))
-        pass.inputs.push_back({"uShadowMap" + std::to_string(slot),
-                               "shadow" + std::to_string(slot), shadowSampler()});
+        pass.inputs.push_back({"uShadowMap" + std::to_string(slot), "shadow" + std::to_string(slot),
+                               shadowSampler()});
   }
 
   // The inverted hull: the object's enlarged back faces in the outline colour, depth-tested

@@ -113,11 +113,10 @@ class PostPlanner {
                 "ssao " + std::to_string(s.samples) + " samples" +
                     (config_.camera.orthographic ? " ortho" : " persp"),
                 n});
-    plan_.passes.push_back(
-        fullscreenPass(passPrefix() + ".occlusion", n + ".occlusion", {ao},
-                       {{"uDepth", depth_, depthSampler()},
-                        {"uNormal", normals_, colorSampler()},
-                        {"uNoise", "noise", noiseSampler()}}));
+    plan_.passes.push_back(fullscreenPass(passPrefix() + ".occlusion", n + ".occlusion", {ao},
+                                          {{"uDepth", depth_, depthSampler()},
+                                           {"uNormal", normals_, colorSampler()},
+                                           {"uNoise", "noise", noiseSampler()}}));
     addProgram({n + ".apply",
                 kFullscreen,
                 "post/ssao_apply.frag",
@@ -171,8 +170,10 @@ class PostPlanner {
       plan_.skipped.push_back("\"" + n +
                               "\": far layer has zero width (TR2 = TR3 = 1): no far-layer work");
     }
-    for (const auto& t : layers) addTarget({t, TargetFormat::Rgba8, TargetRole::Rendered, divisor, 0});
-    for (const auto& t : blurred) addTarget({t, TargetFormat::Rgba8, TargetRole::Rendered, divisor, 0});
+    for (const auto& t : layers)
+      addTarget({t, TargetFormat::Rgba8, TargetRole::Rendered, divisor, 0});
+    for (const auto& t : blurred)
+      addTarget({t, TargetFormat::Rgba8, TargetRole::Rendered, divisor, 0});
 
     // Layers are listed near first (when present), then far.
     auto samplersOf = [&](const std::vector<std::string>& targets) {
@@ -196,9 +197,9 @@ class PostPlanner {
                 nearFar,
                 key + " separate",
                 n});
-    plan_.passes.push_back(fullscreenPass(passPrefix() + ".separate", n + ".separate", layers,
-                                          {{"uColor", color_, colorSampler()},
-                                           {"uDepth", depth_, depthSampler()}}));
+    plan_.passes.push_back(
+        fullscreenPass(passPrefix() + ".separate", n + ".separate", layers,
+                       {{"uColor", color_, colorSampler()}, {"uDepth", depth_, depthSampler()}}));
     addProgram({n + ".blur.h",
                 kFullscreen,
                 "post/dof_blur.frag",
@@ -233,7 +234,8 @@ class PostPlanner {
                 nearFar,
                 key + " compose",
                 n});
-    plan_.passes.push_back(fullscreenPass(passPrefix() + ".compose", n + ".compose", {next}, composeInputs));
+    plan_.passes.push_back(
+        fullscreenPass(passPrefix() + ".compose", n + ".compose", {next}, composeInputs));
   }
 
   const Config& config_;
@@ -252,8 +254,7 @@ std::vector<const ShaderDef*> activePostEffects(const Config& config,
   std::vector<const ShaderDef*> active;
   for (const auto& name : config.mapping.post_effects) {
     const ShaderDef* s = config.findShader(name);
-    if (s->kind == ShaderKind::DofPost &&
-        !dofHasAnyLayer(std::get<DofProperties>(s->properties))) {
+    if (s->kind == ShaderKind::DofPost && !dofHasAnyLayer(std::get<DofProperties>(s->properties))) {
       skipped.push_back("\"" + s->name +
                         "\": TR1 = 0 and TR2 = 1 put the whole depth range in focus: no DoF "
                         "passes");

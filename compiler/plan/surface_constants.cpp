@@ -1,10 +1,10 @@
 #include "plan/surface_constants.h"
 
-#include "plan/frame_plan.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "plan/frame_plan.h"
 
 namespace jcf::plan {
 namespace {

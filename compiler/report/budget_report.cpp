@@ -52,8 +52,7 @@ std::optional<double> measure(const Config& changed, const std::string& configNa
   auto costs = costsOf(c);
   budget::Verdict v;
   if (subject.empty()) {
-    v = budget::checkFrame(
-        "frame", budget::frameCost(c.bundle, costs, profile), profile);
+    v = budget::checkFrame("frame", budget::frameCost(c.bundle, costs, profile), profile);
   } else {
     auto it = costs.find(subject);
     if (it == costs.end()) return 0.0;  // the change removed the program altogether

@@ -112,8 +112,7 @@ spirv::Result<BuiltProgram> ProgramBuilder::build(const ProgramRequest& request)
   for (const auto& [name, value] : request.constants)
     if (!declared.count(name))
       diags.push_back(error(context, "constant " + name + " is declared by neither " +
-                                         request.vertexShader + " nor " +
-                                         request.fragmentShader));
+                                         request.vertexShader + " nor " + request.fragmentShader));
   if (!out.ok()) return out;
 
   spirv::SpirvResult fsSpecialized =

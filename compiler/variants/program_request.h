@@ -26,11 +26,11 @@ struct FrameUniform {
 using Constants = std::map<std::string, spirv::SpecValue>;
 
 struct ProgramRequest {
-  std::string name;            // unique in the bundle, e.g. "atom.school"
-  std::string vertexShader;    // path under shader_src/, e.g. "surface/atom.vert"
-  std::string fragmentShader;  // e.g. "surface/surface.frag"
-  Constants constants;         // each stage takes the ones it declares
-  spirv::Defines defines;      // generated constant tables (kernels, weights)
+  std::string name;                          // unique in the bundle, e.g. "atom.school"
+  std::string vertexShader;                  // path under shader_src/, e.g. "surface/atom.vert"
+  std::string fragmentShader;                // e.g. "surface/surface.frag"
+  Constants constants;                       // each stage takes the ones it declares
+  spirv::Defines defines;                    // generated constant tables (kernels, weights)
   std::vector<bundle::UniformValue> values;  // uniforms set once after linking
   // Every uniform the runtime may have to feed, with its meaning; after specialization the
   // program keeps those it still reads, and any other uniform it reads is a compiler bug.

@@ -27,8 +27,8 @@ LightView lightView(const bundle::RuntimeLight& light, const FrameCamera& camera
   float r = camera.frame[3] * 1.05f;
   std::array<float, 3> p = light.position;
   float len = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-  std::array<float, 3> up = std::abs(p[1]) > 0.99f * len ? std::array<float, 3>{1, 0, 0}
-                                                         : std::array<float, 3>{0, 1, 0};
+  std::array<float, 3> up =
+      std::abs(p[1]) > 0.99f * len ? std::array<float, 3>{1, 0, 0} : std::array<float, 3>{0, 1, 0};
   LightView v;
   if (light.kind == bundle::LightKind::Directional) {
     std::array<float, 3> eye{centre[0] + p[0] / len * 2 * r, centre[1] + p[1] / len * 2 * r,
@@ -85,15 +85,14 @@ std::vector<float> uniformValue(const bundle::UniformSlot& uniform, const bundle
     case UniformMeaning::LightColor: {
       const bundle::RuntimeLight* light = findLight(frame.lights, uniform.argument);
       if (!light) return {};
-      const auto& v = uniform.meaning == UniformMeaning::LightPosition ? light->position
-                                                                         : light->color;
+      const auto& v =
+          uniform.meaning == UniformMeaning::LightPosition ? light->position : light->color;
       return {v.begin(), v.end()};
     }
     case UniformMeaning::ShadowMatrix: {
       auto it = frame.lightViews.find(uniform.argument);
       if (it == frame.lightViews.end()) return {};
-      return floats(
-          multiply(shadowBias(), multiply(it->second.projection, it->second.view)));
+      return floats(multiply(shadowBias(), multiply(it->second.projection, it->second.view)));
     }
   }
   return {};

@@ -28,8 +28,8 @@ GLuint makeTexture(TargetFormat format, int w, int h) {
   GLuint t = 0;
   glGenTextures(1, &t);
   glBindTexture(GL_TEXTURE_2D, t);
-  GLenum internal = format == TargetFormat::Depth24 ? GL_DEPTH_COMPONENT24
-                    : format == TargetFormat::R8    ? GL_R8
+  GLenum internal = format == TargetFormat::Depth24   ? GL_DEPTH_COMPONENT24
+                    : format == TargetFormat::R8      ? GL_R8
                     : format == TargetFormat::Rgba16F ? GL_RGBA16F
                                                       : GL_RGBA8;
   glTexStorage2D(GL_TEXTURE_2D, 1, internal, w, h);

@@ -34,7 +34,11 @@ std::string withLight(const std::string& shader, const std::string& light,
 TEST(Contract, ShadowOfStrengthZeroIsNoShadowAtAll) {
   for (const char* shader : {R"("shader": "basic")", R"("shader": "toon")"})
     for (const char* movable : {"false", "true"}) {
-      auto out = compileText(withLight(shader, std::string(R"({"type": "directional", "position": [1, 1, 1], "shadow": "hard", "strength": 0, "movable": )") + movable + "}"));
+      auto out = compileText(withLight(
+          shader,
+          std::string(
+              R"({"type": "directional", "position": [1, 1, 1], "shadow": "hard", "strength": 0, "movable": )") +
+              movable + "}"));
       ASSERT_TRUE(out.ok());
       const bundle::Bundle& b = out.bundle;
       EXPECT_FALSE(hasTarget(b, "shadow0")) << shader << " movable " << movable;
@@ -52,9 +56,9 @@ TEST(Contract, ShadowOfStrengthZeroIsNoShadowAtAll) {
 }
 
 TEST(Contract, SsaoOfIntensityZeroIsNoSsaoAtAll) {
-  auto out = compileText(withLight(R"("shader": "basic")",
-                                   R"({"type": "directional", "position": [1, 1, 1]})", R"(["ao"])",
-                                   R"(, {"name": "ao", "shader": "ssaoPost", "properties": {"intensity": 0}})"));
+  auto out = compileText(withLight(
+      R"("shader": "basic")", R"({"type": "directional", "position": [1, 1, 1]})", R"(["ao"])",
+      R"(, {"name": "ao", "shader": "ssaoPost", "properties": {"intensity": 0}})"));
   ASSERT_TRUE(out.ok());
   EXPECT_EQ(out.bundle.passes.size(), 2u);  // atoms and connectors, straight into the output
   EXPECT_FALSE(hasTarget(out.bundle, "scene.normal"));
@@ -86,9 +90,10 @@ TEST(Contract, EveryUniformOfThePaperBundlesHasTheMeaningOfItsName) {
       for (const auto& u : p.uniforms) {
         using M = bundle::UniformMeaning;
         static const std::map<std::string, M> byName{
-            {"uModelView", M::ModelView}, {"uProj", M::Projection}, {"uFrame", M::MoleculeFrame},
-            {"uNearFar", M::NearFar},     {"uProjScale", M::ProjectionScale},
-            {"uTexelSize", M::TexelSize}, {"uAoTexelSize", M::TexelSize}};
+            {"uModelView", M::ModelView},       {"uProj", M::Projection},
+            {"uFrame", M::MoleculeFrame},       {"uNearFar", M::NearFar},
+            {"uProjScale", M::ProjectionScale}, {"uTexelSize", M::TexelSize},
+            {"uAoTexelSize", M::TexelSize}};
         auto it = byName.find(u.name);
         if (it != byName.end()) {
           EXPECT_EQ(u.meaning, it->second) << name << " " << p.name << " " << u.name;
@@ -124,8 +129,10 @@ TEST(Contract, SpecializationConstantNamesAndIdsAreOneToOne) {
     std::string p(path);
     auto stage = p.ends_with(".vert") ? spirv::Stage::Vertex : spirv::Stage::Fragment;
     // The DoF shaders need their generated tables to compile; any valid ones will do.
-    spirv::Defines defines{{"DOF_HAS_NEAR", "1"}, {"DOF_HAS_FAR", "1"},
-                           {"DOF_NEAR_TAPS", "vec2(0.0, 1.0)"}, {"DOF_FAR_TAPS", "vec2(0.0, 1.0)"},
+    spirv::Defines defines{{"DOF_HAS_NEAR", "1"},
+                           {"DOF_HAS_FAR", "1"},
+                           {"DOF_NEAR_TAPS", "vec2(0.0, 1.0)"},
+                           {"DOF_FAR_TAPS", "vec2(0.0, 1.0)"},
                            {"SSAO_KERNEL", "vec3(0.0, 0.0, 1.0)"}};
     auto spirv = spirv::compileToSpirv(stage, *shaders::findShaderSource(path), p, defines);
     ASSERT_TRUE(spirv.ok()) << p << "\n" << spirv::formatDiagnostics(spirv.diagnostics);
@@ -146,8 +153,8 @@ TEST(Contract, EveryConstantThePlannerSetsIsDeclaredUnderThatName) {
       std::set<std::string> declared;
       for (const auto& path : {request.vertexShader, request.fragmentShader}) {
         auto stage = path.ends_with(".vert") ? spirv::Stage::Vertex : spirv::Stage::Fragment;
-        auto spirv = spirv::compileToSpirv(stage, *shaders::findShaderSource(path), path,
-                                           request.defines);
+        auto spirv =
+            spirv::compileToSpirv(stage, *shaders::findShaderSource(path), path, request.defines);
         ASSERT_TRUE(spirv.ok()) << path;
         for (const auto& c : spirv::listSpecConstants(spirv.value)) declared.insert(c.name);
       }

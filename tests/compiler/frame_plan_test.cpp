@@ -67,7 +67,8 @@ TEST(FramePlan, PostEffectsRunInTheOrderListed) {
   EXPECT_EQ(colorTargetsOf(b, *apply), (std::vector<std::string>{"output"}));
   ASSERT_EQ(compose->colorTargets.size(), 1u);
   bool applyReadsDof = false;
-  for (const auto& in : apply->inputs) applyReadsDof |= in.target == compose->colorTargets[0].target;
+  for (const auto& in : apply->inputs)
+    applyReadsDof |= in.target == compose->colorTargets[0].target;
   EXPECT_TRUE(applyReadsDof) << "ssao must shade the DoF result";
 }
 

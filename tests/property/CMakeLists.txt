@@ -26,6 +26,7 @@ endif()
 
 add_executable(property_tests
   property_test.cpp
+  issue_configs_test.cpp
   generator_test.cpp
   shrink_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/gles/gles_environment.cpp)

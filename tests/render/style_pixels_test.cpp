@@ -4,8 +4,6 @@
 // darker SSAO creases than open surfaces, blurred edges outside the DoF focus range.
 #include <gtest/gtest.h>
 
-#include "jcf/render/readback.h"
-
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -14,6 +12,7 @@
 #include "compile_test_support.h"
 #include "jcf/bundle/codec.h"
 #include "jcf/gles/headless_context.h"
+#include "jcf/render/readback.h"
 #include "jcf/render/renderer.h"
 #include "png_writer.h"
 #include "with_context.h"

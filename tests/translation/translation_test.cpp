@@ -91,10 +91,10 @@ class Translation : public gles::test::WithGlesContext<> {
       return {};
     }
     Comparison c = differences(specialized, unspecialized);
-    EXPECT_LE(c.share(), kMaxShareOff) << label << ": " << c.channelsOff << " of " << c.channels
-                                       << " channels off by more than 1/255 (max "
-                                       << c.maxDifference << ")\n"
-                                       << jcf;
+    EXPECT_LE(c.share(), kMaxShareOff)
+        << label << ": " << c.channelsOff << " of " << c.channels
+        << " channels off by more than 1/255 (max " << c.maxDifference << ")\n"
+        << jcf;
     return c;
   }
 };

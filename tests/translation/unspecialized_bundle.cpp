@@ -82,8 +82,7 @@ std::string declareMissingOutputs(std::string vertex, const spirv::Reflection& v
     for (const auto& out : vs.outputs) present = present || out.name == in.name;
     if (present) continue;
     declarations += std::string(in.flat ? "flat " : "") + "out " +
-                    (in.relaxedPrecision ? "mediump " : "highp ") + in.type + " " + in.name +
-                    ";\n";
+                    (in.relaxedPrecision ? "mediump " : "highp ") + in.type + " " + in.name + ";\n";
   }
   std::size_t afterVersion = vertex.find('\n') + 1;
   vertex.insert(afterVersion, declarations);
@@ -164,7 +163,8 @@ UnspecializedResult unspecializedBundle(const pipeline::CompileOutput& compiled)
           out.error = "unfed sampler " + after.samplers[k].name + " is not a shadow map";
           return out;
         }
-        pass.inputs.push_back({static_cast<std::uint32_t>(k), unfedIndex,
+        pass.inputs.push_back({static_cast<std::uint32_t>(k),
+                               unfedIndex,
                                {bundle::Filter::Linear, bundle::Wrap::ClampToEdge,
                                 bundle::DepthCompare::LessOrEqual}});
       }

@@ -11,8 +11,8 @@
 namespace jcf::bundle {
 
 enum class AttributeSource : std::uint32_t {
-  Float = 0,          // 32-bit floats
-  NormalizedU8 = 1,   // unsigned bytes normalized to [0, 1]
+  Float = 0,         // 32-bit floats
+  NormalizedU8 = 1,  // unsigned bytes normalized to [0, 1]
 };
 
 struct VertexAttribute {
@@ -20,7 +20,7 @@ struct VertexAttribute {
   const char* glslType;  // what the shader must declare at this location
   std::uint32_t components;
   AttributeSource source;
-  bool perInstance;    // divisor 1; otherwise per vertex of the shared geometry
+  bool perInstance;      // divisor 1; otherwise per vertex of the shared geometry
   std::uint32_t offset;  // bytes into the instance record (per-instance attributes)
 };
 
@@ -30,15 +30,15 @@ inline constexpr std::uint32_t kAtomInstanceBytes = 20;
 inline constexpr std::uint32_t kConnectorInstanceBytes = 36;
 
 inline constexpr VertexAttribute kAtomLayout[] = {
-    {0, "vec2", 2, AttributeSource::Float, false, 0},          // quad corner in [-1, 1]^2
-    {1, "vec4", 4, AttributeSource::Float, true, 0},           // centre, radius
+    {0, "vec2", 2, AttributeSource::Float, false, 0},         // quad corner in [-1, 1]^2
+    {1, "vec4", 4, AttributeSource::Float, true, 0},          // centre, radius
     {2, "vec4", 4, AttributeSource::NormalizedU8, true, 16},  // sRGB colour
 };
 
 inline constexpr VertexAttribute kConnectorLayout[] = {
-    {0, "vec3", 3, AttributeSource::Float, false, 0},          // box corner in [-1, 1]^3
-    {1, "vec4", 4, AttributeSource::Float, true, 0},           // end A, radius
-    {2, "vec3", 3, AttributeSource::Float, true, 16},          // end B
+    {0, "vec3", 3, AttributeSource::Float, false, 0},         // box corner in [-1, 1]^3
+    {1, "vec4", 4, AttributeSource::Float, true, 0},          // end A, radius
+    {2, "vec3", 3, AttributeSource::Float, true, 16},         // end B
     {3, "vec4", 4, AttributeSource::NormalizedU8, true, 28},  // sRGB colour of end A
     {4, "vec4", 4, AttributeSource::NormalizedU8, true, 32},  // sRGB colour of end B
 };

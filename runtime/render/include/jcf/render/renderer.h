@@ -97,8 +97,8 @@ class Renderer {
   std::vector<Texture> textures_;  // parallel to bundle_.targets
   std::vector<std::array<int, 2>> targetSizes_;
   std::uint32_t outputTarget_ = bundle::kNoIndex;
-  std::vector<Program> programs_;     // parallel to bundle_.programs
-  std::vector<GLuint> framebuffers_;  // parallel to bundle_.passes
+  std::vector<Program> programs_;                            // parallel to bundle_.programs
+  std::vector<GLuint> framebuffers_;                         // parallel to bundle_.passes
   std::map<std::array<std::uint32_t, 3>, GLuint> samplers_;  // by (filter, wrap, compare)
   std::map<bundle::DrawObject, GLuint> vaos_;
   std::vector<GLuint> buffers_;
