@@ -23,14 +23,16 @@ endif()
 gtest_discover_tests(bundle_tests TEST_PREFIX "bundle." DISCOVERY_TIMEOUT 60)
 
 # The seed corpus is written at test time by bundle_seed_writer (a ctest fixture), so it always
-# matches the current format version.
+# matches the current format version: the sample bundles plus the paper configs' compiled ones
+# (generated/, kept current by the generated_up_to_date test), which reach checkExecutable.
 add_executable(bundle_seed_writer seed_writer.cpp)
 target_link_libraries(bundle_seed_writer PRIVATE bundle_test_support)
 if(COMMAND jcf_project_warnings)
   jcf_project_warnings(bundle_seed_writer)
 endif()
 set(BUNDLE_SEEDS ${CMAKE_CURRENT_BINARY_DIR}/bundle-seeds)
-add_test(NAME bundle_seeds COMMAND bundle_seed_writer ${BUNDLE_SEEDS})
+file(GLOB COMPILED_BUNDLES ${PROJECT_SOURCE_DIR}/generated/*.bundle)
+add_test(NAME bundle_seeds COMMAND bundle_seed_writer ${BUNDLE_SEEDS} ${COMPILED_BUNDLES})
 set_tests_properties(bundle_seeds PROPERTIES FIXTURES_SETUP bundle_seeds)
 
 # With JCF_FUZZ (clang) a libFuzzer binary run for a bounded time; otherwise it replays seeds.

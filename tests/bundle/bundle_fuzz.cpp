@@ -1,7 +1,8 @@
 // libFuzzer target over readBundle. Each input is read twice: as is (the checksums and layout
 // checks) and with its checksums repaired (so mutations reach the section decoders and the
 // validation). Besides "no crash, no sanitizer report, bounded memory" it checks the contract:
-// a bundle exactly when no error, and whatever reads back writes and re-reads identically.
+// a bundle exactly when no error, whatever reads back writes and re-reads identically, and
+// checkExecutable answers (without crashing) for every bundle that reads.
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -9,6 +10,7 @@
 
 #include "jcf/bundle/codec.h"
 #include "jcf/bundle/compare.h"
+#include "jcf/bundle/executable.h"
 #include "support.h"
 
 namespace {
@@ -17,6 +19,8 @@ void check(std::span<const std::uint8_t> bytes) {
   jcf::bundle::ReadResult r = jcf::bundle::readBundle(bytes);
   if (r.bundle.has_value() == !r.error.empty()) __builtin_trap();
   if (!r.bundle) return;
+  // Any well-formed bundle, however odd, gets an answer from the executability proof.
+  (void)jcf::bundle::checkExecutable(*r.bundle);
   std::vector<std::uint8_t> again = jcf::bundle::writeBundle(*r.bundle);
   jcf::bundle::ReadResult r2 = jcf::bundle::readBundle(again);
   if (!r2.bundle) __builtin_trap();

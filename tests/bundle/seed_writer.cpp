@@ -1,4 +1,5 @@
-// Writes the fuzz seed corpus (the sample bundles) into the directory given as argv[1].
+// Writes the fuzz seed corpus into the directory given as argv[1]: the sample bundles, and a
+// copy of every further argument (compiled bundles).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,8 +10,8 @@
 #include "samples.h"
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: bundle_seed_writer DIR\n");
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: bundle_seed_writer DIR [BUNDLE...]\n");
     return 2;
   }
   std::filesystem::path dir(argv[1]);
@@ -33,6 +34,16 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  std::printf("wrote %zu seeds to %s\n", seeds.size(), dir.string().c_str());
+  for (int i = 2; i < argc; ++i) {
+    std::filesystem::path from(argv[i]);
+    std::filesystem::copy_file(from, dir / from.filename(),
+                               std::filesystem::copy_options::overwrite_existing, ec);
+    if (ec) {
+      std::fprintf(stderr, "cannot copy %s: %s\n", argv[i], ec.message().c_str());
+      return 1;
+    }
+  }
+  std::printf("wrote %zu seeds and copied %d bundles to %s\n", seeds.size(), argc - 2,
+              dir.string().c_str());
   return 0;
 }
