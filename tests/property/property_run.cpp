@@ -18,9 +18,14 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 std::string failureKind(Stage stage, const std::string& message) {
-  static const std::regex quoted(R"('[^']*'|"[^"]*")");
+  // Definition names are the generator's "<kind>_<n>" and the scene objects "atom" and
+  // "connector": blanking them (and all numbers) leaves the names that tell bugs apart, such
+  // as the sampler a pass binds ("uShadowMap0" and "uAo" are different planner bugs).
+  static const std::regex definition(R"(\b(basic|toon|ssaoPost|dofPost)_[0-9]+\b)");
+  static const std::regex object(R"('(atom|connector)\b)");
   static const std::regex digits(R"([0-9]+)");
-  std::string shape = std::regex_replace(message, quoted, "'_'");
+  std::string shape = std::regex_replace(message, definition, "<shader>");
+  shape = std::regex_replace(shape, object, "'<object>");
   shape = std::regex_replace(shape, digits, "N");
   return std::string(stageName(stage)) + ": " + shape;
 }

@@ -45,8 +45,8 @@ struct RunTally {
   int failed() const { return tried - passed; }
 };
 
-// Failures are of one kind when they fail at the same stage with the same message once names,
-// numbers and offsets are blanked out.
+// Failures are of one kind when they fail at the same stage with the same message once the
+// generated definition names, the scene object names and all numbers are blanked out.
 std::string failureKind(Stage stage, const std::string& message);
 
 // Needs a current GLES 3.0 context.
