@@ -32,7 +32,8 @@ add_executable(property_tests
 target_include_directories(property_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/gles)
 target_link_libraries(property_tests PRIVATE jcf_property_support GTest::gtest_main)
 target_compile_definitions(property_tests PRIVATE
-  JCF_PROPERTY_CONFIGS=${JCF_PROPERTY_TEST_CONFIGS})
+  JCF_PROPERTY_CONFIGS=${JCF_PROPERTY_TEST_CONFIGS}
+  JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 jcf_project_warnings(property_tests)
 gtest_discover_tests(property_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

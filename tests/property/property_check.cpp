@@ -63,10 +63,25 @@ CheckOutcome checkJcf(const nlohmann::json& config, const render::Scene& scene,
   if (!read.bundle) return fail(Stage::ReadBundle, read.error);
   if (done(Stage::ReadBundle)) return outcome;
 
+  CheckOutcome rendering = checkRendering(*read.bundle, scene, options);
+  rendering.compilerVersion = outcome.compilerVersion;
+  return rendering;
+}
+
+CheckOutcome checkRendering(const bundle::Bundle& bundle, const render::Scene& scene,
+                            const CheckOptions& options) {
+  CheckOutcome outcome;
+  auto fail = [&](Stage stage, std::string message) {
+    outcome.stage = stage;
+    outcome.message = std::move(message);
+    return outcome;
+  };
+  auto done = [&](Stage stage) { return options.lastStage == stage; };
+
   // Errors left by an earlier config must not be blamed on this one.
   (void)gles::checkGlError("before");
   std::string error;
-  auto renderer = render::Renderer::create(*read.bundle, options.width, options.height, error);
+  auto renderer = render::Renderer::create(bundle, options.width, options.height, error);
   if (!renderer) return fail(Stage::CreateRenderer, error);
   if (done(Stage::CreateRenderer)) return outcome;
 
@@ -77,7 +92,7 @@ CheckOutcome checkJcf(const nlohmann::json& config, const render::Scene& scene,
   renderer.reset();
 
   stability::ProbeReport probe =
-      stability::probeAllPasses(*read.bundle, scene, options.width, options.height);
+      stability::probeAllPasses(bundle, scene, options.width, options.height);
   if (!probe.error.empty()) return fail(Stage::Probe, probe.error);
   if (probe.nonFinite() > 0)
     return fail(Stage::NonFinite, "non-finite pixels: " + probe.describe());

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "jcf/bundle/bundle.h"
 #include "jcf/render/scene.h"
 
 namespace jcf::property {
@@ -43,5 +44,9 @@ struct CheckOptions {
 // Needs a current GLES 3.0 context.
 CheckOutcome checkJcf(const nlohmann::json& config, const render::Scene& scene,
                       const CheckOptions& options = {});
+
+// The stages from CreateRenderer on, for a bundle as readBundle returned it.
+CheckOutcome checkRendering(const bundle::Bundle& bundle, const render::Scene& scene,
+                            const CheckOptions& options = {});
 
 }  // namespace jcf::property

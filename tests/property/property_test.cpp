@@ -5,10 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 
+#include "jcf/validate.h"
+#include "pipeline/compile_config.h"
 #include "property_run.h"
+#include "property_scene.h"
 #include "with_context.h"
 
 namespace jcf::property {
@@ -46,6 +51,44 @@ TEST_F(Property, EveryGeneratedJcfCompilesLoadsAndRendersFinite) {
             << tally.shrinkSeconds << " s)\n";
   for (const auto& [stage, count] : tally.failuresByStage)
     std::cout << "  " << count << " failed at " << stage << "\n";
+}
+
+nlohmann::json paperConfig(const std::string& name) {
+  std::ifstream in(std::string(JCF_SOURCE_DIR) + "/configs/" + name + ".json");
+  return nlohmann::json::parse(in);
+}
+
+// The check accepts what works: the paper's four styles hold the property.
+TEST_F(Property, ThePaperConfigsHoldIt) {
+  for (const char* name : {"advertisement", "education", "scientific", "future"}) {
+    CheckOutcome outcome = checkJcf(paperConfig(name), ethanolScene());
+    EXPECT_TRUE(outcome.passed()) << name << " fails at " << stageName(outcome.stage) << ": "
+                                  << outcome.message;
+  }
+}
+
+// The render stages can fail: a NaN written by a surface program and a program the driver
+// rejects are each caught at their stage.
+TEST_F(Property, TheRenderStagesCatchBrokenPrograms) {
+  std::string text = paperConfig("scientific").dump();
+  LoadResult loaded = loadConfigText(text, "scientific.json");
+  ASSERT_TRUE(loaded.config);
+  pipeline::CompileOutput compiled = pipeline::compileConfig(*loaded.config, text, "s.json");
+  ASSERT_TRUE(compiled.ok());
+  ASSERT_TRUE(checkRendering(compiled.bundle, ethanolScene()).passed());
+
+  bundle::Bundle nan = compiled.bundle, rejected = compiled.bundle;
+  for (auto& p : nan.programs) {
+    std::size_t at = p.fragmentSource.find("oColor = ");
+    ASSERT_NE(at, std::string::npos) << p.name;
+    p.fragmentSource.insert(at + 9, "vec4(sqrt(-1.0 - gl_FragCoord.x)) + ");
+  }
+  CheckOutcome nanOutcome = checkRendering(nan, ethanolScene());
+  EXPECT_EQ(nanOutcome.stage, Stage::NonFinite) << nanOutcome.message;
+
+  rejected.programs.front().fragmentSource += "\nthis is not ESSL\n";
+  CheckOutcome rejectedOutcome = checkRendering(rejected, ethanolScene());
+  EXPECT_EQ(rejectedOutcome.stage, Stage::CreateRenderer) << rejectedOutcome.message;
 }
 
 }  // namespace
