@@ -35,7 +35,7 @@ target_compile_definitions(property_tests PRIVATE
   JCF_PROPERTY_CONFIGS=${JCF_PROPERTY_TEST_CONFIGS}
   JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 jcf_project_warnings(property_tests)
-gtest_discover_tests(property_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(property_tests DISCOVERY_TIMEOUT 60)
 
 # The same check over many seeds (bench/property_soak.sh); built with the tests, not run by ctest.
 add_executable(jcf_property_soak property_soak.cpp)

@@ -4,6 +4,7 @@
 // and its message, and the first failure of each kind shrunk to a minimal JCF.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -47,7 +48,7 @@ TEST_F(Property, EveryGeneratedJcfCompilesLoadsAndRendersFinite) {
                     << " JCF_PROPERTY_CONFIGS=1";
   }
   std::cout << tally.passed << " of " << tally.tried << " configs hold the property ("
-            << tally.checkSeconds / tally.tried << " s per config; shrinking "
+            << tally.checkSeconds / std::max(tally.tried, 1) << " s per config; shrinking "
             << tally.shrinkSeconds << " s)\n";
   for (const auto& [stage, count] : tally.failuresByStage)
     std::cout << "  " << count << " failed at " << stage << "\n";
