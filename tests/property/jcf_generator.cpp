@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "jcf/validate.h"
 #include "seeded_random.h"
 
 namespace jcf::property {
@@ -43,7 +44,7 @@ class Generator {
     if (lightsChoice < 0.1) return jcf;  // no "lights" key: a warning, still valid
     json lights = json::array();
     if (lightsChoice >= 0.2) {
-      int count = random_.between(1, 4);  // kMaxLights
+      int count = random_.between(1, static_cast<int>(kMaxLights));
       for (int i = 0; i < count; ++i) lights.push_back(light());
     }
     jcf["lights"] = std::move(lights);
