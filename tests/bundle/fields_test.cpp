@@ -51,10 +51,12 @@ struct FieldCounter {
   }
 };
 
+// Counted at run time: clang 14 cannot evaluate libstdc++ 12's std::string in a constant
+// expression, so the member count is compile-time and the comparison a test.
 template <class T>
-constexpr std::size_t listedFields() {
+std::size_t listedFields() {
   FieldCounter c;
-  T value{};  // not const: GCC 12 rejects a const std::string in constant evaluation
+  T value{};
   if constexpr (std::same_as<T, Bundle>) {
     visitSections(c, value);
   } else {
@@ -64,30 +66,37 @@ constexpr std::size_t listedFields() {
 }
 
 template <class T>
-constexpr bool listsEveryMember = memberCount<T>() == listedFields<T>();
+void expectEveryMemberListed(const char* name) {
+  EXPECT_EQ(memberCount<T>(), listedFields<T>()) << name << ": a member missing from fields.h";
+}
 
 static_assert(memberCount<Target>() == 5);  // the counter itself works
-static_assert(listsEveryMember<Bundle>);
-static_assert(listsEveryMember<CameraData>);
-static_assert(listsEveryMember<RuntimeLight>);
-static_assert(listsEveryMember<Target>);
-static_assert(listsEveryMember<SamplerState>);
-static_assert(listsEveryMember<PassInput>);
-static_assert(listsEveryMember<ColorAttachment>);
-static_assert(listsEveryMember<Pass>);
-static_assert(listsEveryMember<UniformValue>);
-static_assert(listsEveryMember<Attribute>);
-static_assert(listsEveryMember<SamplerBinding>);
-static_assert(listsEveryMember<UniformBlockBinding>);
-static_assert(listsEveryMember<UniformSlot>);
-static_assert(listsEveryMember<Program>);
+
+TEST(BundleFields, ListEveryMember) {
+  expectEveryMemberListed<Bundle>("Bundle");
+  expectEveryMemberListed<CameraData>("CameraData");
+  expectEveryMemberListed<RuntimeLight>("RuntimeLight");
+  expectEveryMemberListed<Target>("Target");
+  expectEveryMemberListed<SamplerState>("SamplerState");
+  expectEveryMemberListed<PassInput>("PassInput");
+  expectEveryMemberListed<ColorAttachment>("ColorAttachment");
+  expectEveryMemberListed<Pass>("Pass");
+  expectEveryMemberListed<UniformValue>("UniformValue");
+  expectEveryMemberListed<Attribute>("Attribute");
+  expectEveryMemberListed<SamplerBinding>("SamplerBinding");
+  expectEveryMemberListed<UniformBlockBinding>("UniformBlockBinding");
+  expectEveryMemberListed<UniformSlot>("UniformSlot");
+  expectEveryMemberListed<Program>("Program");
+}
 
 // Minimum sizes follow from the lists: Target is name + 4 u32; a pass has 3 bools.
-static_assert(minEncodedSize<Target>() == 4 + 4 * 4);
-static_assert(minEncodedSize<PassInput>() == 4 + 4 + 3 * 4);
-static_assert(minEncodedSize<Pass>() == 4 + 4 + 4 + 4 + 4 + 4 + 4 + 3 * 1 + 4 + 4);
-static_assert(minEncodedSize<RuntimeLight>() == 4 + 4 + 12 + 12 + 1 + 1 + 4);
-static_assert(minEncodedSize<CameraData>() == 1 + 12 + 4 + 4 + 12 + 12);
+TEST(BundleFields, MinimumSizesFollowFromTheLists) {
+  EXPECT_EQ(minEncodedSize<Target>(), 4u + 4 * 4);
+  EXPECT_EQ(minEncodedSize<PassInput>(), 4u + 4 + 3 * 4);
+  EXPECT_EQ(minEncodedSize<Pass>(), 4u + 4 + 4 + 4 + 4 + 4 + 4 + 3 * 1 + 4 + 4);
+  EXPECT_EQ(minEncodedSize<RuntimeLight>(), 4u + 4 + 12 + 12 + 1 + 1 + 4);
+  EXPECT_EQ(minEncodedSize<CameraData>(), 1u + 12 + 4 + 4 + 12 + 12);
+}
 
 struct TagCollector {
   std::vector<format::Tag> tags;
