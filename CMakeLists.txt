@@ -25,6 +25,7 @@ include(cmake/Sanitizers.cmake)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 
 add_subdirectory(bundle)
+add_subdirectory(fileio)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
 add_subdirectory(reference)

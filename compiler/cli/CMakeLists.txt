@@ -1,7 +1,7 @@
 add_library(jcf_cli STATIC cli_args.cpp check_command.cpp compile_command.cpp
                            inspect_command.cpp bundle_json.cpp)
 target_include_directories(jcf_cli PUBLIC ${PROJECT_SOURCE_DIR}/compiler)
-target_link_libraries(jcf_cli PUBLIC jcf_model jcf_pipeline jcf_bundle jcf_report)
+target_link_libraries(jcf_cli PUBLIC jcf_model jcf_pipeline jcf_bundle jcf_report jcf_fileio)
 target_compile_definitions(jcf_cli PRIVATE JCF_PROFILE_DIR="${PROJECT_SOURCE_DIR}/configs/budgets")
 jcf_project_warnings(jcf_cli)
 

@@ -39,7 +39,8 @@ Commands:
             bundle (docs/bundle.md), atomically. Over budget it names the variant, the limit,
             the amount over and the JCF change that fixes it, writes the --report files and
             exits 1 without writing the bundle. On any error no bundle is left behind.
-            -o OUT.bundle          where to write the bundle (required)
+            -o OUT.bundle          where to write the bundle (required); like every output,
+                                   never an input, a directory or a device (exit 2)
             --profile NAME|FILE    budget profile: low-end, mid-range (default), es3-minimum
                                    (configs/budgets/NAME.json) or a profile file
             --report FILE.json|.md also write the budget report there (repeatable)

@@ -3,10 +3,12 @@
 #include <filesystem>
 #include <fstream>
 #include <ostream>
+#include <span>
 #include <sstream>
 
 #include "jcf/budget/profile.h"
 #include "jcf/bundle/codec.h"
+#include "jcf/fileio/atomic_write.h"
 #include "jcf/validate.h"
 #include "pipeline/compile_config.h"
 #include "report/budget_report.h"
@@ -23,25 +25,10 @@ bool readText(const std::string& path, std::string& text) {
   return true;
 }
 
-// Writes next to the destination and renames, so a failed or interrupted run never leaves a
-// truncated bundle behind for a build system to pick up.
-bool writeAtomically(const std::string& path, const std::vector<std::uint8_t>& bytes,
-                     std::string& error) {
-  std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(bytes.data()),
-              static_cast<std::streamsize>(bytes.size()));
-    if (!out) {
-      error = "cannot write " + temporary;
-      return false;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    error = "cannot rename " + temporary + " to " + path + ": " + ec.message();
-    std::filesystem::remove(temporary, ec);
+bool writeOutput(const std::string& path, const std::vector<std::uint8_t>& bytes,
+                 std::span<const std::string> inputs, std::ostream& err) {
+  if (std::string e = fileio::writeFileAtomically(path, bytes, inputs); !e.empty()) {
+    err << "jcfc: " << e << "\n";
     return false;
   }
   return true;
@@ -62,18 +49,34 @@ std::string profilePath(const std::string& profile) {
   return std::string(JCF_PROFILE_DIR) + "/" + profile + ".json";
 }
 
-bool writeReports(const CompileOptions& options, const report::BudgetReport& r, std::ostream& err) {
+bool writeReports(const CompileOptions& options, const report::BudgetReport& r,
+                  std::span<const std::string> inputs, std::ostream& err) {
   for (const auto& path : options.reports) {
     std::string text = reportFormatOf(path) == ReportFormat::Json
                            ? report::renderJson(r).dump(2) + "\n"
                            : report::renderMarkdown(r);
-    std::string error;
-    if (!writeAtomically(path, std::vector<std::uint8_t>(text.begin(), text.end()), error)) {
-      err << "jcfc: " << error << "\n";
+    if (!writeOutput(path, std::vector<std::uint8_t>(text.begin(), text.end()), inputs, err))
       return false;
-    }
   }
   return true;
+}
+
+// Every output may be written and none is an input or another output: checked before any
+// work, so a bad name is a usage error and nothing is written.
+std::string checkOutputs(const CompileOptions& options, std::span<const std::string> inputs) {
+  std::vector<std::string> outputs{options.output};
+  outputs.insert(outputs.end(), options.reports.begin(), options.reports.end());
+  std::vector<std::filesystem::path> seen;
+  for (const auto& path : outputs) {
+    if (std::string e = fileio::checkOutputPath(path, inputs); !e.empty()) return e;
+    std::error_code ec;
+    std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
+    if (ec) canonical = path;
+    for (const auto& other : seen)
+      if (other == canonical) return path + " is named twice as an output (-o, --report)";
+    seen.push_back(canonical);
+  }
+  return {};
 }
 
 void printPlan(const CompileOptions& options, const pipeline::CompileOutput& compiled,
@@ -101,6 +104,11 @@ int runCompile(const CompileOptions& options, std::ostream& out, std::ostream& e
   LoadResult loaded = loadConfigText(text, options.config);
   err << formatText(loaded.diagnostics);
   if (!loaded.config) return 1;
+  const std::vector<std::string> inputs{options.config, profilePath(options.profile)};
+  if (std::string e = checkOutputs(options, inputs); !e.empty()) {
+    err << "jcfc: " << e << "\n";
+    return 2;
+  }
   budget::ProfileResult profile = budget::loadProfile(profilePath(options.profile));
   if (!profile.ok()) {
     err << "jcfc: --profile " << options.profile << ": " << profile.error() << "\n";
@@ -120,23 +128,19 @@ int runCompile(const CompileOptions& options, std::ostream& out, std::ostream& e
   std::vector<std::uint8_t> bytes = bundle::writeBundle(compiled.bundle);
   if (!options.quiet) printPlan(options, compiled, bytes.size(), out);
   out << report::renderText(budgetReport);
-  if (!writeReports(options, budgetReport, err)) return 1;
+  if (!writeReports(options, budgetReport, inputs, err)) return 1;
   if (!budgetReport.pass()) {
     for (const auto& m : budgetReport.overMessages)
       err << options.config << ": error: " << m << "\n";
     err << options.config << ": error: over budget: " << options.output << " not written\n";
     return 1;
   }
-  std::string error;
   if (bytes.empty()) {
     err << "jcfc: the bundle exceeds the format's 32-bit sizes: " << options.output
         << " not written\n";
     return 1;
   }
-  if (!writeAtomically(options.output, bytes, error)) {
-    err << "jcfc: " << error << "\n";
-    return 1;
-  }
+  if (!writeOutput(options.output, bytes, inputs, err)) return 1;
   return 0;
 }
 

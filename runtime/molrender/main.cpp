@@ -10,6 +10,7 @@
 
 #include "contact_sheet.h"
 #include "jcf/bundle/codec.h"
+#include "jcf/fileio/atomic_write.h"
 #include "jcf/gles/headless_context.h"
 #include "jcf/gles/program_cache.h"
 #include "jcf/render/renderer.h"
@@ -117,6 +118,14 @@ int main(int argc, char** argv) {
     std::cerr << "molrender: " << error << "\n\n" << molrender::kUsage;
     return 2;
   }
+  // The output may not be an input, a directory or a device: a usage error, before any work.
+  std::vector<std::string> inputs;
+  for (const auto& list : {options.bundles, options.molecules})
+    for (const auto& l : list) inputs.push_back(l.path);
+  if (std::string e = fileio::checkOutputPath(options.output, inputs); !e.empty()) {
+    std::cerr << "molrender: " << e << "\n";
+    return 2;
+  }
   // Everything that can fail on input is read before the GL context exists.
   std::vector<LoadedMolecule> molecules;
   for (const auto& m : options.molecules) {
@@ -158,7 +167,7 @@ int main(int argc, char** argv) {
   } else {
     out = std::move(cells[0][0]);
   }
-  error = molrender::writePng(options.output, out.width, out.height, out.rgba);
+  error = molrender::writePng(options.output, out.width, out.height, out.rgba, inputs);
   if (!error.empty()) return fail(error);
   if (options.sheet) {
     std::cout << options.output << ": " << options.bundles.size() << " styles x "

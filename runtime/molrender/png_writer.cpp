@@ -2,13 +2,12 @@
 
 #include <png.h>
 
-#include <cstdio>
-#include <filesystem>
+#include "jcf/fileio/atomic_write.h"
 
 namespace jcf::molrender {
 
 std::string writePng(const std::string& path, int width, int height,
-                     const std::vector<std::uint8_t>& rgba) {
+                     const std::vector<std::uint8_t>& rgba, std::span<const std::string> inputs) {
   if (width <= 0 || height <= 0 ||
       rgba.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4)
     return "writePng: " + std::to_string(rgba.size()) + " bytes is not " + std::to_string(width) +
@@ -18,16 +17,15 @@ std::string writePng(const std::string& path, int width, int height,
   image.width = static_cast<png_uint_32>(width);
   image.height = static_cast<png_uint_32>(height);
   image.format = PNG_FORMAT_RGBA;
-  // Written next to the destination and renamed: no half-written PNG on failure.
-  std::string temporary = path + ".tmp";
-  if (!png_image_write_to_file(&image, temporary.c_str(), 0, rgba.data(), 0, nullptr)) {
-    std::string message = image.message;
-    std::remove(temporary.c_str());
-    return "cannot write " + path + ": " + message;
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  return ec ? "cannot write " + path + ": " + ec.message() : "";
+  // Encoded in memory (first asking for the size), then written atomically.
+  png_alloc_size_t size = 0;
+  if (!png_image_write_to_memory(&image, nullptr, &size, 0, rgba.data(), 0, nullptr))
+    return "cannot encode " + path + ": " + image.message;
+  std::vector<std::uint8_t> bytes(size);
+  if (!png_image_write_to_memory(&image, bytes.data(), &size, 0, rgba.data(), 0, nullptr))
+    return "cannot encode " + path + ": " + image.message;
+  bytes.resize(size);
+  return fileio::writeFileAtomically(path, bytes, inputs);
 }
 
 }  // namespace jcf::molrender

@@ -49,4 +49,29 @@ head -c 200 "$work/ad.bundle" >"$work/truncated.bundle"
 "$jcfc" inspect "$work/truncated.bundle" >/dev/null 2>"$work/trunc.txt"
 check "truncated bundle exits 1" "[[ $? -eq 1 ]]"
 check "truncated bundle says why" "grep -qi 'truncated\|past the end\|needs' '$work/trunc.txt'"
+
+# Outputs never clobber an input, a device or each other: usage errors before any work.
+cp "$root/configs/future.json" "$work/f.json"
+cp "$work/f.json" "$work/f.orig"
+"$jcfc" compile "$work/f.json" -o "$work/f.json" >/dev/null 2>"$work/same.err"
+check "-o equal to the config is refused, the config kept" \
+  "[[ $? -eq 2 ]] && grep -q 'is the input' '$work/same.err' && cmp -s '$work/f.json' '$work/f.orig'"
+"$jcfc" compile "$work/f.json" -o "$work/f.bundle" --report "$work/f.json" >/dev/null 2>&1
+check "--report equal to the config is refused" "[[ $? -eq 2 ]] && cmp -s '$work/f.json' '$work/f.orig'"
+"$jcfc" compile "$work/f.json" -o "$work/r.md" --report "$work/r.md" >/dev/null 2>"$work/twice.err"
+check "--report equal to -o is refused" "[[ $? -eq 2 ]] && grep -q 'named twice' '$work/twice.err' && [[ ! -e '$work/r.md' ]]"
+"$jcfc" compile "$work/f.json" -o "$work" >/dev/null 2>"$work/dir.err"
+check "-o a directory is refused" "[[ $? -eq 2 ]] && grep -q 'is a directory' '$work/dir.err'"
+"$jcfc" compile "$work/f.json" -o /dev/null >/dev/null 2>"$work/dev.err"
+check "-o a device is refused, the device kept" \
+  "[[ $? -eq 2 ]] && grep -q 'not a regular file' '$work/dev.err' && [[ -c /dev/null ]]"
+ln -s "$work/f.orig" "$work/g.bundle.tmp"
+"$jcfc" compile "$work/f.json" -o "$work/g.bundle" >/dev/null 2>&1
+check "a symlink at the old temporary name is not followed" \
+  "[[ $? -eq 0 ]] && cmp -s '$work/f.json' '$work/f.orig' && ls '$work'/.g.bundle.* 2>/dev/null | wc -l | grep -qx 0"
+for i in 1 2 3 4 5 6; do "$jcfc" compile "$root/configs/education.json" -o "$work/race.bundle" --quiet >/dev/null 2>&1 & done
+for i in 1 2 3 4 5 6; do "$jcfc" compile "$root/configs/future.json" -o "$work/race.bundle" --quiet >/dev/null 2>&1 & done
+wait
+"$jcfc" inspect "$work/race.bundle" >/dev/null 2>&1
+check "12 concurrent compiles to one -o leave one whole bundle" "[[ $? -eq 0 ]]"
 exit $fail

@@ -74,4 +74,13 @@ check "first start compiles and stores" "grep -q '0 loaded, 4 compiled' '$work/f
   --size 32x24 --stats --program-cache "$work/programs" >"$work/second.txt" 2>&1
 check "second start loads every program" "grep -q '4 loaded, 0 compiled' '$work/second.txt'"
 check "and draws the same picture" "cmp -s '$work/a.png' '$work/b.png'"
+
+# The PNG never replaces an input.
+cp "$root/generated/education.bundle" "$work/e.bundle"
+"$molrender" --bundle "$work/e.bundle" --molecule "$c60" -o "$work/e.bundle" --size 32x24 \
+  >/dev/null 2>"$work/same.err"
+check "-o equal to --bundle is refused, the bundle kept" \
+  "[[ $? -eq 2 ]] && grep -q 'is the input' '$work/same.err' && cmp -s '$work/e.bundle' '$root/generated/education.bundle'"
+"$molrender" --bundle "$work/e.bundle" --molecule "$c60" -o "$c60" --size 32x24 >/dev/null 2>&1
+check "-o equal to --molecule is refused" "[[ $? -eq 2 ]]"
 exit $fail
