@@ -1,5 +1,6 @@
 // readBundleFile: whole file into memory (bounded by the format's 32-bit offsets), then readBundle.
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <string>
@@ -10,6 +11,15 @@
 namespace jcf::bundle {
 
 ReadResult readBundleFile(const std::string& path) {
+  // A directory, device or FIFO has no size to trust (a directory "is" 2^63 bytes, /dev/zero
+  // never ends): only regular files are read.
+  std::error_code ec;
+  auto status = std::filesystem::status(path, ec);
+  if (ec) return ReadResult{std::nullopt, path + ": cannot open: " + ec.message()};
+  if (std::filesystem::is_directory(status))
+    return ReadResult{std::nullopt, path + " is a directory: name a bundle file"};
+  if (!std::filesystem::is_regular_file(status))
+    return ReadResult{std::nullopt, path + " is not a regular file (a device, FIFO or socket)"};
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) return ReadResult{std::nullopt, path + ": cannot open"};
   std::streamoff end = in.tellg();

@@ -3,5 +3,5 @@ add_library(jcf_budget STATIC src/module.cpp src/cost.cpp src/profile.cpp src/ve
 target_include_directories(jcf_budget PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(jcf_budget PUBLIC cxx_std_20)
-target_link_libraries(jcf_budget PUBLIC jcf_spirv jcf_bundle PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(jcf_budget PUBLIC jcf_spirv jcf_bundle PRIVATE nlohmann_json::nlohmann_json jcf_fileio)
 jcf_project_warnings(jcf_budget)

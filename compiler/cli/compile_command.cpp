@@ -1,29 +1,19 @@
 #include "cli/compile_command.h"
 
 #include <filesystem>
-#include <fstream>
 #include <ostream>
 #include <span>
-#include <sstream>
 
 #include "jcf/budget/profile.h"
 #include "jcf/bundle/codec.h"
 #include "jcf/fileio/atomic_write.h"
+#include "jcf/fileio/read_file.h"
 #include "jcf/validate.h"
 #include "pipeline/compile_config.h"
 #include "report/budget_report.h"
 
 namespace jcf::cli {
 namespace {
-
-bool readText(const std::string& path, std::string& text) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream s;
-  s << in.rdbuf();
-  text = s.str();
-  return true;
-}
 
 bool writeOutput(const std::string& path, const std::vector<std::uint8_t>& bytes,
                  std::span<const std::string> inputs, std::ostream& err) {
@@ -97,8 +87,9 @@ void printPlan(const CompileOptions& options, const pipeline::CompileOutput& com
 
 int runCompile(const CompileOptions& options, std::ostream& out, std::ostream& err) {
   std::string text;
-  if (!readText(options.config, text)) {
-    err << options.config << ":1:1: error: cannot open the file\n";
+  if (std::string e = fileio::readFileLimited(options.config, kMaxDocumentBytes, text);
+      !e.empty()) {
+    err << options.config << ":1:1: error: " << e << "\n";
     return 1;
   }
   LoadResult loaded = loadConfigText(text, options.config);

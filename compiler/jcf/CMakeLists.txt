@@ -9,5 +9,5 @@ add_library(jcf_model STATIC
   summary.cpp
   diagnostics_json.cpp)
 target_include_directories(jcf_model PUBLIC ${PROJECT_SOURCE_DIR}/compiler)
-target_link_libraries(jcf_model PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(jcf_model PUBLIC nlohmann_json::nlohmann_json PRIVATE jcf_fileio)
 jcf_project_warnings(jcf_model)

@@ -2,11 +2,10 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <map>
-#include <sstream>
 
+#include "jcf/fileio/read_file.h"
 #include "jcf/number_text.h"
 #include "jcf/suggest.h"
 
@@ -753,20 +752,18 @@ LoadResult loadConfigText(std::string_view text, const std::string& fileName) {
 }
 
 LoadResult loadConfigFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::string text;
+  if (std::string e = fileio::readFileLimited(path, kMaxDocumentBytes, text); !e.empty()) {
     LoadResult result;
     result.diagnostics.add({Severity::Error,
                             path,
                             {1, 1},
                             "",
-                            "cannot open the file",
-                            "check the path and that the file is readable"});
+                            e,
+                            "check the path; a JCF is a regular file of a few kilobytes"});
     return result;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return loadConfigText(text.str(), path);
+  return loadConfigText(text, path);
 }
 
 }  // namespace jcf

@@ -12,7 +12,7 @@ add_library(jcf_gles STATIC
   program_cache.cpp
 )
 target_include_directories(jcf_gles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(jcf_gles PUBLIC PkgConfig::JCF_GLES)
+target_link_libraries(jcf_gles PUBLIC PkgConfig::JCF_GLES PRIVATE jcf_fileio)
 target_compile_features(jcf_gles PUBLIC cxx_std_20)
 if(COMMAND jcf_project_warnings)
   jcf_project_warnings(jcf_gles)

@@ -1,13 +1,13 @@
 #include "jcf/gles/program_cache.h"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
+#include <span>
 #include <vector>
+
+#include "jcf/fileio/atomic_write.h"
+#include "jcf/fileio/read_file.h"
 
 namespace jcf::gles {
 namespace {
@@ -55,11 +55,10 @@ std::string glString(GLenum name) {
   return s ? s : "";
 }
 
+// A missing entry, or one that is a directory, FIFO, device or larger than any binary, is a
+// miss: never an exception, a hang or an endless read.
 bool readFile(const std::string& path, std::string& out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  out.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return !in.bad();
+  return fileio::readFileLimited(path, kHeaderSize + kMaxBinaryBytes, out).empty();
 }
 
 }  // namespace
@@ -133,21 +132,11 @@ ProgramBuild ProgramBinaryCache::build(std::string_view vs, std::string_view fs)
 
   std::error_code ec;
   std::filesystem::create_directories(directory_, ec);
-  // One temporary per process: two apps may store the same entry at once.
-  const std::string temporary = path + "." + std::to_string(getpid()) + ".tmp";
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    file.write(out.data(), static_cast<std::streamsize>(out.size()));
-    if (!file) {
-      stats_.lastWriteError = "cannot write " + temporary;
-      std::filesystem::remove(temporary, ec);
-      return built;
-    }
-  }
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    stats_.lastWriteError = "cannot rename " + temporary + ": " + ec.message();
-    std::filesystem::remove(temporary, ec);
+  // Atomic and safe against concurrent apps storing the same entry (jcf/fileio).
+  std::string error = fileio::writeFileAtomically(
+      path, std::span(reinterpret_cast<const std::uint8_t*>(out.data()), out.size()));
+  if (!error.empty()) {
+    stats_.lastWriteError = error;
     return built;
   }
   ++stats_.stored;

@@ -74,4 +74,27 @@ for i in 1 2 3 4 5 6; do "$jcfc" compile "$root/configs/future.json" -o "$work/r
 wait
 "$jcfc" inspect "$work/race.bundle" >/dev/null 2>&1
 check "12 concurrent compiles to one -o leave one whole bundle" "[[ $? -eq 0 ]]"
+
+# Inputs are regular files read up to a stated limit: no hang, no endless read.
+mkfifo "$work/fifo.json"
+timeout 10 "$jcfc" check /dev/zero >"$work/zero.txt" 2>&1
+check "check /dev/zero is refused at once" "[[ $? -eq 1 ]] && grep -q 'not a regular file' '$work/zero.txt'"
+timeout 10 "$jcfc" check "$work/fifo.json" >"$work/fifo.txt" 2>&1
+check "check of a FIFO does not wait for a writer" "[[ $? -eq 1 ]] && grep -q 'not a regular file' '$work/fifo.txt'"
+timeout 10 "$jcfc" compile "$work" -o "$work/d.bundle" >/dev/null 2>"$work/dir.txt"
+check "compile of a directory says so" "[[ $? -eq 1 ]] && grep -q 'is a directory' '$work/dir.txt'"
+timeout 10 "$jcfc" compile "$root/configs/future.json" -o "$work/p.bundle" --profile /dev/zero >/dev/null 2>"$work/prof.txt"
+check "--profile /dev/zero is a usage error" "[[ $? -eq 2 ]] && grep -q 'not a regular file' '$work/prof.txt'"
+timeout 10 "$jcfc" inspect /dev/zero >/dev/null 2>"$work/izero.txt"
+check "inspect /dev/zero is refused" "[[ $? -eq 1 ]] && grep -q 'not a regular file' '$work/izero.txt'"
+timeout 10 "$jcfc" inspect "$work" >/dev/null 2>"$work/idir.txt"
+check "inspect of a directory says so" "[[ $? -eq 1 ]] && grep -q 'is a directory' '$work/idir.txt'"
+head -c 5000000 /dev/zero | tr '\0' ' ' >"$work/huge.json"
+timeout 10 "$jcfc" check "$work/huge.json" >"$work/huge.txt" 2>&1
+check "a JCF over 4 MiB is refused with the limit" "[[ $? -eq 1 ]] && grep -q 'more than the 4194304 allowed' '$work/huge.txt'"
+cp "$root/configs/future.json" "$work/caf$(printf '\xe9').json"
+"$jcfc" compile "$work/caf$(printf '\xe9').json" -o "$work/latin1.bundle" --quiet >/dev/null 2>&1
+"$jcfc" inspect --json "$work/latin1.bundle" >"$work/latin1.json" 2>&1
+check "inspect --json of a bundle from a Latin-1 file name exits 0 with valid JSON" \
+  "[[ $? -eq 0 ]] && python3 -c 'import json,sys; json.load(open(sys.argv[1]))' '$work/latin1.json'"
 exit $fail

@@ -83,4 +83,12 @@ check "-o equal to --bundle is refused, the bundle kept" \
   "[[ $? -eq 2 ]] && grep -q 'is the input' '$work/same.err' && cmp -s '$work/e.bundle' '$root/generated/education.bundle'"
 "$molrender" --bundle "$work/e.bundle" --molecule "$c60" -o "$c60" --size 32x24 >/dev/null 2>&1
 check "-o equal to --molecule is refused" "[[ $? -eq 2 ]]"
+mkfifo "$work/fifo.xyz"
+timeout 10 "$molrender" --bundle "$work/e.bundle" --molecule "$work/fifo.xyz" -o "$work/f.png" \
+  --size 32x24 >/dev/null 2>"$work/fifo.err"
+check "a FIFO as molecule is refused at once" "[[ $? -eq 1 ]] && grep -q 'not a regular file' '$work/fifo.err'"
+mkdir "$work/dir.bundle"
+timeout 10 "$molrender" --bundle "$work/dir.bundle" --molecule "$c60" -o "$work/f.png" \
+  --size 32x24 >/dev/null 2>"$work/dirb.err"
+check "a directory as bundle says so" "[[ $? -eq 1 ]] && grep -q 'is a directory' '$work/dirb.err'"
 exit $fail

@@ -1,4 +1,4 @@
-add_executable(fileio_tests atomic_write_test.cpp)
+add_executable(fileio_tests atomic_write_test.cpp read_file_test.cpp)
 target_link_libraries(fileio_tests PRIVATE jcf_fileio GTest::gtest_main)
 jcf_project_warnings(fileio_tests)
 gtest_discover_tests(fileio_tests DISCOVERY_TIMEOUT 60)

@@ -21,6 +21,6 @@ endif()
 gtest_discover_tests(gles_tests DISCOVERY_TIMEOUT 60)
 # The program cache once more where the driver offers no binary format: it must only compile.
 add_test(NAME gles.ProgramCacheWithoutDriverBinaries
-         COMMAND gles_tests --gtest_filter=ProgramCacheTest.*:-ProgramCacheTest.DamagedEntriesAreRefusedAndReplaced:ProgramCacheTest.UnwritableDirectoryStillBuilds)
+         COMMAND gles_tests --gtest_filter=ProgramCacheTest.*:-ProgramCacheTest.DamagedEntriesAreRefusedAndReplaced:ProgramCacheTest.UnwritableDirectoryStillBuilds:ProgramCacheTest.EntriesThatAreNotFilesAreMisses)
 set_tests_properties(gles.ProgramCacheWithoutDriverBinaries PROPERTIES
                      ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;JCF_EXPECT_NO_BINARY_FORMATS=1")

@@ -6,6 +6,7 @@
 #include "jcf/gles/program_cache.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -152,6 +153,37 @@ TEST_F(ProgramCacheTest, DamagedEntriesAreRefusedAndReplaced) {
     keep(next.build(kFullScreenVertex, kFragment));
     EXPECT_EQ(next.stats().loaded, 1) << "a good entry was stored again";
   }
+}
+
+// An entry that is not a regular file is a miss: no exception (a directory), no hang (a FIFO),
+// no endless read (a symlink to /dev/zero). The program is compiled and drawn; a regular entry
+// cannot replace such a path, which the stats say.
+TEST_F(ProgramCacheTest, EntriesThatAreNotFilesAreMisses) {
+  ASSERT_TRUE(ProgramBinaryCache(dir_.string()).driverOffersBinaries());
+  const std::string path =
+      ProgramBinaryCache(dir_.string()).entryPath(kFullScreenVertex, kFragment);
+  fs::create_directories(dir_);
+  for (const char* what : {"directory", "fifo", "symlink to /dev/zero"}) {
+    SCOPED_TRACE(what);
+    fs::remove_all(path);
+    if (std::string(what) == "directory")
+      fs::create_directories(path);
+    else if (std::string(what) == "fifo")
+      ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+    else
+      fs::create_symlink("/dev/zero", path);
+    ProgramBinaryCache cache(dir_.string());
+    const ProgramBuild b = cache.build(kFullScreenVertex, kFragment);
+    ASSERT_TRUE(b.ok) << b.log;
+    programs_.push_back(b.program);
+    EXPECT_EQ(draw(b.program).r, 255);
+    EXPECT_EQ(cache.stats().loaded, 0);
+    EXPECT_EQ(cache.stats().compiled, 1);
+    EXPECT_EQ(cache.stats().stored, 0);
+    EXPECT_NE(cache.stats().lastWriteError.find(path), std::string::npos)
+        << cache.stats().lastWriteError;
+  }
+  fs::remove_all(path);
 }
 
 TEST_F(ProgramCacheTest, SourceErrorsAreReportedNotCached) {

@@ -1,8 +1,8 @@
 #include "jcf/budget/profile.h"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+
+#include "jcf/fileio/read_file.h"
 
 namespace jcf::budget {
 
@@ -111,11 +111,10 @@ ProfileResult parseProfile(std::string_view text, const std::string& name) {
 }
 
 ProfileResult loadProfile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {path + ": cannot read the file"};
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parseProfile(s.str(), path);
+  std::string text;
+  // A profile is a few hundred bytes of JSON; 1 MiB bounds whatever path is given.
+  if (std::string e = fileio::readFileLimited(path, 1u << 20, text); !e.empty()) return {e};
+  return parseProfile(text, path);
 }
 
 }  // namespace jcf::budget

@@ -1,9 +1,9 @@
 // Format dispatch, file reading and the helpers shared by the readers.
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <string>
 
+#include "jcf/fileio/read_file.h"
 #include "jcf/molecule/elements.hpp"
 #include "jcf/molecule/molecule.hpp"
 #include "text_util.hpp"
@@ -87,25 +87,9 @@ ReadResult readMolecule(const std::string& path) {
     }
     return result;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    result.error = path + ": cannot open the file; check the path and its permissions";
-    return result;
-  }
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) {
-    result.error = path + ": cannot read the file size; read a regular file";
-    return result;
-  }
-  if (static_cast<std::uintmax_t>(size) > kMaxFileBytes) {
-    result.error = path + ": file is larger than 1 GiB; split it or strip unused records";
-    return result;
-  }
-  in.seekg(0, std::ios::beg);
-  std::string text(static_cast<std::size_t>(size), '\0');
-  if (size > 0 && !in.read(text.data(), size)) {
-    result.error = path + ": read error; check the file";
+  std::string text;
+  if (std::string e = fileio::readFileLimited(path, kMaxFileBytes, text); !e.empty()) {
+    result.error = e;
     return result;
   }
   return readMoleculeText(text, *format, path);
