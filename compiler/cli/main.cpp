@@ -1,6 +1,8 @@
 // jcfc: the JCF compiler. Its pipeline reads top to bottom: args -> input (JSON with
 // positions) -> validated model -> frame plan -> specialized variants -> bundle.
+#include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -11,7 +13,9 @@
 #define JCF_VERSION "0.0.0"
 #endif
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   std::vector<std::string> arguments(argv + 1, argv + argc);
   jcf::cli::ArgsResult parsed = jcf::cli::parseArgs(arguments);
   if (!parsed.args) {
@@ -33,4 +37,19 @@ int main(int argc, char** argv) {
       return jcf::cli::runInspect(parsed.args->inspect, std::cout, std::cerr);
   }
   return 2;
+}
+
+}  // namespace
+
+// The last resort, not the error handling: every stage reports its errors as values; this only
+// turns what would be an abort (an exhausted memory cap, a library's exception) into a message.
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "jcfc: out of memory\n";
+  } catch (const std::exception& e) {
+    std::cerr << "jcfc: internal error: " << e.what() << " (please report it with the input)\n";
+  }
+  return 1;
 }

@@ -3,7 +3,9 @@
 // args -> bundles -> molecules -> scenes -> context + renderers -> frames -> image -> PNG.
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <iostream>
+#include <new>
 #include <optional>
 #include <string>
 #include <vector>
@@ -111,7 +113,9 @@ int fail(const std::string& error) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   molrender::Options options;
   std::string error;
   if (!molrender::parseOptions(argc, argv, options, error)) {
@@ -177,4 +181,19 @@ int main(int argc, char** argv) {
               << " bonds, " << out.width << "x" << out.height << "\n";
   }
   return 0;
+}
+
+}  // namespace
+
+// The last resort, not the error handling: readers and the renderer report errors as values;
+// this only turns what would be an abort (an exhausted memory cap) into a message.
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "molrender: out of memory\n";
+  } catch (const std::exception& e) {
+    std::cerr << "molrender: internal error: " << e.what() << "\n";
+  }
+  return 1;
 }
