@@ -7,7 +7,9 @@
 namespace jcf {
 namespace {
 
-// Maps byte offsets to 1-based line and code-point column.
+// Maps byte offsets to 1-based line and code-point column. The parser asks in increasing
+// order, so the column is counted on from the previous answer when it is on the same line:
+// linear in the text even for a single 4 MiB line, not quadratic.
 class LineIndex {
  public:
   explicit LineIndex(std::string_view text) : text_(text) {
@@ -19,15 +21,23 @@ class LineIndex {
     if (offset > text_.size()) offset = text_.size();
     auto it = std::upper_bound(starts_.begin(), starts_.end(), offset);
     std::size_t lineStart = *(it - 1);
-    int column = 1;
-    for (std::size_t i = lineStart; i < offset; ++i)
+    bool onFromLast =
+        lastOffset_ >= lineStart && lastOffset_ <= offset && lastLineStart_ == lineStart;
+    std::size_t from = onFromLast ? lastOffset_ : lineStart;
+    int column = onFromLast ? lastColumn_ : 1;
+    for (std::size_t i = from; i < offset; ++i)
       if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++column;  // skip UTF-8 tails
+    lastOffset_ = offset;
+    lastLineStart_ = lineStart;
+    lastColumn_ = column;
     return {static_cast<int>(it - starts_.begin()), column};
   }
 
  private:
   std::string_view text_;
   std::vector<std::size_t> starts_;
+  mutable std::size_t lastOffset_ = 0, lastLineStart_ = 0;
+  mutable int lastColumn_ = 1;
 };
 
 // nlohmann's lexer reads its input one character at a time; this iterator publishes how far

@@ -161,7 +161,7 @@ TEST(BudgetProfiles, AllProfilesLoad) {
 
 TEST(BudgetProfiles, ClearErrors) {
   EXPECT_EQ(loadProfile("/nonexistent/p.json").error(),
-            "/nonexistent/p.json: cannot read the file");
+            "/nonexistent/p.json: cannot open: No such file or directory");
   EXPECT_EQ(parseProfile("{", "p").error(), "p: not valid JSON");
   const ProfileResult r = parseProfile(
       R"({"name": "x", "gpuClass": "y", "throughput": {"fma": "fast"}, "stage": {}, "frame": {},

@@ -63,6 +63,25 @@ TEST(JsonDocument, ColumnsCountCodePointsNotBytes) {
   expectAt(p, "/z", 1, 17);
 }
 
+// Columns on one long line are counted on from the previous value (linear, not quadratic):
+// they must be the same as counting from the line start, across lines and UTF-8 too.
+TEST(JsonDocument, ColumnsOnALongLineAreExact) {
+  std::string text = "{\"é\": [";
+  for (int i = 0; i < 20000; ++i) text += (i ? ", " : "") + std::to_string(i % 10);
+  text += "],\n \"b\": [\"ü\", 7]}";
+  Parsed p = parse(text);
+  ASSERT_TRUE(p.ok);
+  // "{"é": [" is 7 code points: the array starts at column 7, element i at 8 + 3 i.
+  expectAt(p, "/\xC3\xA9", 1, 7);
+  expectAt(p, "/\xC3\xA9/0", 1, 8);
+  expectAt(p, "/\xC3\xA9/12345", 1, 8 + 3 * 12345);
+  expectAt(p, "/\xC3\xA9/19999", 1, 8 + 3 * 19999);
+  expectAt(p, "/b/1", 2, 13);
+  Parsed bad = parse(text.substr(0, text.size() - 1) + ",]");
+  ASSERT_FALSE(bad.ok);
+  EXPECT_EQ(bad.diags.items().at(0).position.line, 2);
+}
+
 TEST(JsonDocument, PointerTokensAreEscaped) {
   Parsed p = parse(R"({"a/b": {"c~d": 1}})");
   ASSERT_TRUE(p.ok);

@@ -169,7 +169,7 @@ TEST(Validation, UnreadableFileIsAnErrorNotAnException) {
   LoadResult r = loadConfigFile("/nonexistent/dir/x.json");
   EXPECT_FALSE(r.config);
   ASSERT_EQ(r.diagnostics.items().size(), 1u);
-  EXPECT_EQ(r.diagnostics.items()[0].message, "cannot open the file");
+  EXPECT_EQ(r.diagnostics.items()[0].message, "cannot open: No such file or directory");
 }
 
 TEST(Summary, ModelJsonListsEveryDefaultInAFixedOrder) {

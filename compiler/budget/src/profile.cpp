@@ -113,7 +113,8 @@ ProfileResult parseProfile(std::string_view text, const std::string& name) {
 ProfileResult loadProfile(const std::string& path) {
   std::string text;
   // A profile is a few hundred bytes of JSON; 1 MiB bounds whatever path is given.
-  if (std::string e = fileio::readFileLimited(path, 1u << 20, text); !e.empty()) return {e};
+  if (std::string e = fileio::readFileLimited(path, 1u << 20, text); !e.empty())
+    return {path + ": " + e};
   return parseProfile(text, path);
 }
 

@@ -89,7 +89,7 @@ ReadResult readMolecule(const std::string& path) {
   }
   std::string text;
   if (std::string e = fileio::readFileLimited(path, kMaxFileBytes, text); !e.empty()) {
-    result.error = e;
+    result.error = path + ": " + e;
     return result;
   }
   return readMoleculeText(text, *format, path);

@@ -8,9 +8,9 @@
 
 namespace jcf::fileio {
 
-// Reads `path` into `out`. Returns "" or the problem, naming the path: it does not exist or
-// cannot be opened (with the system's reason), it is not a regular file, or it holds more than
-// `maxBytes` ("... is 5000000 bytes, more than the 4194304 allowed").
+// Reads `path` into `out`. Returns "" or the problem, for the caller to put after the path: it
+// cannot be opened ("cannot open: No such file or directory"), it is not a regular file, or it
+// holds more than `maxBytes` ("is at least 5000000 bytes, more than the 4194304 allowed").
 std::string readFileLimited(const std::string& path, std::uint64_t maxBytes, std::string& out);
 
 }  // namespace jcf::fileio
