@@ -355,12 +355,25 @@ class ConfigReader {
                              : "expected a vector [x, y, z], got " + describeJson(*v));
       return false;
     }
+    // Vectors reach the device as floats and are normalized there: components within
+    // +-kMaxVectorComponent and a length (when not zero) of at least kMinVectorLength keep
+    // every square and sum finite and normal in float.
     double xyz[3]{};
     bool ok = true;
     for (std::size_t i = 0; i < 3; ++i)
-      ok = readNumberValue((*v)[i], child(p, i), Range{}, xyz[i]) && ok;
-    if (ok) out = {xyz[0], xyz[1], xyz[2]};
-    return ok;
+      ok = readNumberValue((*v)[i], child(p, i),
+                           Range{-kMaxVectorComponent, kMaxVectorComponent}, xyz[i]) &&
+           ok;
+    if (!ok) return false;
+    double length = std::hypot(xyz[0], xyz[1], xyz[2]);  // no underflow for tiny vectors
+    if (length > 0 && length < kMinVectorLength) {
+      error(p, "the vector is " + shortestNumber(length) + " long, too short to give a direction in "
+               "float precision (at least " + shortestNumber(kMinVectorLength) + ")",
+            "scale it up, e.g. to unit length");
+      return false;
+    }
+    out = {xyz[0], xyz[1], xyz[2]};
+    return true;
   }
 
   static bool isZero(const Vec3& v) { return v.x == 0 && v.y == 0 && v.z == 0; }

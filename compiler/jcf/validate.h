@@ -12,6 +12,10 @@
 namespace jcf {
 
 inline constexpr std::size_t kMaxLights = 4;  // light slots of the uber-shaders
+// Vectors (camera direction and up, light positions) are floats on the device and normalized
+// there; these bounds keep that finite and exact enough. Far beyond any real config.
+inline constexpr double kMaxVectorComponent = 1e9;
+inline constexpr double kMinVectorLength = 1e-9;
 
 // Returns the Config when the document has no errors (warnings allowed).
 std::optional<Config> validateConfig(const JsonDocument& document, const std::string& fileName,
