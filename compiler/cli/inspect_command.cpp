@@ -10,6 +10,7 @@
 #include "cli/bundle_json.h"
 #include "jcf/bundle/codec.h"
 #include "jcf/bundle/fields.h"
+#include "jcf/diagnostic.h"
 
 namespace jcf::cli {
 namespace {
@@ -33,7 +34,7 @@ std::string hexPrefix(const std::array<std::uint8_t, 32>& hash) {
 int runInspect(const InspectOptions& options, std::ostream& out, std::ostream& err) {
   bundle::ReadResult read = bundle::readBundleFile(options.bundle);
   if (!read.bundle) {
-    err << options.bundle << ": error: " << read.error << "\n";
+    err << printable(options.bundle) << ": error: " << printable(read.error) << "\n";
     return 1;
   }
   const bundle::Bundle& b = *read.bundle;
@@ -46,7 +47,7 @@ int runInspect(const InspectOptions& options, std::ostream& out, std::ostream& e
         return 0;
       }
     err << options.bundle << ": error: no program named '" << options.sourceOf << "'; it has:";
-    for (const auto& p : b.programs) err << " " << p.name;
+    for (const auto& p : b.programs) err << " " << printable(p.name);
     err << "\n";
     return 1;
   }
@@ -55,12 +56,13 @@ int runInspect(const InspectOptions& options, std::ostream& out, std::ostream& e
     out << toJson(b).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
-  out << options.bundle << ": " << b.compilerVersion << ", from " << b.sourceName << " (sha256 "
-      << hexPrefix(b.sourceHash) << "...)\n";
+  out << printable(options.bundle) << ": " << printable(b.compilerVersion) << ", from "
+      << printable(b.sourceName) << " (sha256 " << hexPrefix(b.sourceHash) << "...)\n";
   out << "camera: " << (b.camera.orthographic ? "orthographic" : "perspective") << "\n";
   out << "targets:\n";
   for (const auto& t : b.targets) {
-    out << "  " << t.name << " " << bundle::spelling(t.format) << " " << bundle::spelling(t.role);
+    out << "  " << printable(t.name) << " " << bundle::spelling(t.format) << " "
+        << bundle::spelling(t.role);
     if (t.fixedSize != 0) {
       out << " " << t.fixedSize << "x" << t.fixedSize;
     } else if (t.sizeDivisor != 1) {
@@ -71,18 +73,20 @@ int runInspect(const InspectOptions& options, std::ostream& out, std::ostream& e
   out << "passes:\n";
   for (const auto& p : b.passes) {
     const bundle::Program& program = b.programs[p.program];  // validated on reading
-    out << "  " << p.name << " [" << bundle::spelling(p.kind) << " " << bundle::spelling(p.object)
-        << "] " << program.name << " ->";
+    out << "  " << printable(p.name) << " [" << bundle::spelling(p.kind) << " "
+        << bundle::spelling(p.object) << "] " << printable(program.name) << " ->";
     for (const auto& c : p.colorTargets) {
-      out << " " << b.targets[c.target].name;
+      out << " " << printable(b.targets[c.target].name);
       if (c.clear != bundle::ColorClear::Keep)
         out << " (clear " << bundle::spelling(c.clear) << ")";
     }
-    if (p.depthTarget != bundle::kNoIndex) out << " depth " << b.targets[p.depthTarget].name;
+    if (p.depthTarget != bundle::kNoIndex)
+      out << " depth " << printable(b.targets[p.depthTarget].name);
     if (!p.inputs.empty()) {
       out << " reads";
       for (const auto& in : p.inputs) {
-        out << " " << program.samplers[in.sampler].name << "=" << b.targets[in.target].name;
+        out << " " << printable(program.samplers[in.sampler].name) << "="
+            << printable(b.targets[in.target].name);
       }
     }
     if (p.lightSlot >= 0) out << " from light " << p.lightSlot;
@@ -90,9 +94,9 @@ int runInspect(const InspectOptions& options, std::ostream& out, std::ostream& e
   }
   out << "programs:\n";
   for (const auto& p : b.programs)
-    out << "  " << p.name << ": " << p.variantKey << " (" << lineCount(p.vertexSource) << " + "
-        << lineCount(p.fragmentSource) << " lines, " << p.uniforms.size() << " uniforms, "
-        << p.samplers.size() << " samplers)\n";
+    out << "  " << printable(p.name) << ": " << printable(p.variantKey) << " ("
+        << lineCount(p.vertexSource) << " + " << lineCount(p.fragmentSource) << " lines, "
+        << p.uniforms.size() << " uniforms, " << p.samplers.size() << " samplers)\n";
   out << "lights the runtime feeds: " << b.lights.size() << "\n";
   return 0;
 }

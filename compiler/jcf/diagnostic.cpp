@@ -1,6 +1,7 @@
 #include "jcf/diagnostic.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace jcf {
 
@@ -19,13 +20,30 @@ void Diagnostics::sortByPosition() {
   });
 }
 
+std::string printable(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7F) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02X", u);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// Keys, values and file names come from the user: escaped, so that a JCF cannot send
+// terminal escape sequences through jcfc's messages.
 std::string formatText(const Diagnostic& d) {
-  std::string where = d.file + ":" + std::to_string(d.position.line) + ":" +
+  std::string where = printable(d.file) + ":" + std::to_string(d.position.line) + ":" +
                       std::to_string(d.position.column) + ": ";
   std::string out = where + (d.severity == Severity::Error ? "error: " : "warning: ");
-  if (!d.pointer.empty()) out += d.pointer + ": ";
-  out += d.message + "\n";
-  if (!d.fix.empty()) out += where + "note: " + d.fix + "\n";
+  if (!d.pointer.empty()) out += printable(d.pointer) + ": ";
+  out += printable(d.message) + "\n";
+  if (!d.fix.empty()) out += where + "note: " + printable(d.fix) + "\n";
   return out;
 }
 

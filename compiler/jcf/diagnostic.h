@@ -3,6 +3,7 @@
 // Every stage of jcfc collects them into a Diagnostics list instead of stopping at the first.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace jcf {
@@ -37,6 +38,9 @@ class Diagnostics {
 };
 
 // Editor-friendly text: "file:line:col: error: /pointer: message" plus a "note: fix" line.
+// `text` with control bytes (terminal escapes among them) as \xNN; UTF-8 stays as it is.
+std::string printable(std::string_view text);
+
 std::string formatText(const Diagnostic& d);
 std::string formatText(const Diagnostics& ds);
 

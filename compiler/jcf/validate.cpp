@@ -361,14 +361,17 @@ class ConfigReader {
     double xyz[3]{};
     bool ok = true;
     for (std::size_t i = 0; i < 3; ++i)
-      ok = readNumberValue((*v)[i], child(p, i),
-                           Range{-kMaxVectorComponent, kMaxVectorComponent}, xyz[i]) &&
+      ok = readNumberValue((*v)[i], child(p, i), Range{-kMaxVectorComponent, kMaxVectorComponent},
+                           xyz[i]) &&
            ok;
     if (!ok) return false;
     double length = std::hypot(xyz[0], xyz[1], xyz[2]);  // no underflow for tiny vectors
     if (length > 0 && length < kMinVectorLength) {
-      error(p, "the vector is " + shortestNumber(length) + " long, too short to give a direction in "
-               "float precision (at least " + shortestNumber(kMinVectorLength) + ")",
+      error(p,
+            "the vector is " + shortestNumber(length) +
+                " long, too short to give a direction in "
+                "float precision (at least " +
+                shortestNumber(kMinVectorLength) + ")",
             "scale it up, e.g. to unit length");
       return false;
     }
