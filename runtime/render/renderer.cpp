@@ -7,6 +7,7 @@
 
 #include "jcf/bundle/executable.h"
 #include "jcf/bundle/vertex_layout.h"
+#include "jcf/gles/gl_error.h"
 #include "jcf/gles/program_builder.h"
 
 namespace jcf::render {
@@ -96,6 +97,47 @@ void bindLayout(bundle::DrawObject object, GLuint geometry, GLuint instances, GL
   }
 }
 
+std::uint64_t bytesPerTexel(TargetFormat f) {
+  switch (f) {
+    case TargetFormat::Rgba16F:
+      return 8;
+    case TargetFormat::R8:
+      return 1;
+    case TargetFormat::Rgba8:
+    case TargetFormat::Depth24:
+      break;
+  }
+  return 4;
+}
+
+std::array<int, 2> targetSize(const bundle::Target& t, int width, int height) {
+  if (t.fixedSize) return {static_cast<int>(t.fixedSize), static_cast<int>(t.fixedSize)};
+  auto d = static_cast<int>(std::max<std::uint32_t>(1, t.sizeDivisor));
+  return {std::max(1, width / d), std::max(1, height / d)};
+}
+
+// Before anything is allocated: every target within the device's texture size, all of them
+// within kMaxTargetBytes.
+std::string checkTargetMemory(const bundle::Bundle& b, int width, int height) {
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+  std::uint64_t total = 0;
+  for (const auto& t : b.targets) {
+    auto [w, h] = targetSize(t, width, height);
+    if (maxSize > 0 && (w > maxSize || h > maxSize))
+      return "target '" + t.name + "' would be " + std::to_string(w) + "x" + std::to_string(h) +
+             ", more than this device's GL_MAX_TEXTURE_SIZE " + std::to_string(maxSize) +
+             ": render at a smaller size";
+    total +=
+        static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) * bytesPerTexel(t.format);
+  }
+  if (total > Renderer::kMaxTargetBytes)
+    return "the bundle's targets need " + std::to_string(total >> 20) + " MiB at " +
+           std::to_string(width) + "x" + std::to_string(height) + ", more than the renderer's " +
+           std::to_string(Renderer::kMaxTargetBytes >> 20) + " MiB: render at a smaller size";
+  return {};
+}
+
 }  // namespace
 
 std::unique_ptr<Renderer> Renderer::create(const bundle::Bundle& bundle, int width, int height,
@@ -110,6 +152,10 @@ std::unique_ptr<Renderer> Renderer::create(const bundle::Bundle& bundle, int wid
   // damaged in memory) that could not run is refused here, never drawn wrongly.
   if (std::string problem = bundle::checkExecutable(bundle); !problem.empty()) {
     error = "the bundle would not run: " + problem;
+    return nullptr;
+  }
+  if (std::string problem = checkTargetMemory(bundle, width, height); !problem.empty()) {
+    error = problem;
     return nullptr;
   }
   std::unique_ptr<Renderer> r(new Renderer());
@@ -141,9 +187,8 @@ bool Renderer::build(std::string& error) {
     for (const auto& in : pass.inputs) samplerFor(in.state);
   if (!buildFramebuffers(error)) return false;
   buildGeometry();
-  GLenum glError = glGetError();
-  if (glError != GL_NO_ERROR) {
-    error = "GL error 0x" + std::to_string(glError) + " while building the renderer";
+  if (std::string e = gles::checkGlError("building the renderer"); !e.empty()) {
+    error = e;
     return false;
   }
   return true;
@@ -176,10 +221,7 @@ bool Renderer::buildPrograms(std::string& error) {
 void Renderer::buildTargets() {
   for (std::size_t i = 0; i < bundle_.targets.size(); ++i) {
     const bundle::Target& t = bundle_.targets[i];
-    int w = t.fixedSize ? static_cast<int>(t.fixedSize)
-                        : std::max(1, width_ / static_cast<int>(t.sizeDivisor));
-    int h = t.fixedSize ? static_cast<int>(t.fixedSize)
-                        : std::max(1, height_ / static_cast<int>(t.sizeDivisor));
+    auto [w, h] = targetSize(t, width_, height_);
     Texture tex{makeTexture(t.format, w, h), w, h, t.format};
     if (t.role == bundle::TargetRole::NoiseData && !bundle_.noiseTexture.empty())
       glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE,
@@ -236,7 +278,8 @@ bool Renderer::buildFramebuffers(std::string& error) {
                              textures_.at(pass.depthTarget).id, 0);
     GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
-      error = "pass " + pass.name + ": framebuffer incomplete (0x" + std::to_string(status) + ")";
+      error = "pass " + pass.name + ": framebuffer incomplete (" +
+              gles::framebufferStatusName(status) + ")";
       return false;
     }
   }
@@ -418,8 +461,7 @@ std::string Renderer::render(const Scene& scene, bool timePasses) {
     }
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  GLenum e = glGetError();
-  return e == GL_NO_ERROR ? "" : "GL error 0x" + std::to_string(e) + " while rendering";
+  return gles::checkGlError("rendering");
 }
 
 std::vector<std::uint8_t> Renderer::readOutput() const { return readTarget(outputTarget_).rgba; }

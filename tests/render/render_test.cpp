@@ -35,6 +35,19 @@ Scene ring() {
 
 class PaperStyles : public gles::test::WithGlesContext<::testing::TestWithParam<const char*>> {};
 
+// A huge output is refused before anything is allocated, saying how much it would need.
+class RendererLimits : public gles::test::WithGlesContext<> {};
+
+TEST_F(RendererLimits, TargetsBeyondTheMemoryBudgetAreRefusedFirst) {
+  bundle::ReadResult read =
+      bundle::readBundleFile(std::string(JCF_SOURCE_DIR) + "/generated/advertisement.bundle");
+  ASSERT_TRUE(read.bundle) << read.error;
+  std::string error;
+  EXPECT_EQ(Renderer::create(*read.bundle, 16384, 16384, error), nullptr);
+  EXPECT_NE(error.find("MiB at 16384x16384, more than the renderer's 2048 MiB"), std::string::npos)
+      << error;
+}
+
 TEST_P(PaperStyles, RenderTheMoleculeOverTheBackground) {
   std::string path = std::string(JCF_SOURCE_DIR) + "/generated/" + GetParam() + ".bundle";
   bundle::ReadResult read = bundle::readBundleFile(path);

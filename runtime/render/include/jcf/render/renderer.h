@@ -34,10 +34,15 @@ struct PassTiming {
 
 class Renderer {
  public:
-  // Needs a current ES 3.0 context. Builds every program and allocates every target; any
-  // failure (a driver that rejects a shader, an incomplete framebuffer) is an error, and
-  // nothing is left half-built. With a `programCache` (which must outlive the renderer),
-  // programs are linked from cached binaries where the driver has them (a faster second start).
+  // All render targets of one renderer together: a stated bound, checked before allocating,
+  // instead of whatever the driver lets through.
+  static constexpr std::uint64_t kMaxTargetBytes = std::uint64_t{2} << 30;
+  // Needs a current ES 3.0 context. Refuses a bundle checkExecutable finds a problem in, and
+  // targets larger than the device's texture size or kMaxTargetBytes in all (before
+  // allocating). Builds every program and allocates every target; any failure (a driver that
+  // rejects a shader, an incomplete framebuffer) is an error, and nothing is left half-built. With
+  // a `programCache` (which must outlive the renderer), programs are linked from cached binaries
+  // where the driver has them (a faster second start).
   static std::unique_ptr<Renderer> create(const bundle::Bundle& bundle, int width, int height,
                                           std::string& error,
                                           gles::ProgramBinaryCache* programCache = nullptr);
