@@ -34,6 +34,9 @@ std::vector<BlurTap> gaussianTaps(float sigmaPixels, bool bilinear) {
     const double w0 = w[i];
     const double w1 = i + 1 < w.size() ? w[i + 1] : 0.0;
     const double sum = w0 + w1;
+    // A tiny sigma's outer weights are below float's range: no tap (0 / 0 would be NaN, which
+    // jcfc would write into the shader as the literal `nan`).
+    if (!(sum > 0.0)) break;
     const double offset = (static_cast<double>(i) * w0 + static_cast<double>(i + 1) * w1) / sum;
     taps.push_back({static_cast<float>(offset), static_cast<float>(sum)});
   }

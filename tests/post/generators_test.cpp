@@ -115,6 +115,23 @@ TEST(Gaussian, BilinearTapsKeepWeightAndMean) {
   }
 }
 
+// Found by the property test: far_blur 0.1 at half resolution is sigma 0.05, whose outer
+// weight underflows float; the bilinear pair divided 0 by 0 and a `nan` reached the shader.
+TEST(Gaussian, TinySigmasGiveFiniteTapsThatSumToOne) {
+  for (float sigma : {1e-6f, 0.01f, 0.05f, 0.1f, 0.2f, 0.3f}) {
+    for (bool bilinear : {true, false}) {
+      double sum = 0;
+      const std::vector<BlurTap> taps = gaussianTaps(sigma, bilinear);
+      for (std::size_t i = 0; i < taps.size(); ++i) {
+        EXPECT_TRUE(std::isfinite(taps[i].offset) && std::isfinite(taps[i].weight)) << sigma;
+        sum += (i == 0 ? 1.0 : 2.0) * taps[i].weight;
+      }
+      EXPECT_NEAR(sum, 1.0, 1e-6) << sigma;
+      EXPECT_EQ(glslTapList(taps).find("nan"), std::string::npos) << glslTapList(taps);
+    }
+  }
+}
+
 TEST(Noise, DeterministicUnitVectorsInXyPlane) {
   const std::vector<uint8_t> a = noiseTextureRgba8(4);
   ASSERT_EQ(a.size(), 4u * 4u * 4u);

@@ -44,5 +44,15 @@ TEST_F(IssueConfigs, AnSsaoOfIntensityZeroRenders) {
   EXPECT_TRUE(outcome.passed()) << stageName(outcome.stage) << ": " << outcome.message;
 }
 
+// Found by the soak (seeds 329, 478): a small far_blur at half resolution put `nan` into the
+// blur shader's tap table and the compile failed.
+TEST_F(IssueConfigs, ATinyDofBlurCompilesAndRenders) {
+  auto config = withLight(
+      {{"name", "s"}, {"shader", "toon"}}, {{"type", "directional"}, {"position", {1, 1, 1}}},
+      {"d"}, {{{"name", "d"}, {"shader", "dofPost"}, {"properties", {{"far_blur", 0.1}}}}});
+  CheckOutcome outcome = checkJcf(config, ethanolScene());
+  EXPECT_TRUE(outcome.passed()) << stageName(outcome.stage) << ": " << outcome.message;
+}
+
 }  // namespace
 }  // namespace jcf::property
