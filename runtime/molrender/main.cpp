@@ -44,6 +44,8 @@ struct LoadedMolecule {
 
 std::optional<LoadedMolecule> loadMolecule(const std::string& path, std::string& error) {
   molecule::ReadResult read = molecule::readMolecule(path);
+  for (const std::string& warning : read.warnings)
+    std::cerr << "molrender: warning: " << warning << "\n";
   if (!read.molecule) {
     error = read.error;
     return std::nullopt;

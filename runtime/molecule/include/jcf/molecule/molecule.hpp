@@ -38,6 +38,8 @@ inline constexpr std::size_t kMaxAtoms = 2'000'000;
 struct ReadResult {
   std::optional<Molecule> molecule;  // set on success (then error is empty)
   std::string error;                 // "file:line: what; how to fix"
+  // What was read but looks doubtful ("file:line: what was assumed"); the molecule is still set.
+  std::vector<std::string> warnings;
 };
 
 // Format from the file name (case-insensitive): .xyz; .mol, .sdf, .sd, .mdl; .pdb, .ent; .cml.
