@@ -19,3 +19,8 @@ target_link_libraries(quality_bench PRIVATE jcf_reference_post jcf_pipeline jcf_
                                             jcf_molecule jcf_gles nlohmann_json::nlohmann_json)
 target_compile_definitions(quality_bench PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 jcf_project_warnings(quality_bench)
+
+# Bond perception per atom on ordinary and hostile inputs (bench/results/bond_perception.json).
+add_executable(bond_perception_bench bond_perception_bench.cpp)
+target_link_libraries(bond_perception_bench PRIVATE jcf_molecule benchmark::benchmark)
+jcf_project_warnings(bond_perception_bench)

@@ -9,6 +9,7 @@ if(NOT TARGET pugixml::pugixml)
 endif()
 
 add_library(jcf_molecule STATIC
+  src/bond_perception.cpp
   src/elements.cpp
   src/geometry.cpp
   src/read.cpp

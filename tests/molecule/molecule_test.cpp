@@ -414,7 +414,9 @@ TEST(Geometry, SingleAndCoincidentAtoms) {
   EXPECT_FLOAT_EQ(b.radius, atomDisplayRadius(8));
   one.atoms.push_back({8, 1.0f, 2.0f, 3.0f});
   EXPECT_FLOAT_EQ(boundingSphere(one).radius, atomDisplayRadius(8));
-  EXPECT_TRUE(perceiveBonds(one.atoms).empty());  // d < 0.4 A: no bond
+  const PerceivedBonds coincident = perceiveBonds(one.atoms);
+  EXPECT_TRUE(coincident.bonds.empty());  // d < 0.4 A: no bond
+  EXPECT_EQ(coincident.closePairs, 1u);
 }
 
 // 100,000 carbons on a simple cubic lattice of spacing 1.5 A: every nearest neighbour bonds
@@ -428,7 +430,10 @@ TEST(Geometry, PerceptionScalesTo100kAtoms) {
       for (int k = 0; k < nz; ++k)
         atoms.push_back({6, 1.5f * static_cast<float>(i), 1.5f * static_cast<float>(j),
                          1.5f * static_cast<float>(k)});
-  const std::vector<Bond> bonds = perceiveBonds(atoms);
+  const PerceivedBonds perceived = perceiveBonds(atoms);
+  ASSERT_TRUE(perceived.error.empty()) << perceived.error;
+  const std::vector<Bond>& bonds = perceived.bonds;
+  EXPECT_EQ(perceived.cappedAtoms, 0u);
   const std::size_t expected =
       static_cast<std::size_t>((nx - 1) * ny * nz + nx * (ny - 1) * nz + nx * ny * (nz - 1));
   EXPECT_EQ(bonds.size(), expected);
@@ -436,4 +441,65 @@ TEST(Geometry, PerceptionScalesTo100kAtoms) {
     return l.a != r.a ? l.a < r.a : l.b < r.b;
   }));
   for (const Bond& b : bonds) ASSERT_LT(b.a, b.b);
+}
+
+// The campaign's inputs: caesium atoms 0.41 A apart (each within bonding distance of thousands)
+// and 200,000 coincident atoms. Both are refused at once, naming the dense cube; neither builds
+// the quadratic candidate lists that took minutes and gigabytes.
+std::vector<Atom> cubicLattice(std::uint8_t element, int side, float spacing) {
+  std::vector<Atom> atoms;
+  for (int i = 0; i < side; ++i)
+    for (int j = 0; j < side; ++j)
+      for (int k = 0; k < side; ++k)
+        atoms.push_back({element, spacing * static_cast<float>(i), spacing * static_cast<float>(j),
+                         spacing * static_cast<float>(k)});
+  return atoms;
+}
+
+TEST(Geometry, MatterDenserThanAnyMoleculeIsRefused) {
+  const PerceivedBonds dense = perceiveBonds(cubicLattice(55, 20, 0.41f));
+  EXPECT_TRUE(dense.bonds.empty());
+  EXPECT_NE(dense.error.find("atoms lie in one"), std::string::npos) << dense.error;
+  EXPECT_NE(dense.error.find("wrong unit"), std::string::npos) << dense.error;
+
+  const std::vector<Atom> coincident(200'000, Atom{6, 1.0f, 2.0f, 3.0f});
+  const PerceivedBonds copies = perceiveBonds(coincident);
+  EXPECT_NE(copies.error.find("200000 atoms lie in one"), std::string::npos) << copies.error;
+  EXPECT_NE(copies.error.find("corner 1.000, 2.000, 3.000"), std::string::npos) << copies.error;
+}
+
+// Caesium 2 A apart is dense but under the cap: each atom has about 80 atoms within the Cs-Cs
+// cutoff (2 * 2.44 + 0.45 A) and keeps its 12 nearest; no atom exceeds kMaxBondsPerAtom.
+TEST(Geometry, BondsPerAtomAreCapped) {
+  const std::vector<Atom> atoms = cubicLattice(55, 12, 2.0f);
+  const PerceivedBonds perceived = perceiveBonds(atoms);
+  ASSERT_TRUE(perceived.error.empty()) << perceived.error;
+  EXPECT_GT(perceived.cappedAtoms, atoms.size() / 2);
+  std::vector<std::size_t> degree(atoms.size(), 0);
+  for (const Bond& b : perceived.bonds) {
+    ++degree[b.a];
+    ++degree[b.b];
+  }
+  EXPECT_LE(*std::max_element(degree.begin(), degree.end()), kMaxBondsPerAtom);
+  // An interior atom's 6 axis neighbours (2 A) are among its 12 nearest and it among theirs.
+  const std::size_t centre = (6 * 12 + 6) * 12 + 6;
+  EXPECT_GE(degree[centre], 6u);
+}
+
+TEST(Geometry, ReadersReportPerceptionDoubts) {
+  const ReadResult duplicate =
+      readMoleculeText("3\nwater twice\nO 0 0 0\nO 0 0 0\nH 0.96 0 0\n", Format::Xyz, "w.xyz");
+  ASSERT_TRUE(duplicate.molecule) << duplicate.error;
+  ASSERT_EQ(duplicate.warnings.size(), 1u);
+  EXPECT_NE(duplicate.warnings[0].find("w.xyz: 1 atom pairs are closer than 0.4 A"),
+            std::string::npos)
+      << duplicate.warnings[0];
+
+  std::string copies = "300\ncopies\n";
+  for (int i = 0; i < 300; ++i) copies += "C 1 1 1\n";
+  const ReadResult refused = readMoleculeText(copies, Format::Xyz, "c.xyz");
+  EXPECT_FALSE(refused.molecule);
+  EXPECT_NE(refused.error.find("c.xyz: bonds cannot be perceived: 300 atoms lie in one"),
+            std::string::npos)
+      << refused.error;
 }

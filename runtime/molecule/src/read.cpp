@@ -41,6 +41,31 @@ void normalizeBonds(std::vector<Bond>& bonds) {
               bonds.end());
 }
 
+bool perceiveForFile(const std::vector<Atom>& atoms, const std::string& file,
+                     std::vector<Bond>& bonds, std::vector<std::string>& warnings,
+                     std::string& error) {
+  PerceivedBonds perceived = perceiveBonds(atoms);
+  if (!perceived.error.empty()) {
+    error = file + ": bonds cannot be perceived: " + perceived.error;
+    return false;
+  }
+  if (perceived.closePairs > 0) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "%zu atom pairs are closer than %.1f A (duplicate atoms?); they get no bond",
+                  perceived.closePairs, static_cast<double>(kMinBondDistance));
+    warnings.push_back(file + ": " + text);
+  }
+  if (perceived.cappedAtoms > 0) {
+    warnings.push_back(file + ": " + std::to_string(perceived.cappedAtoms) +
+                       " atoms are within bonding distance of more than " +
+                       std::to_string(kMaxBondsPerAtom) + " atoms; each keeps its nearest " +
+                       std::to_string(kMaxBondsPerAtom));
+  }
+  bonds = std::move(perceived.bonds);
+  return true;
+}
+
 }  // namespace detail
 
 namespace {
@@ -124,8 +149,9 @@ ReadResult readMoleculeText(std::string_view text, Format format,
   if (m.name.empty()) m.name = detail::stemOf(nameForErrors);
   if (m.bondsFromFile) {
     detail::normalizeBonds(m.bonds);
-  } else {
-    m.bonds = perceiveBonds(m.atoms);
+  } else if (!detail::perceiveForFile(m.atoms, nameForErrors, m.bonds, result.warnings,
+                                      result.error)) {
+    result.molecule.reset();
   }
   return result;
 }

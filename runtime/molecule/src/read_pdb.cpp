@@ -53,6 +53,7 @@ ReadResult readPdb(std::string_view text, const std::string& file) {
   std::vector<bool> named;  // atoms that some CONECT record bonds
   bool modelDone = false;
   bool sawConect = false;
+  std::vector<std::string> warnings;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const std::string_view line = lines[i];
     const std::size_t lineNo = i + 1;
@@ -158,12 +159,16 @@ ReadResult readPdb(std::string_view text, const std::string& file) {
   if (sawConect) {
     // CONECT usually covers only HETATM and non-standard residues: atoms no CONECT record bonds
     // get perceived bonds (to any atom), atoms it names keep exactly their CONECT bonds.
-    for (const Bond& b : perceiveBonds(molecule.atoms)) {
+    std::vector<Bond> perceived;
+    ReadResult refused;
+    if (!perceiveForFile(molecule.atoms, file, perceived, warnings, refused.error)) return refused;
+    for (const Bond& b : perceived) {
       if (!named[b.a] || !named[b.b]) bonds.push_back(b);
     }
   }
   molecule.bonds = std::move(bonds);
   ReadResult result;
+  result.warnings = std::move(warnings);
   result.molecule = std::move(molecule);
   return result;
 }

@@ -109,6 +109,12 @@ std::string stemOf(const std::string& path);
 // Element from a symbol in a file: a table symbol or a dummy symbol (-> 0). False if neither.
 bool resolveElement(std::string_view symbol, std::uint8_t& z);
 
+// perceiveBonds for a reader: the perceived bonds, its doubts appended to `warnings` as
+// "file: ...", or false with `error` set when perception refused the atoms.
+bool perceiveForFile(const std::vector<Atom>& atoms, const std::string& file,
+                     std::vector<Bond>& bonds, std::vector<std::string>& warnings,
+                     std::string& error);
+
 // Bonds to (a < b), sorted, duplicates merged (the highest order wins).
 void normalizeBonds(std::vector<Bond>& bonds);
 

@@ -57,10 +57,26 @@ ReadResult readMoleculeText(std::string_view text, Format format, const std::str
 
 // Open Babel's distance rule (ConnectTheDots): bond i-j when
 // 0.4 A < d < r_cov(i) + r_cov(j) + 0.45 A, on a uniform grid of cell size
-// 2 * (largest covalent radius present) + 0.45 A, so the cost is linear in the atom count for
-// ordinary molecules. Returns order-1 bonds sorted by (a, b). Unlike Open Babel, no valence
-// pruning: an atom can get more bonds than its valence allows.
-std::vector<Bond> perceiveBonds(const std::vector<Atom>& atoms);
+// 2 * (largest covalent radius present) + 0.45 A. Unlike Open Babel, no valence pruning; instead
+// an atom keeps at most kMaxBondsPerAtom bonds, its nearest ones (a bond needs both ends to keep
+// it), so no input gives more than 6 bonds per atom on average. A grid cell holding more than
+// maxAtomsPerCell(cell) atoms is matter denser than any molecule (coincident copies, or
+// coordinates in the wrong unit): perception stops with an error there, which bounds the work
+// per atom and makes the cost linear in the atom count on any input.
+struct PerceivedBonds {
+  std::vector<Bond> bonds;      // order 1, sorted by (a, b)
+  std::size_t closePairs = 0;   // pairs nearer than kMinBondDistance: no bond, a warning
+  std::size_t cappedAtoms = 0;  // atoms that had more than kMaxBondsPerAtom candidates
+  std::string error;            // set: a cell is too dense; bonds is then empty
+};
+PerceivedBonds perceiveBonds(const std::vector<Atom>& atoms);
+
+inline constexpr std::size_t kMaxBondsPerAtom = 12;
+// 2.5 times the densest ordinary matter (about 0.2 atoms per cubic angstrom: hydrocarbons,
+// diamond), and never fewer than 64 per cell. At the cap, perception costs about 10 us per atom
+// on this machine (bench/results/bond_perception.json), 20 s at kMaxAtoms.
+inline constexpr double kMaxAtomsPerCubicAngstrom = 0.5;
+inline constexpr std::size_t kMinAtomsPerCellCap = 64;
 
 inline constexpr float kBondTolerance = 0.45f;   // angstrom
 inline constexpr float kMinBondDistance = 0.4f;  // angstrom
