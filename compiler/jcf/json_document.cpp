@@ -256,6 +256,26 @@ std::optional<SourcePosition> lookupUpwards(
   }
 }
 
+// UTF-16 and UTF-32 from their byte-order mark or, without one, from the NUL bytes that ASCII
+// text has in those encodings ("{" is 7B 00 in UTF-16LE). "" for anything else.
+std::string wideEncodingOf(std::string_view text) {
+  const auto byte = [&](std::size_t i) {
+    return i < text.size() ? static_cast<unsigned char>(text[i]) : 0x100u;
+  };
+  if (byte(0) == 0xFF && byte(1) == 0xFE)
+    return byte(2) == 0 && byte(3) == 0 ? "UTF-32 (little-endian)" : "UTF-16 (little-endian)";
+  if (byte(0) == 0 && byte(1) == 0 && byte(2) == 0xFE && byte(3) == 0xFF)
+    return "UTF-32 (big-endian)";
+  if (byte(0) == 0xFE && byte(1) == 0xFF) return "UTF-16 (big-endian)";
+  if (text.size() >= 4 && byte(0) != 0 && byte(1) == 0 && byte(2) == 0 && byte(3) == 0)
+    return "UTF-32 (little-endian)";
+  if (text.size() >= 4 && byte(0) == 0 && byte(1) == 0 && byte(2) == 0 && byte(3) != 0)
+    return "UTF-32 (big-endian)";
+  if (text.size() >= 2 && byte(0) != 0 && byte(1) == 0) return "UTF-16 (little-endian)";
+  if (text.size() >= 2 && byte(0) == 0 && byte(1) != 0) return "UTF-16 (big-endian)";
+  return {};
+}
+
 }  // namespace
 
 std::string escapePointerToken(std::string_view token) {
@@ -284,6 +304,16 @@ SourcePosition JsonDocument::keyPositionOf(const std::string& pointer) const {
 bool parseJsonDocument(std::string_view text, const std::string& fileName, JsonDocument& document,
                        Diagnostics& diagnostics) {
   document = JsonDocument{};
+  if (const std::string encoding = wideEncodingOf(text); !encoding.empty()) {
+    diagnostics.add({Severity::Error,
+                     fileName,
+                     {1, 1},
+                     "",
+                     "the file is encoded as " + encoding + "; a JCF must be UTF-8",
+                     "save it as UTF-8 (an editor's \"Save with encoding\", or `iconv -f " +
+                         encoding.substr(0, 6) + " -t UTF-8 " + fileName + " > utf8.json`)"});
+    return false;
+  }
   if (text.size() > kMaxDocumentBytes) {
     diagnostics.add({Severity::Error,
                      fileName,

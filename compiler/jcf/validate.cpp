@@ -417,7 +417,12 @@ class ConfigReader {
   void readShaders(const json& v, const std::string& p, std::vector<ShaderDef>& shaders) {
     if (!expectArray(v, p, "\"shaders\"")) return;
     std::map<std::string, std::string> firstDefinition;  // name -> pointer of its "name"
-    for (std::size_t i = 0; i < v.size(); ++i) {
+    if (v.size() > kMaxShaderDefinitions)
+      error(child(p, kMaxShaderDefinitions),
+            std::to_string(v.size()) + " shader definitions; at most " +
+                std::to_string(kMaxShaderDefinitions) + " are allowed",
+            "a scene uses a surface shader per object and a few post effects; remove the rest");
+    for (std::size_t i = 0; i < v.size() && i < kMaxShaderDefinitions; ++i) {
       const json& s = v[i];
       std::string sp = child(p, i);
       if (!expectObject(s, sp, "a shader definition")) continue;
@@ -712,11 +717,17 @@ class ConfigReader {
     if (!effects) return;
     std::string ep = child(p, "post_effects");
     if (!expectArray(*effects, ep, "\"post_effects\"")) return;
+    if (effects->size() > kMaxPostEffects)
+      error(child(ep, kMaxPostEffects),
+            std::to_string(effects->size()) + " post effects; at most " +
+                std::to_string(kMaxPostEffects) + " can run in one frame",
+            "each post effect costs several full-screen passes; shorten the chain");
     for (std::size_t i = 0; i < effects->size(); ++i) {
       std::string eip = child(ep, i);
       ShaderDef* def = resolve(config, (*effects)[i], eip);
       if (!def) continue;
       def->used = true;
+      if (i >= kMaxPostEffects) continue;  // refused above; used, so not also called unused
       if (!isPostEffect(def->kind)) {
         error(eip,
               "\"" + def->name + "\" is a " + std::string(toString(def->kind)) +

@@ -12,6 +12,10 @@
 namespace jcf {
 
 inline constexpr std::size_t kMaxLights = 4;  // light slots of the uber-shaders
+// Bounds on the work one config asks of the compiler (and its budget fixes); the paper's styles
+// use at most 3 definitions and 2 post effects.
+inline constexpr std::size_t kMaxShaderDefinitions = 64;
+inline constexpr std::size_t kMaxPostEffects = 8;
 // Vectors (camera direction and up, light positions) are floats on the device and normalized
 // there; these bounds keep that finite and exact enough. Far beyond any real config.
 inline constexpr double kMaxVectorComponent = 1e9;

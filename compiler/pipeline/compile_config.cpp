@@ -15,8 +15,8 @@ namespace jcf::pipeline {
 namespace {
 
 std::map<std::string, variants::BuiltProgram> buildPrograms(const plan::FramePlan& plan,
+                                                            variants::ProgramBuilder& builder,
                                                             CompileOutput& out) {
-  variants::ProgramBuilder builder;
   std::map<std::string, variants::BuiltProgram> built;
   for (const auto& request : plan.programs) {
     auto result = builder.build(request);
@@ -37,9 +37,15 @@ std::map<std::string, bundle::Program> programsByName(
 
 CompileOutput compileConfig(const Config& config, std::string_view sourceText,
                             const std::string& sourceName) {
+  variants::ProgramBuilder builder;
+  return compileConfig(config, sourceText, sourceName, builder);
+}
+
+CompileOutput compileConfig(const Config& config, std::string_view sourceText,
+                            const std::string& sourceName, variants::ProgramBuilder& builder) {
   CompileOutput out;
   out.plan = plan::planFrame(config);
-  auto built = buildPrograms(out.plan, out);
+  auto built = buildPrograms(out.plan, builder, out);
   if (!out.ok()) return out;
   reconcilePlan(out.plan, programsByName(built));
 

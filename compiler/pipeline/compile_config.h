@@ -10,6 +10,7 @@
 #include "jcf/spirv/types.hpp"
 #include "pipeline/assemble_bundle.h"
 #include "plan/frame_plan.h"
+#include "variants/program_builder.h"
 
 namespace jcf::pipeline {
 
@@ -25,5 +26,9 @@ struct CompileOutput {
 // ok(), the bundle has passed bundle::checkExecutable: the runtime will accept it.
 CompileOutput compileConfig(const Config& config, std::string_view sourceText,
                             const std::string& sourceName);
+// The same with a caller's builder, whose memoized stages carry over between compiles (the
+// budget report's fix trials compile many near-identical configs).
+CompileOutput compileConfig(const Config& config, std::string_view sourceText,
+                            const std::string& sourceName, variants::ProgramBuilder& builder);
 
 }  // namespace jcf::pipeline

@@ -6,6 +6,8 @@
 #include "jcf/budget/cost.h"
 #include "plan/frame_plan.h"
 #include "report/fix_suggestions.h"
+#include "report/fix_trials.h"
+#include "report/program_costs.h"
 #include "variants/program_builder.h"
 
 namespace jcf::report {
@@ -24,48 +26,9 @@ const variants::ProgramRequest* requestFor(const pipeline::CompileOutput& c,
   return nullptr;
 }
 
-const bundle::Program* bundleProgram(const bundle::Bundle& b, const std::string& name) {
-  for (const auto& p : b.programs)
-    if (p.name == name) return &p;
-  return nullptr;
-}
-
-std::map<std::string, budget::ProgramCost> costsOf(const pipeline::CompileOutput& compiled) {
-  std::map<std::string, budget::ProgramCost> costs;
-  for (const auto& p : compiled.programs) {
-    const bundle::Program* bp = bundleProgram(compiled.bundle, p.name);
-    budget::ProgramCost cost = budget::analyzeProgram(p.name, p.vertexSpirv, p.fragmentSpirv,
-                                                      bp ? bp->vertexSource : std::string_view{},
-                                                      bp ? bp->fragmentSource : std::string_view{});
-    costs[p.name] = cost;
-    for (const auto& alias : p.aliases) costs[alias] = cost;
-  }
-  return costs;
-}
-
-// The value of `limit` for `subject` ("" = the frame) after a change, or nullopt.
-std::optional<double> measure(const Config& changed, const std::string& configName,
-                              const std::string& subject, const std::string& limit,
-                              const budget::Profile& profile) {
-  pipeline::CompileOutput c = pipeline::compileConfig(changed, "", configName);
-  if (!c.ok()) return std::nullopt;
-  auto costs = costsOf(c);
-  budget::Verdict v;
-  if (subject.empty()) {
-    v = budget::checkFrame("frame", budget::frameCost(c.bundle, costs, profile), profile);
-  } else {
-    auto it = costs.find(subject);
-    if (it == costs.end()) return 0.0;  // the change removed the program altogether
-    v = budget::checkProgram(it->second, profile);
-  }
-  for (const auto& line : v.lines)
-    if (line.limit == limit) return line.value;
-  return std::nullopt;
-}
-
-std::string fixMessage(const Config& config, const std::string& configName,
-                       const std::string& subject, const std::string& shader,
-                       const budget::VerdictLine& line, const budget::Profile& profile) {
+std::string fixMessage(const Config& config, FixTrials& trials, const std::string& subject,
+                       const std::string& shader, const budget::VerdictLine& line,
+                       const budget::Profile& profile) {
   std::string head = (subject.empty() ? std::string() : subject + ": ") + line.limit + " " +
                      jcf::shortestNumber(std::round(line.value * 10) / 10) + " over the " +
                      jcf::shortestNumber(line.maximum) + " of profile " + profile.name;
@@ -74,7 +37,7 @@ std::string fixMessage(const Config& config, const std::string& configName,
   // A program from no shader definition (shadow maps) can only be helped by its lights.
   std::string scope = subject.empty() ? "" : (shader.empty() ? std::string(kLightsOnly) : shader);
   for (const auto& candidate : candidateFixes(config, scope)) {
-    auto value = measure(candidate.changed, configName, subject, line.limit, profile);
+    auto value = trials.measure(candidate, subject, line.limit);
     if (!value || line.value - *value <= bestSaving) continue;
     bestSaving = line.value - *value;
     best = candidate.description + " saves about " +
@@ -128,16 +91,17 @@ BudgetReport buildReport(const Config& config, const std::string& configName,
   report.frame = budget::frameCost(compiled.bundle, costs, profile);
   report.frameVerdict = budget::checkFrame(configName, report.frame, profile);
 
+  FixTrials trials(configName, profile);
   for (const auto& row : report.programs)
     for (const auto& line : row.verdict.lines)
       if (!line.pass()) {
         const auto* request = requestFor(compiled, row.program);
-        report.overMessages.push_back(fixMessage(config, configName, row.program,
+        report.overMessages.push_back(fixMessage(config, trials, row.program,
                                                  request ? request->jcfShader : "", line, profile));
       }
   for (const auto& line : report.frameVerdict.lines)
     if (!line.pass())
-      report.overMessages.push_back(fixMessage(config, configName, "", "", line, profile));
+      report.overMessages.push_back(fixMessage(config, trials, "", "", line, profile));
   return report;
 }
 

@@ -55,17 +55,25 @@ std::string constantsAsUniforms(std::string_view source) {
 
 }  // namespace
 
+spirv::SpirvResult ProgramBuilder::unspecialized(Stage stage, const std::string& path,
+                                                 const spirv::Defines& defines) {
+  auto key = std::make_tuple(static_cast<int>(stage), path, defines);
+  if (auto it = unspecialized_.find(key); it != unspecialized_.end()) return it->second;
+  spirv::SpirvResult r;
+  if (auto source = shaders::findShaderSource(path)) {
+    r = spirv::compileToSpirv(stage, constantsAsUniforms(*source), "unspecialized/" + path,
+                              defines);
+    if (r.ok()) r = spirv::optimize(r.value);
+  } else {
+    r.diagnostics.push_back(error(path, "no uber-shader named " + path));
+  }
+  return unspecialized_.emplace(key, std::move(r)).first->second;
+}
+
 spirv::Result<StagePair> ProgramBuilder::buildUnspecialized(const ProgramRequest& request) {
   spirv::Result<StagePair> out;
   auto stage = [&](Stage s, const std::string& path) {
-    spirv::SpirvResult r;
-    if (auto source = shaders::findShaderSource(path)) {
-      r = spirv::compileToSpirv(s, constantsAsUniforms(*source), "unspecialized/" + path,
-                                request.defines);
-      if (r.ok()) r = spirv::optimize(r.value);
-    } else {
-      r.diagnostics.push_back(error(path, "no uber-shader named " + path));
-    }
+    spirv::SpirvResult r = unspecialized(s, path, request.defines);
     append(out.diagnostics, r.diagnostics, path);
     return r.value;
   };
@@ -77,13 +85,23 @@ spirv::Result<StagePair> ProgramBuilder::buildUnspecialized(const ProgramRequest
 spirv::SpirvResult ProgramBuilder::compiled(Stage stage, const std::string& path,
                                             const spirv::Defines& defines) {
   auto key = std::make_tuple(static_cast<int>(stage), path, defines);
-  if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+  if (auto it = compiled_.find(key); it != compiled_.end()) return it->second;
   spirv::SpirvResult result;
   if (auto source = shaders::findShaderSource(path))
     result = spirv::compileToSpirv(stage, *source, "shader_src/" + path, defines);
   else
     result.diagnostics.push_back(error(path, "no uber-shader named " + path + " in shader_src/"));
-  return cache_.emplace(key, std::move(result)).first->second;
+  return compiled_.emplace(key, std::move(result)).first->second;
+}
+
+spirv::SpirvResult ProgramBuilder::specialized(Stage stage, const std::string& path,
+                                               const spirv::Defines& defines,
+                                               const spirv::Words& words,
+                                               const Constants& constants) {
+  auto values = constantsFor(words, constants);
+  auto key = std::make_tuple(static_cast<int>(stage), path, defines, values);
+  if (auto it = specialized_.find(key); it != specialized_.end()) return it->second;
+  return specialized_.emplace(std::move(key), spirv::specialize(words, values)).first->second;
 }
 
 spirv::Result<BuiltProgram> ProgramBuilder::build(const ProgramRequest& request) {
@@ -115,10 +133,10 @@ spirv::Result<BuiltProgram> ProgramBuilder::build(const ProgramRequest& request)
                                          request.vertexShader + " nor " + request.fragmentShader));
   if (!out.ok()) return out;
 
-  spirv::SpirvResult fsSpecialized =
-      spirv::specialize(fs.value, constantsFor(fs.value, request.constants));
-  spirv::SpirvResult vsSpecialized =
-      spirv::specialize(vs.value, constantsFor(vs.value, request.constants));
+  spirv::SpirvResult fsSpecialized = specialized(Stage::Fragment, request.fragmentShader,
+                                                 request.defines, fs.value, request.constants);
+  spirv::SpirvResult vsSpecialized = specialized(Stage::Vertex, request.vertexShader,
+                                                 request.defines, vs.value, request.constants);
   append(diags, fsSpecialized.diagnostics, request.fragmentShader);
   append(diags, vsSpecialized.diagnostics, request.vertexShader);
   if (!out.ok()) return out;

@@ -1,5 +1,6 @@
 #pragma once
-// Builds one specialized program: both stages compiled (cached per source and defines),
+// Builds one specialized program: both stages compiled and specialized (each memoized by its
+// inputs),
 // specialized with the JCF's constants, the vertex stage pruned to what the fragment stage
 // still reads, the interfaces checked against each other, then emitted as GLSL ES 3.00,
 // re-checked by glslang as ESSL 300, and reflected for the bundle.
@@ -33,9 +34,21 @@ class ProgramBuilder {
   spirv::Result<StagePair> buildUnspecialized(const ProgramRequest& request);
 
  private:
+  using StageKey = std::tuple<int, std::string, spirv::Defines>;
+  using SpecializedKey =
+      std::tuple<int, std::string, spirv::Defines, std::map<std::uint32_t, spirv::SpecValue>>;
   spirv::SpirvResult compiled(spirv::Stage stage, const std::string& path,
                               const spirv::Defines& defines);
-  std::map<std::tuple<int, std::string, spirv::Defines>, spirv::SpirvResult> cache_;
+  spirv::SpirvResult specialized(spirv::Stage stage, const std::string& path,
+                                 const spirv::Defines& defines, const spirv::Words& words,
+                                 const Constants& constants);
+  spirv::SpirvResult unspecialized(spirv::Stage stage, const std::string& path,
+                                   const spirv::Defines& defines);
+  // Every stage result is memoized by its inputs, so programs that differ only in their names
+  // (a repeated post effect, a fix trial's unchanged programs) are specialized once per builder.
+  std::map<StageKey, spirv::SpirvResult> compiled_;
+  std::map<SpecializedKey, spirv::SpirvResult> specialized_;
+  std::map<StageKey, spirv::SpirvResult> unspecialized_;
 };
 
 }  // namespace jcf::variants

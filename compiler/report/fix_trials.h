@@ -1,0 +1,43 @@
+#pragma once
+// Measures candidate JCF fixes by recompiling the changed config. Each candidate compiles once
+// per report however many OVER lines try it, which bounds the report's work by the number of
+// distinct candidates (a few per used shader and light; validation bounds both counts).
+
+#include <map>
+#include <optional>
+#include <string>
+
+#include "jcf/budget/cost.h"
+#include "jcf/budget/profile.h"
+#include "jcf/bundle/bundle.h"
+#include "report/fix_suggestions.h"
+#include "variants/program_builder.h"
+
+namespace jcf::report {
+
+class FixTrials {
+ public:
+  FixTrials(std::string configName, const budget::Profile& profile);
+
+  // The value of `limit` for program `subject` ("" = the frame) with the candidate applied;
+  // 0 when the change removes the program, nullopt when the changed config does not compile or
+  // has no such limit.
+  std::optional<double> measure(const Candidate& candidate, const std::string& subject,
+                                const std::string& limit);
+  int compiles() const { return static_cast<int>(trials_.size()); }
+
+ private:
+  struct Trial {
+    bool compiled = false;
+    bundle::Bundle bundle;
+    std::map<std::string, budget::ProgramCost> costs;
+  };
+  const Trial& trialOf(const Candidate& candidate);
+
+  std::string configName_;
+  const budget::Profile& profile_;
+  variants::ProgramBuilder builder_;     // shared: a trial rebuilds only the programs it changes
+  std::map<std::string, Trial> trials_;  // by candidate description, unique within a report
+};
+
+}  // namespace jcf::report
