@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <iostream>
 #include <utility>
 
@@ -71,6 +72,32 @@ TEST_F(GlesTest, CheckGlErrorReportsAndDrains) {
   const std::string error = checkGlError("glEnable");
   EXPECT_EQ(error, "glEnable: GL_INVALID_ENUM (0x0500)");
   EXPECT_TRUE(checkGlError("drained").empty());
+}
+
+// The sanitizer run keeps GL test processes single-threaded (gles_environment.cpp says why):
+// after a context has drawn and compiled a program, no Mesa thread may exist.
+TEST_F(GlesTest, SanitizerRunsAreSingleThreaded) {
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define JCF_TEST_UNDER_ASAN 1
+#endif
+#endif
+#ifndef JCF_TEST_UNDER_ASAN
+  GTEST_SKIP() << "only the AddressSanitizer build keeps Mesa single-threaded";
+#else
+  program(
+      "#version 300 es\nvoid main() { gl_Position = vec4(0.0, 0.0, 0.0, 1.0); }\n",
+      "#version 300 es\nprecision mediump float;\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n");
+  glClear(GL_COLOR_BUFFER_BIT);
+  glFinish();
+  std::size_t threads = 0;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc/self/task")) {
+    (void)entry;
+    ++threads;
+  }
+  EXPECT_EQ(threads, 1u) << "Mesa started threads; LP_NUM_THREADS=0 and "
+                            "MESA_SHADER_CACHE_DISABLE=true did not take effect";
+#endif
 }
 
 }  // namespace

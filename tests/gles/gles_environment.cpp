@@ -12,8 +12,21 @@
 // before the tests and never destroys it: the driver is loaded once and stays mapped until
 // exit (the context stays reachable through a global pointer, so it is not itself a leak).
 // The tests still create and destroy their own contexts on the shared display.
+//
+// Under AddressSanitizer the process also stays single-threaded: LeakSanitizer's exit check
+// stops every thread with ptrace from a tracer task, and once in 313 tests under load that
+// tracer crashed ("Tracer caught signal 11") after a test had passed. At that moment Mesa's
+// atexit handler has just joined its disk-cache queue thread ("disk$0": it is alive during the
+// test and gone by the leak check, per LSAN_OPTIONS=log_threads=1), and a joined thread's
+// kernel task outlives pthread_join briefly (the join wakes on CLONE_CHILD_CLEARTID, before the
+// task is reaped), a window that widens when the machine is loaded; the driver's four other
+// threads are stopped and scanned on every exit too. With LP_NUM_THREADS=0 (llvmpipe draws on
+// the calling thread: the same pixels) and MESA_SHADER_CACHE_DISABLE=true there is no other
+// thread to race with. scripts/test sets the same for the sanitizer run's CLI tests, and
+// Gles.SanitizerRunsAreSingleThreaded checks it holds.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <optional>
 #include <string>
 
@@ -24,6 +37,12 @@ namespace {
 class KeepDisplayInitialized : public ::testing::Environment {
  public:
   void SetUp() override {
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    setenv("LP_NUM_THREADS", "0", 1);
+    setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+#endif
+#endif
     std::string error;
     if (keeper == nullptr) {
       // No context is not fatal here: every test then fails with its own error message.
