@@ -28,6 +28,16 @@ add_test(NAME jcfc_budget_cli
 add_test(NAME molrender_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/molrender_test.sh $<TARGET_FILE:molrender> ${PROJECT_SOURCE_DIR})
 
+# Hostile inputs under a 1 GiB address-space cap: refused, never bad_alloc (issue 14).
+if(JCF_SANITIZE)
+  set(memory_cap_mode skip)
+else()
+  set(memory_cap_mode run)
+endif()
+add_test(NAME memory_cap_cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/memory_cap_test.sh $<TARGET_FILE:jcfc>
+          $<TARGET_FILE:molrender> ${PROJECT_SOURCE_DIR} ${memory_cap_mode})
+
 # The pass executor never compares a name (the bundle is the contract; docs/runtime.md).
 file(GLOB renderer_sources ${PROJECT_SOURCE_DIR}/runtime/render/*.cpp
      ${PROJECT_SOURCE_DIR}/runtime/render/include/jcf/render/*.h)
