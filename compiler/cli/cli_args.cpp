@@ -1,5 +1,7 @@
 #include "cli/cli_args.h"
 
+#include <string>
+
 namespace jcf::cli {
 
 std::optional<ReportFormat> reportFormatOf(const std::string& path) {
@@ -17,7 +19,7 @@ std::string usageText() {
 
 Usage:
   jcfc check [--json] [--summary] [--warnings-as-errors] FILE...
-  jcfc compile CONFIG -o OUT.bundle [--profile NAME|FILE] [--report FILE.json|FILE.md]...
+  jcfc compile CONFIG -o OUT.bundle [--profile NAME|FILE] [--report FILE.json|FILE.md]... [-j N]
   jcfc inspect [--json] [--source PROGRAM] BUNDLE
   jcfc --help | help
   jcfc --version
@@ -45,6 +47,8 @@ Commands:
                                    (configs/budgets/NAME.json) or a profile file
             --report FILE.json|.md also write the budget report there (repeatable)
             --quiet                print only the budget table
+            -j N, --jobs N         compile on N threads (default: one per hardware thread);
+                                   the bundle and reports are byte-identical for every N
   inspect   Print what a bundle holds: targets, passes, programs (like Filament's matinfo).
             --json                 the same as JSON (passes, programs with both stages'
                                    source, targets, camera, lights; see docs/bundle.md)
@@ -59,6 +63,19 @@ Exit status:
 The JCF format is documented in docs/jcf.md.
 )";
 }
+
+namespace {
+
+constexpr int kMaxJobs = 256;
+
+bool parseJobs(const std::string& text, int& jobs) {
+  if (text.empty() || text.size() > 3 || text.find_first_not_of("0123456789") != std::string::npos)
+    return false;
+  jobs = std::stoi(text);
+  return jobs >= 1 && jobs <= kMaxJobs;
+}
+
+}  // namespace
 
 ArgsResult parseArgs(const std::vector<std::string>& argv) {
   ArgsResult result;
@@ -117,6 +134,20 @@ ArgsResult parseArgs(const std::vector<std::string>& argv) {
           args.compile.reports.push_back(argv[++i]);
       } else if (a == "--quiet") {
         args.compile.quiet = true;
+      } else if (a == "-j" || a == "--jobs" || (a.rfind("-j", 0) == 0 && a.size() > 2)) {
+        std::string value = a.size() > 2 && a[1] == 'j' ? a.substr(2) : std::string();
+        if (value.empty()) {
+          if (i + 1 == argv.size()) {
+            result.error = a + " needs a number of threads";
+            return result;
+          }
+          value = argv[++i];
+        }
+        if (!parseJobs(value, args.compile.jobs)) {
+          result.error = "-j takes a number of threads from 1 to " + std::to_string(kMaxJobs) +
+                         ", got '" + value + "'";
+          return result;
+        }
       } else if (a.size() > 1 && a[0] == '-') {
         result.error = "unknown option '" + a + "' for compile";
         return result;

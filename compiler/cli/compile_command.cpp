@@ -1,8 +1,10 @@
 #include "cli/compile_command.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <ostream>
 #include <span>
+#include <thread>
 
 #include "jcf/budget/profile.h"
 #include "jcf/bundle/codec.h"
@@ -95,19 +97,23 @@ int runCompile(const CompileOptions& options, std::ostream& out, std::ostream& e
   LoadResult loaded = loadConfigText(text, options.config);
   err << formatText(loaded.diagnostics);
   if (!loaded.config) return 1;
-  const std::vector<std::string> inputs{options.config, profilePath(options.profile)};
+  const std::string profileFile = profilePath(options.profile);
+  const std::vector<std::string> inputs{options.config, profileFile};
   if (std::string e = checkOutputs(options, inputs); !e.empty()) {
     err << "jcfc: " << e << "\n";
     return 2;
   }
-  budget::ProfileResult profile = budget::loadProfile(profilePath(options.profile));
+  budget::ProfileResult profile = budget::loadProfile(profileFile);
   if (!profile.ok()) {
     err << "jcfc: --profile " << options.profile << ": " << profile.error() << "\n";
     return 2;
   }
 
   std::string name = std::filesystem::path(options.config).filename().string();
-  pipeline::CompileOutput compiled = pipeline::compileConfig(*loaded.config, text, name);
+  const int jobs = options.jobs > 0
+                       ? options.jobs
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  pipeline::CompileOutput compiled = pipeline::compileConfig(*loaded.config, text, name, jobs);
   if (!compiled.ok()) {
     err << spirv::formatDiagnostics(compiled.diagnostics);
     err << options.config << ": error: compilation failed (a compiler bug: please report it "
@@ -115,7 +121,7 @@ int runCompile(const CompileOptions& options, std::ostream& out, std::ostream& e
     return 1;
   }
   report::BudgetReport budgetReport =
-      report::buildReport(*loaded.config, name, compiled, profile.profile());
+      report::buildReport(*loaded.config, name, compiled, profile.profile(), jobs);
   std::vector<std::uint8_t> bytes = bundle::writeBundle(compiled.bundle);
   if (!options.quiet) printPlan(options, compiled, bytes.size(), out);
   out << report::renderText(budgetReport);

@@ -20,6 +20,7 @@ struct CompileOptions {
   std::string profile = "mid-range";  // budget profile: a name in configs/budgets/ or a path
   std::vector<std::string> reports;   // --report FILE.json / FILE.md (checked by parseArgs)
   bool quiet = false;                 // no pass list (the budget table is still printed)
+  int jobs = 0;                       // threads (-j); 0 = one per hardware thread
 };
 
 // Runs the pipeline; returns the exit status (0 written, 1 error or over budget, 2 usage).

@@ -4,6 +4,7 @@
 
 #include "jcf/bundle/checksum.h"
 #include "jcf/bundle/executable.h"
+#include "pipeline/parallel.h"
 #include "pipeline/reconcile.h"
 #include "variants/program_builder.h"
 
@@ -14,14 +15,18 @@
 namespace jcf::pipeline {
 namespace {
 
+// Every program on up to `jobs` threads; results and diagnostics are merged in plan order, so
+// the output does not depend on `jobs` or timing.
 std::map<std::string, variants::BuiltProgram> buildPrograms(const plan::FramePlan& plan,
                                                             variants::ProgramBuilder& builder,
-                                                            CompileOutput& out) {
+                                                            int jobs, CompileOutput& out) {
+  std::vector<spirv::Result<variants::BuiltProgram>> results(plan.programs.size());
+  runIndexed(plan.programs.size(), jobs,
+             [&](std::size_t i) { results[i] = builder.build(plan.programs[i]); });
   std::map<std::string, variants::BuiltProgram> built;
-  for (const auto& request : plan.programs) {
-    auto result = builder.build(request);
-    for (auto& d : result.diagnostics) out.diagnostics.push_back(d);
-    if (result.ok()) built.emplace(request.name, std::move(result.value));
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    for (auto& d : results[i].diagnostics) out.diagnostics.push_back(d);
+    if (results[i].ok()) built.emplace(plan.programs[i].name, std::move(results[i].value));
   }
   return built;
 }
@@ -36,16 +41,17 @@ std::map<std::string, bundle::Program> programsByName(
 }  // namespace
 
 CompileOutput compileConfig(const Config& config, std::string_view sourceText,
-                            const std::string& sourceName) {
+                            const std::string& sourceName, int jobs) {
   variants::ProgramBuilder builder;
-  return compileConfig(config, sourceText, sourceName, builder);
+  return compileConfig(config, sourceText, sourceName, builder, jobs);
 }
 
 CompileOutput compileConfig(const Config& config, std::string_view sourceText,
-                            const std::string& sourceName, variants::ProgramBuilder& builder) {
+                            const std::string& sourceName, variants::ProgramBuilder& builder,
+                            int jobs) {
   CompileOutput out;
   out.plan = plan::planFrame(config);
-  auto built = buildPrograms(out.plan, builder, out);
+  auto built = buildPrograms(out.plan, builder, jobs, out);
   if (!out.ok()) return out;
   reconcilePlan(out.plan, programsByName(built));
 

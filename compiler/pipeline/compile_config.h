@@ -23,12 +23,14 @@ struct CompileOutput {
 };
 
 // `sourceText` is the JCF as read (hashed into the bundle); `sourceName` its file name. When
-// ok(), the bundle has passed bundle::checkExecutable: the runtime will accept it.
+// ok(), the bundle has passed bundle::checkExecutable: the runtime will accept it. Programs
+// build on up to `jobs` threads; the output is byte-identical for every `jobs`.
 CompileOutput compileConfig(const Config& config, std::string_view sourceText,
-                            const std::string& sourceName);
+                            const std::string& sourceName, int jobs = 1);
 // The same with a caller's builder, whose memoized stages carry over between compiles (the
 // budget report's fix trials compile many near-identical configs).
 CompileOutput compileConfig(const Config& config, std::string_view sourceText,
-                            const std::string& sourceName, variants::ProgramBuilder& builder);
+                            const std::string& sourceName, variants::ProgramBuilder& builder,
+                            int jobs = 1);
 
 }  // namespace jcf::pipeline

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "jcf/budget/cost.h"
+#include "pipeline/parallel.h"
 #include "plan/frame_plan.h"
 #include "report/fix_suggestions.h"
 #include "report/fix_trials.h"
@@ -26,18 +27,39 @@ const variants::ProgramRequest* requestFor(const pipeline::CompileOutput& c,
   return nullptr;
 }
 
-std::string fixMessage(const Config& config, FixTrials& trials, const std::string& subject,
-                       const std::string& shader, const budget::VerdictLine& line,
-                       const budget::Profile& profile) {
-  std::string head = (subject.empty() ? std::string() : subject + ": ") + line.limit + " " +
-                     jcf::shortestNumber(std::round(line.value * 10) / 10) + " over the " +
+// An OVER verdict line, the program it is about ("" = the frame) and the scope of its fixes.
+struct OverLine {
+  std::string subject;
+  std::string scope;  // candidateFixes' shader scope
+  budget::VerdictLine line;
+};
+
+std::vector<OverLine> overLines(const BudgetReport& report,
+                                const pipeline::CompileOutput& compiled) {
+  std::vector<OverLine> out;
+  for (const auto& row : report.programs)
+    for (const auto& line : row.verdict.lines)
+      if (!line.pass()) {
+        const auto* request = requestFor(compiled, row.program);
+        const std::string shader = request ? request->jcfShader : "";
+        // A program from no shader definition (shadow maps) can only be helped by its lights.
+        out.push_back({row.program, shader.empty() ? std::string(kLightsOnly) : shader, line});
+      }
+  for (const auto& line : report.frameVerdict.lines)
+    if (!line.pass()) out.push_back({"", "", line});
+  return out;
+}
+
+std::string fixMessage(const OverLine& over, const std::vector<Candidate>& candidates,
+                       FixTrials& trials, const budget::Profile& profile) {
+  const budget::VerdictLine& line = over.line;
+  std::string head = (over.subject.empty() ? std::string() : over.subject + ": ") + line.limit +
+                     " " + jcf::shortestNumber(std::round(line.value * 10) / 10) + " over the " +
                      jcf::shortestNumber(line.maximum) + " of profile " + profile.name;
   std::string best;
   double bestSaving = 0;
-  // A program from no shader definition (shadow maps) can only be helped by its lights.
-  std::string scope = subject.empty() ? "" : (shader.empty() ? std::string(kLightsOnly) : shader);
-  for (const auto& candidate : candidateFixes(config, scope)) {
-    auto value = trials.measure(candidate, subject, line.limit);
+  for (const auto& candidate : candidates) {
+    auto value = trials.measure(candidate, over.subject, line.limit);
     if (!value || line.value - *value <= bestSaving) continue;
     bestSaving = line.value - *value;
     best = candidate.description + " saves about " +
@@ -46,6 +68,31 @@ std::string fixMessage(const Config& config, FixTrials& trials, const std::strin
   if (best.empty())
     return head + ": no single JCF change lowers it; simplify the shading or drop an effect";
   return head + ": " + best;
+}
+
+ProgramRow rowOf(const pipeline::CompiledProgram& p, const pipeline::CompileOutput& compiled,
+                 const budget::ProgramCost& cost, const budget::Profile& profile,
+                 variants::ProgramBuilder& builder) {
+  ProgramRow row;
+  row.program = p.name;
+  for (const auto& pass : compiled.bundle.passes)
+    if (compiled.bundle.programs.at(pass.program).name == p.name) row.passes.push_back(pass.name);
+  row.cost = cost;
+  row.verdict = budget::checkProgram(row.cost, profile);
+  if (row.cost.fragment.longestPath) row.arithmetic = row.cost.fragment.longestPath->arithmetic();
+  if (const auto* request = requestFor(compiled, p.name)) {
+    auto baseline = builder.buildUnspecialized(*request);
+    if (baseline.ok()) {
+      budget::StageCost fs = budget::analyzeStage(baseline.value.fragment, budget::Stage::Fragment);
+      if (fs.longestPath) {
+        row.unspecializedFragmentCycles = longestCycles(fs, profile.throughput);
+        row.unspecializedArithmetic = fs.longestPath->arithmetic();
+      } else {
+        row.unspecializedUnbounded = true;
+      }
+    }
+  }
+  return row;
 }
 
 }  // namespace
@@ -58,50 +105,29 @@ bool BudgetReport::pass() const {
 }
 
 BudgetReport buildReport(const Config& config, const std::string& configName,
-                         const pipeline::CompileOutput& compiled, const budget::Profile& profile) {
+                         const pipeline::CompileOutput& compiled, const budget::Profile& profile,
+                         int jobs) {
   BudgetReport report;
   report.config = configName;
   report.profile = profile.name;
   report.throughput = profile.throughput;
   auto costs = costsOf(compiled);
   variants::ProgramBuilder builder;
-  for (const auto& p : compiled.programs) {
-    ProgramRow row;
-    row.program = p.name;
-    for (const auto& pass : compiled.bundle.passes)
-      if (compiled.bundle.programs.at(pass.program).name == p.name) row.passes.push_back(pass.name);
-    row.cost = costs[p.name];
-    row.verdict = budget::checkProgram(row.cost, profile);
-    if (row.cost.fragment.longestPath) row.arithmetic = row.cost.fragment.longestPath->arithmetic();
-    if (const auto* request = requestFor(compiled, p.name)) {
-      auto baseline = builder.buildUnspecialized(*request);
-      if (baseline.ok()) {
-        budget::StageCost fs =
-            budget::analyzeStage(baseline.value.fragment, budget::Stage::Fragment);
-        if (fs.longestPath) {
-          row.unspecializedFragmentCycles = longestCycles(fs, profile.throughput);
-          row.unspecializedArithmetic = fs.longestPath->arithmetic();
-        } else {
-          row.unspecializedUnbounded = true;
-        }
-      }
-    }
-    report.programs.push_back(std::move(row));
-  }
+  report.programs.resize(compiled.programs.size());
+  pipeline::runIndexed(compiled.programs.size(), jobs, [&](std::size_t i) {
+    const auto& p = compiled.programs[i];
+    report.programs[i] = rowOf(p, compiled, costs.at(p.name), profile, builder);
+  });
   report.frame = budget::frameCost(compiled.bundle, costs, profile);
   report.frameVerdict = budget::checkFrame(configName, report.frame, profile);
 
+  const std::vector<OverLine> over = overLines(report, compiled);
+  std::vector<std::vector<Candidate>> candidates;
+  for (const OverLine& o : over) candidates.push_back(candidateFixes(config, o.scope));
   FixTrials trials(configName, profile);
-  for (const auto& row : report.programs)
-    for (const auto& line : row.verdict.lines)
-      if (!line.pass()) {
-        const auto* request = requestFor(compiled, row.program);
-        report.overMessages.push_back(fixMessage(config, trials, row.program,
-                                                 request ? request->jcfShader : "", line, profile));
-      }
-  for (const auto& line : report.frameVerdict.lines)
-    if (!line.pass())
-      report.overMessages.push_back(fixMessage(config, trials, "", "", line, profile));
+  trials.prepare(candidates, jobs);
+  for (std::size_t i = 0; i < over.size(); ++i)
+    report.overMessages.push_back(fixMessage(over[i], candidates[i], trials, profile));
   return report;
 }
 

@@ -41,9 +41,11 @@ struct BudgetReport {
 };
 
 // Costs every program of `compiled` (and its unspecialized baseline), checks the profile, and
-// for each OVER tries the JCF changes that would fix it, measuring each by recompiling.
+// for each OVER tries the JCF changes that would fix it, measuring each by recompiling. Works on
+// up to `jobs` threads; the report is the same for every `jobs`.
 BudgetReport buildReport(const Config& config, const std::string& configName,
-                         const pipeline::CompileOutput& compiled, const budget::Profile& profile);
+                         const pipeline::CompileOutput& compiled, const budget::Profile& profile,
+                         int jobs = 1);
 
 std::string renderText(const BudgetReport& report);
 std::string renderMarkdown(const BudgetReport& report);

@@ -1,9 +1,11 @@
 #include "report/fix_trials.h"
 
+#include <set>
 #include <utility>
 
 #include "jcf/budget/verdict.h"
 #include "pipeline/compile_config.h"
+#include "pipeline/parallel.h"
 #include "report/program_costs.h"
 
 namespace jcf::report {
@@ -11,9 +13,7 @@ namespace jcf::report {
 FixTrials::FixTrials(std::string configName, const budget::Profile& profile)
     : configName_(std::move(configName)), profile_(profile) {}
 
-const FixTrials::Trial& FixTrials::trialOf(const Candidate& candidate) {
-  const auto found = trials_.find(candidate.description);
-  if (found != trials_.end()) return found->second;
+FixTrials::Trial FixTrials::compile(const Candidate& candidate) {
   Trial trial;
   pipeline::CompileOutput compiled =
       pipeline::compileConfig(candidate.changed, "", configName_, builder_);
@@ -22,7 +22,25 @@ const FixTrials::Trial& FixTrials::trialOf(const Candidate& candidate) {
     trial.costs = costsOf(compiled);
     trial.bundle = std::move(compiled.bundle);
   }
-  return trials_.emplace(candidate.description, std::move(trial)).first->second;
+  return trial;
+}
+
+void FixTrials::prepare(const std::vector<std::vector<Candidate>>& candidates, int jobs) {
+  std::vector<const Candidate*> fresh;
+  std::set<std::string> seen;
+  for (const auto& list : candidates)
+    for (const Candidate& c : list)
+      if (!trials_.count(c.description) && seen.insert(c.description).second) fresh.push_back(&c);
+  std::vector<Trial> results(fresh.size());
+  pipeline::runIndexed(fresh.size(), jobs, [&](std::size_t i) { results[i] = compile(*fresh[i]); });
+  for (std::size_t i = 0; i < fresh.size(); ++i)
+    trials_.emplace(fresh[i]->description, std::move(results[i]));
+}
+
+const FixTrials::Trial& FixTrials::trialOf(const Candidate& candidate) {
+  const auto found = trials_.find(candidate.description);
+  if (found != trials_.end()) return found->second;
+  return trials_.emplace(candidate.description, compile(candidate)).first->second;
 }
 
 std::optional<double> FixTrials::measure(const Candidate& candidate, const std::string& subject,

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "jcf/budget/cost.h"
 #include "jcf/budget/profile.h"
@@ -18,6 +19,10 @@ namespace jcf::report {
 class FixTrials {
  public:
   FixTrials(std::string configName, const budget::Profile& profile);
+
+  // Compiles every candidate not yet tried, on up to `jobs` threads, so that measure() only
+  // looks results up. Optional: measure() compiles a candidate it has not seen.
+  void prepare(const std::vector<std::vector<Candidate>>& candidates, int jobs);
 
   // The value of `limit` for program `subject` ("" = the frame) with the candidate applied;
   // 0 when the change removes the program, nullopt when the changed config does not compile or
@@ -33,6 +38,7 @@ class FixTrials {
     std::map<std::string, budget::ProgramCost> costs;
   };
   const Trial& trialOf(const Candidate& candidate);
+  Trial compile(const Candidate& candidate);
 
   std::string configName_;
   const budget::Profile& profile_;

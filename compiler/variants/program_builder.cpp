@@ -57,17 +57,17 @@ std::string constantsAsUniforms(std::string_view source) {
 
 spirv::SpirvResult ProgramBuilder::unspecialized(Stage stage, const std::string& path,
                                                  const spirv::Defines& defines) {
-  auto key = std::make_tuple(static_cast<int>(stage), path, defines);
-  if (auto it = unspecialized_.find(key); it != unspecialized_.end()) return it->second;
-  spirv::SpirvResult r;
-  if (auto source = shaders::findShaderSource(path)) {
-    r = spirv::compileToSpirv(stage, constantsAsUniforms(*source), "unspecialized/" + path,
-                              defines);
-    if (r.ok()) r = spirv::optimize(r.value);
-  } else {
-    r.diagnostics.push_back(error(path, "no uber-shader named " + path));
-  }
-  return unspecialized_.emplace(key, std::move(r)).first->second;
+  return unspecialized_.get(std::make_tuple(static_cast<int>(stage), path, defines), [&] {
+    spirv::SpirvResult r;
+    if (auto source = shaders::findShaderSource(path)) {
+      r = spirv::compileToSpirv(stage, constantsAsUniforms(*source), "unspecialized/" + path,
+                                defines);
+      if (r.ok()) r = spirv::optimize(r.value);
+    } else {
+      r.diagnostics.push_back(error(path, "no uber-shader named " + path));
+    }
+    return r;
+  });
 }
 
 spirv::Result<StagePair> ProgramBuilder::buildUnspecialized(const ProgramRequest& request) {
@@ -84,14 +84,14 @@ spirv::Result<StagePair> ProgramBuilder::buildUnspecialized(const ProgramRequest
 
 spirv::SpirvResult ProgramBuilder::compiled(Stage stage, const std::string& path,
                                             const spirv::Defines& defines) {
-  auto key = std::make_tuple(static_cast<int>(stage), path, defines);
-  if (auto it = compiled_.find(key); it != compiled_.end()) return it->second;
-  spirv::SpirvResult result;
-  if (auto source = shaders::findShaderSource(path))
-    result = spirv::compileToSpirv(stage, *source, "shader_src/" + path, defines);
-  else
-    result.diagnostics.push_back(error(path, "no uber-shader named " + path + " in shader_src/"));
-  return compiled_.emplace(key, std::move(result)).first->second;
+  return compiled_.get(std::make_tuple(static_cast<int>(stage), path, defines), [&] {
+    spirv::SpirvResult result;
+    if (auto source = shaders::findShaderSource(path))
+      result = spirv::compileToSpirv(stage, *source, "shader_src/" + path, defines);
+    else
+      result.diagnostics.push_back(error(path, "no uber-shader named " + path + " in shader_src/"));
+    return result;
+  });
 }
 
 spirv::SpirvResult ProgramBuilder::specialized(Stage stage, const std::string& path,
@@ -99,9 +99,8 @@ spirv::SpirvResult ProgramBuilder::specialized(Stage stage, const std::string& p
                                                const spirv::Words& words,
                                                const Constants& constants) {
   auto values = constantsFor(words, constants);
-  auto key = std::make_tuple(static_cast<int>(stage), path, defines, values);
-  if (auto it = specialized_.find(key); it != specialized_.end()) return it->second;
-  return specialized_.emplace(std::move(key), spirv::specialize(words, values)).first->second;
+  return specialized_.get(std::make_tuple(static_cast<int>(stage), path, defines, values),
+                          [&] { return spirv::specialize(words, values); });
 }
 
 spirv::Result<BuiltProgram> ProgramBuilder::build(const ProgramRequest& request) {

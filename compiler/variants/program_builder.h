@@ -11,6 +11,7 @@
 
 #include "jcf/bundle/bundle.h"
 #include "jcf/spirv/types.hpp"
+#include "variants/memo.h"
 #include "variants/program_request.h"
 
 namespace jcf::variants {
@@ -44,11 +45,12 @@ class ProgramBuilder {
                                  const Constants& constants);
   spirv::SpirvResult unspecialized(spirv::Stage stage, const std::string& path,
                                    const spirv::Defines& defines);
-  // Every stage result is memoized by its inputs, so programs that differ only in their names
+  // Every stage result is memoized by its inputs (thread-safe: one builder serves every thread
+  // of a parallel compile), so programs that differ only in their names
   // (a repeated post effect, a fix trial's unchanged programs) are specialized once per builder.
-  std::map<StageKey, spirv::SpirvResult> compiled_;
-  std::map<SpecializedKey, spirv::SpirvResult> specialized_;
-  std::map<StageKey, spirv::SpirvResult> unspecialized_;
+  Memo<StageKey, spirv::SpirvResult> compiled_;
+  Memo<SpecializedKey, spirv::SpirvResult> specialized_;
+  Memo<StageKey, spirv::SpirvResult> unspecialized_;
 };
 
 }  // namespace jcf::variants

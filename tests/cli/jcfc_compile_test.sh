@@ -97,4 +97,18 @@ cp "$root/configs/future.json" "$work/caf$(printf '\xe9').json"
 "$jcfc" inspect --json "$work/latin1.bundle" >"$work/latin1.json" 2>&1
 check "inspect --json of a bundle from a Latin-1 file name exits 0 with valid JSON" \
   "[[ $? -eq 0 ]] && python3 -c 'import json,sys; json.load(open(sys.argv[1]))' '$work/latin1.json'"
+# -j: the same bytes at any thread count, in budget and over budget (reports then too).
+for j in 1 4; do
+  "$jcfc" compile "$root/configs/advertisement.json" -o "$work/ad.j$j.bundle" -j $j \
+    --report "$work/ad.j$j.json" >/dev/null 2>&1
+  "$jcfc" compile "$root/tests/cli/over_budget.json" -o "$work/over.j$j.bundle" -j$j \
+    --report "$work/over.j$j.md" >/dev/null 2>&1
+done
+check "-j 1 and -j 4 write the same bundle and report" \
+  "cmp -s '$work/ad.j1.bundle' '$work/ad.j4.bundle' && cmp -s '$work/ad.j1.json' '$work/ad.j4.json'"
+check "-j 1 and -j4 give the same over-budget report" "cmp -s '$work/over.j1.md' '$work/over.j4.md'"
+for bad in 0 -1 x 257 1.5; do
+  "$jcfc" compile "$root/configs/advertisement.json" -o "$work/j.bundle" -j "$bad" >/dev/null 2>"$work/j.txt"
+  check "-j $bad is a usage error" "[[ $? -eq 2 ]] && grep -q 'number of threads from 1 to 256' '$work/j.txt'"
+done
 exit $fail
