@@ -1,6 +1,7 @@
-# jcf_molecule: molecule files (XYZ, MDL MOL/SDF V2000, PDB, CML) -> atoms + bonds, element data
-# (bodr, compiled in: element_table.inc), bond perception and the bounding sphere.
-# C++20 standard library, pugixml and jcf_fileio (bounded reads of regular files) only.
+# jcf_molecule: molecule files (XYZ, MDL MOL/SDF V2000, PDB, mmCIF, CML) -> atoms + bonds,
+# element data (bodr, compiled in: element_table.inc), bond perception and the bounding sphere.
+# C++20 standard library, gemmi (PDB, mmCIF; header-only in 0.5.x, Debian gemmi-dev), zlib (.gz),
+# pugixml (CML) and jcf_fileio (bounded reads of regular files).
 find_package(pugixml CONFIG QUIET)
 if(NOT TARGET pugixml::pugixml)
   find_package(PkgConfig REQUIRED)
@@ -8,17 +9,36 @@ if(NOT TARGET pugixml::pugixml)
   add_library(pugixml::pugixml ALIAS PkgConfig::PUGIXML)
 endif()
 
+# gemmi 0.5.x installs headers only (no CMake package, no library): find them.
+find_path(GEMMI_INCLUDE_DIR gemmi/pdb.hpp)
+if(NOT GEMMI_INCLUDE_DIR)
+  message(FATAL_ERROR "gemmi headers not found (Debian: apt-get install gemmi-dev, or "
+                      "scripts/install-deps); set GEMMI_INCLUDE_DIR to the folder holding gemmi/")
+endif()
+# Debian strips gemmi's bundled PEGTL (the CIF grammar) and builds it against tao-pegtl-dev,
+# which gemmi-dev does not depend on.
+find_path(PEGTL_INCLUDE_DIR tao/pegtl.hpp)
+if(NOT PEGTL_INCLUDE_DIR)
+  message(FATAL_ERROR "PEGTL headers (tao/pegtl.hpp) not found, needed by gemmi's CIF parser "
+                      "(Debian: apt-get install tao-pegtl-dev, or scripts/install-deps)")
+endif()
+find_package(ZLIB REQUIRED)
+
 add_library(jcf_molecule STATIC
   src/elements.cpp
   src/geometry.cpp
+  src/gunzip.cpp
   src/read.cpp
   src/read_cml.cpp
   src/read_mol.cpp
   src/read_pdb.cpp
+  src/read_structure.cpp
   src/read_xyz.cpp)
 target_include_directories(jcf_molecule PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(jcf_molecule PRIVATE pugixml::pugixml jcf_fileio)
+# SYSTEM: gemmi's headers are not held to our warning flags.
+target_include_directories(jcf_molecule SYSTEM PRIVATE ${GEMMI_INCLUDE_DIR} ${PEGTL_INCLUDE_DIR})
+target_link_libraries(jcf_molecule PRIVATE pugixml::pugixml jcf_fileio ZLIB::ZLIB)
 target_compile_features(jcf_molecule PUBLIC cxx_std_20)
 if(COMMAND jcf_project_warnings)
   jcf_project_warnings(jcf_molecule)

@@ -11,9 +11,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -311,28 +313,74 @@ TEST(RealFiles, PdbWithoutConectPerceivesLikeObabel) {
   }
 }
 
+// gemmi reads .pdb.gz itself; the same atoms as the decompressed file, which Open Babel checks.
 TEST(RealFiles, BiopythonPdb) {
   REQUIRE_OBABEL();
   const std::string gz = kBiopython + "1A8O.pdb.gz";
   REQUIRE_FILE(gz);
-  const ReadResult compressed = readMolecule(gz);
-  EXPECT_FALSE(compressed.molecule);
-  EXPECT_NE(compressed.error.find("gzip: decompress first"), std::string::npos) << compressed.error;
+  const Molecule compressed = readOk(gz);
   const fs::path plain = tempDir() / "1A8O.pdb";
   ASSERT_EQ(run("gzip -dc '" + gz + "' > '" + plain.string() + "'").rc, 0);
   const Molecule m = readOk(plain.string());
   EXPECT_EQ(m.atoms.size(), 644u);
+  ASSERT_EQ(compressed.atoms.size(), m.atoms.size());
+  EXPECT_EQ(bondSet(compressed), bondSet(m));
   const Agreement a = crossCheck(plain.string());
   EXPECT_EQ(a.onlyOurs + a.onlyPeer, 0u);  // CONECT covers only the HETATMs
-  // The first MODEL only.
-  const std::string models = kBiopython + "1SSU_mod.pdb";
-  REQUIRE_FILE(models);
-  const Molecule first = readOk(models);
-  EXPECT_EQ(first.atoms.size(), 2u);
   // A real .ent file without atoms is an error, not an empty molecule.
   const ReadResult none = readMolecule(kBiopython + "d256ba_.ent");
   EXPECT_FALSE(none.molecule);
   EXPECT_NE(none.error.find("no ATOM or HETATM records"), std::string::npos) << none.error;
+}
+
+// The mmCIF and the PDB file of one entry give the same atoms (the order of ligands and waters
+// can differ: mmCIF keeps them in chains of their own).
+TEST(RealFiles, BiopythonMmcifEqualsPdb) {
+  for (const char* entry : {"1A8O", "1LCD", "2BEG", "2XHE"}) {
+    const std::string cif = kBiopython + entry + ".cif.gz";
+    const std::string pdb = kBiopython + entry + ".pdb.gz";
+    REQUIRE_FILE(cif);
+    Molecule c = readOk(cif);
+    Molecule p = readOk(pdb);
+    EXPECT_FALSE(c.bondsFromFile) << entry;  // mmCIF: perceived
+    const auto byPlace = [](const Atom& l, const Atom& r) {
+      return std::tie(l.x, l.y, l.z, l.element) < std::tie(r.x, r.y, r.z, r.element);
+    };
+    std::sort(c.atoms.begin(), c.atoms.end(), byPlace);
+    std::sort(p.atoms.begin(), p.atoms.end(), byPlace);
+    ASSERT_EQ(c.atoms.size(), p.atoms.size()) << entry;
+    for (std::size_t i = 0; i < c.atoms.size(); ++i) {
+      ASSERT_EQ(c.atoms[i].element, p.atoms[i].element) << entry << " atom " << i;
+      ASSERT_NEAR(c.atoms[i].x, p.atoms[i].x, 1e-3) << entry << " atom " << i;
+      ASSERT_NEAR(c.atoms[i].z, p.atoms[i].z, 1e-3) << entry << " atom " << i;
+    }
+  }
+}
+
+// Models: the Nth in the file, 1-based; beyond the last is an error naming the count.
+TEST(RealFiles, ModelSelection) {
+  for (const char* name : {"1SSU_mod.pdb", "1SSU_mod.cif"}) {
+    const std::string path = kBiopython + name;
+    REQUIRE_FILE(path);
+    const Molecule first = readOk(path);
+    EXPECT_EQ(first.atoms.size(), 2u) << name;
+    ReadOptions second;
+    second.model = 2;
+    const ReadResult r2 = readMolecule(path, second);
+    ASSERT_TRUE(r2.molecule) << r2.error;
+    EXPECT_EQ(r2.molecule->atoms.size(), 2u);
+    EXPECT_NE(r2.molecule->atoms[0].x, first.atoms[0].x) << name;
+    ReadOptions third;
+    third.model = 3;
+    const ReadResult r3 = readMolecule(path, third);
+    EXPECT_FALSE(r3.molecule);
+    EXPECT_NE(r3.error.find("model 3 requested but the file has 2 models"), std::string::npos)
+        << r3.error;
+  }
+  ReadOptions two;
+  two.model = 2;
+  EXPECT_NE(readMolecule(kC60, two).error.find("only PDB and mmCIF files have models"),
+            std::string::npos);
 }
 
 TEST(BadInputs, CorpusGivesLocatedErrors) {
@@ -356,7 +404,13 @@ TEST(BadInputs, CorpusGivesLocatedErrors) {
 }
 
 TEST(BadInputs, Extensions) {
-  EXPECT_NE(readMolecule("x.pdb.gz").error.find("gzip: decompress first"), std::string::npos);
+  EXPECT_NE(readMolecule("x.xyz.gz").error.find("gzip: decompress first"), std::string::npos);
+  EXPECT_NE(readMolecule("x.pdb.gz").error.find("cannot open"), std::string::npos);
+  EXPECT_EQ(formatFromPath("a.PDB.GZ"), Format::Pdb);
+  EXPECT_EQ(formatFromPath("a.ent.gz"), Format::Pdb);
+  EXPECT_EQ(formatFromPath("a.cif.gz"), Format::Mmcif);
+  EXPECT_EQ(formatFromPath("a.mmcif"), Format::Mmcif);
+  EXPECT_EQ(formatFromPath("a.sdf.gz"), std::nullopt);
   EXPECT_NE(readMolecule("x.txt").error.find("unknown molecule file extension"), std::string::npos);
   EXPECT_NE(readMolecule("/nonexistent/x.pdb").error.find("cannot open"), std::string::npos);
   EXPECT_EQ(formatFromPath("A.SDF"), Format::Mol);
@@ -392,6 +446,79 @@ TEST(Text, PdbConectOrderAndNames) {
   EXPECT_EQ(m.bonds[0].b, 1u);
   EXPECT_EQ(m.bonds[0].order, 2);
   EXPECT_EQ(m.bonds[1].order, 1);
+}
+
+// Legacy columns 77-80 (junk, serial spill): the element comes from the atom name, with one
+// warning naming the records; the file is never refused.
+TEST(Text, PdbLegacyElementsAreInferredWithAWarning) {
+  const ReadResult junk =
+      readMolecule(std::string(JCF_MOLECULE_SEEDS_DIR) + "/legacy_junk_element.pdb");
+  ASSERT_TRUE(junk.molecule) << junk.error;
+  EXPECT_EQ(junk.molecule->atoms[1].element, 6);  // " CA " with 'Q9' in 77-78: carbon
+  ASSERT_EQ(junk.warnings.size(), 1u);
+  EXPECT_NE(junk.warnings[0].find("legacy_junk_element.pdb:2: 1 of 2 records have no element"),
+            std::string::npos)
+      << junk.warnings[0];
+  const std::string pdb =
+      "ATOM      1 CH3  ACE     1      -3.811  -0.502   0.471  1.00  0.00      1ACE1839\n"
+      "ATOM      2 HH31 ACE     1      -4.164   0.462   0.807  1.00  0.00\n"
+      "HETATM    3 CA   CA      2       5.000   0.000   0.000  1.00  0.00\n"
+      "HETATM    4  CA  LIG     3       9.000   0.000   0.000  1.00  0.00\n"
+      "ATOM      5 1HB  ALA     4      12.000   0.000   0.000  1.00  0.00           H\n";
+  const ReadResult r = readMoleculeText(pdb, Format::Pdb, "legacy.pdb");
+  ASSERT_TRUE(r.molecule) << r.error;
+  const std::vector<Atom>& a = r.molecule->atoms;
+  ASSERT_EQ(a.size(), 5u);
+  EXPECT_EQ(a[0].element, 6);   // AMBER "CH3 ": carbon, not "CH"
+  EXPECT_EQ(a[1].element, 1);   // 4-character H name
+  EXPECT_EQ(a[2].element, 20);  // HETATM "CA  ": calcium
+  EXPECT_EQ(a[3].element, 6);   // HETATM " CA ": carbon
+  EXPECT_EQ(a[4].element, 1);   // given in 77-78
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("4 of 5 records"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("lines 1-4"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("columns 79-80 of 1 records are no charge"), std::string::npos)
+      << r.warnings[0];
+}
+
+// Per atom the altloc with the highest occupancy (ties: the first); CONECT to a dropped altloc is
+// skipped; allAltlocs keeps every one.
+TEST(Text, PdbAltlocsAndConect) {
+  const std::string path = std::string(JCF_MOLECULE_SEEDS_DIR) + "/altloc.pdb";
+  const ReadResult r = readMolecule(path);
+  ASSERT_TRUE(r.molecule) << r.error;
+  const std::vector<Atom>& a = r.molecule->atoms;
+  ASSERT_EQ(a.size(), 3u);
+  EXPECT_FLOAT_EQ(a[1].x, 11.739f);  // B, occupancy 0.60
+  EXPECT_TRUE(r.molecule->bondsFromFile);
+  ReadOptions all;
+  all.allAltlocs = true;
+  const ReadResult every = readMolecule(path, all);
+  ASSERT_TRUE(every.molecule) << every.error;
+  EXPECT_EQ(every.molecule->atoms.size(), 4u);
+  const std::string tie =
+      "ATOM      1  CA AALA A   1       1.000   0.000   0.000  0.50  0.00           C\n"
+      "ATOM      2  CA BALA A   1       2.000   0.000   0.000  0.50  0.00           C\n";
+  const ReadResult t = readMoleculeText(tie, Format::Pdb, "tie.pdb");
+  ASSERT_TRUE(t.molecule) << t.error;
+  ASSERT_EQ(t.molecule->atoms.size(), 1u);
+  EXPECT_FLOAT_EQ(t.molecule->atoms[0].x, 1.0f);
+}
+
+// gzip data in memory is read for PDB and mmCIF only; bad gzip data is a clear error.
+TEST(Text, GzipInMemory) {
+  const std::string gz = std::string(JCF_MOLECULE_SEEDS_DIR) + "/1SSU_mod.cif.gz";
+  std::ifstream in(gz, std::ios::binary);
+  ASSERT_TRUE(in) << gz;
+  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const ReadResult r = readMoleculeText(data, Format::Mmcif, "mem.cif.gz");
+  ASSERT_TRUE(r.molecule) << r.error;
+  EXPECT_EQ(r.molecule->atoms.size(), 2u);
+  EXPECT_NE(readMoleculeText(data, Format::Xyz, "mem.xyz").error.find("decompress first"),
+            std::string::npos);
+  EXPECT_NE(readMoleculeText(data.substr(0, data.size() / 2), Format::Mmcif, "half.cif.gz")
+                .error.find("half.cif.gz: gzip data is truncated"),
+            std::string::npos);
 }
 
 TEST(Text, Cml2dAndArrayForm) {

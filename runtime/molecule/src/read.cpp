@@ -63,27 +63,35 @@ constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{1} << 30;  // 1 GiB
 }  // namespace
 
 std::optional<Format> formatFromPath(std::string_view path) {
-  const std::string p = lowerCopy(path);
+  std::string p = lowerCopy(path);
+  // gemmi-read formats may be gzip-compressed; the others must be decompressed first.
+  const bool gz = endsWith(p, ".gz");
+  if (gz) p.resize(p.size() - 3);
+  if (endsWith(p, ".pdb") || endsWith(p, ".ent")) return Format::Pdb;
+  if (endsWith(p, ".cif") || endsWith(p, ".mmcif")) return Format::Mmcif;
+  if (gz) return std::nullopt;
   if (endsWith(p, ".xyz")) return Format::Xyz;
   if (endsWith(p, ".mol") || endsWith(p, ".sdf") || endsWith(p, ".sd") || endsWith(p, ".mdl")) {
     return Format::Mol;
   }
-  if (endsWith(p, ".pdb") || endsWith(p, ".ent")) return Format::Pdb;
   if (endsWith(p, ".cml")) return Format::Cml;
   return std::nullopt;
 }
 
-ReadResult readMolecule(const std::string& path) {
+ReadResult readMolecule(const std::string& path, const ReadOptions& options) {
   ReadResult result;
   const std::optional<Format> format = formatFromPath(path);
   if (!format) {
     const std::string p = lowerCopy(path);
     if (endsWith(p, ".gz") || endsWith(p, ".z") || endsWith(p, ".bz2") || endsWith(p, ".xz")) {
-      result.error = path + ": compressed file (gzip: decompress first, e.g. `gunzip -k " + path +
-                     "`, then read the .pdb/.cml/... it gives)";
+      result.error = path +
+                     ": compressed file (only .pdb.gz, .ent.gz, .cif.gz and .mmcif.gz are read "
+                     "as they are; gzip: decompress first, e.g. `gunzip -k " +
+                     path + "`, then read the .xyz/.sdf/.cml it gives)";
     } else {
-      result.error =
-          path + ": unknown molecule file extension; use .xyz, .mol, .sdf, .pdb, .ent or .cml";
+      result.error = path +
+                     ": unknown molecule file extension; use .xyz, .mol, .sdf, .pdb, .ent, .cif, "
+                     ".mmcif (also .gz) or .cml";
     }
     return result;
   }
@@ -92,17 +100,31 @@ ReadResult readMolecule(const std::string& path) {
     result.error = path + ": " + e;
     return result;
   }
-  return readMoleculeText(text, *format, path);
+  return readMoleculeText(text, *format, path, options);
 }
 
-ReadResult readMoleculeText(std::string_view text, Format format,
-                            const std::string& nameForErrors) {
+ReadResult readMoleculeText(std::string_view text, Format format, const std::string& nameForErrors,
+                            const ReadOptions& options) {
   if (text.size() > kMaxFileBytes) {
     return detail::fail(nameForErrors, 1, "text is larger than 1 GiB; split it");
   }
-  if (text.size() >= 2 && static_cast<unsigned char>(text[0]) == 0x1f &&
-      static_cast<unsigned char>(text[1]) == 0x8b) {
-    return detail::fail(nameForErrors, 1, "gzip-compressed data; gzip: decompress first");
+  const bool structure = format == Format::Pdb || format == Format::Mmcif;
+  std::string inflated;
+  if (detail::isGzip(text)) {
+    if (!structure)
+      return detail::fail(nameForErrors, 1, "gzip-compressed data; gzip: decompress first");
+    if (std::string e = detail::gunzip(text, kMaxFileBytes, inflated); !e.empty()) {
+      ReadResult result;
+      result.error = nameForErrors + ": " + e;
+      return result;
+    }
+    text = inflated;
+  }
+  if (!structure && options.model != 1) {
+    ReadResult result;
+    result.error = nameForErrors + ": model " + std::to_string(options.model) +
+                   " requested, but only PDB and mmCIF files have models; use model 1";
+    return result;
   }
   ReadResult result;
   switch (format) {
@@ -113,7 +135,10 @@ ReadResult readMoleculeText(std::string_view text, Format format,
       result = detail::readMol(text, nameForErrors);
       break;
     case Format::Pdb:
-      result = detail::readPdb(text, nameForErrors);
+      result = detail::readPdb(text, nameForErrors, options);
+      break;
+    case Format::Mmcif:
+      result = detail::readMmcif(text, nameForErrors, options);
       break;
     case Format::Cml:
       result = detail::readCml(text, nameForErrors);

@@ -112,9 +112,17 @@ bool resolveElement(std::string_view symbol, std::uint8_t& z);
 // Bonds to (a < b), sorted, duplicates merged (the highest order wins).
 void normalizeBonds(std::vector<Bond>& bonds);
 
+// True when the data starts with the gzip magic bytes.
+bool isGzip(std::string_view data);
+
+// Inflates gzip data (one or more members) into out; at most limit bytes. Returns "" or what is
+// wrong ("gzip data is corrupt ...; ..."), and then out is empty.
+std::string gunzip(std::string_view data, std::size_t limit, std::string& out);
+
 ReadResult readXyz(std::string_view text, const std::string& file);
 ReadResult readMol(std::string_view text, const std::string& file);
-ReadResult readPdb(std::string_view text, const std::string& file);
+ReadResult readPdb(std::string_view text, const std::string& file, const ReadOptions& options);
+ReadResult readMmcif(std::string_view text, const std::string& file, const ReadOptions& options);
 ReadResult readCml(std::string_view text, const std::string& file);
 
 }  // namespace jcf::molecule::detail

@@ -1,5 +1,6 @@
-// Molecule files -> atoms and bonds for the renderer: XYZ, MDL MOL/SDF (V2000), PDB and CML.
-// C++20 standard library + pugixml (CML) only.
+// Molecule files -> atoms and bonds for the renderer: XYZ, MDL MOL/SDF (V2000), PDB, mmCIF and
+// CML. PDB and mmCIF (also gzip-compressed) are parsed by gemmi; XYZ, MOL/SDF and CML by our own
+// readers (pugixml for CML's XML).
 #pragma once
 
 #include <cstdint>
@@ -28,10 +29,22 @@ struct Molecule {
   std::string name;
   std::vector<Atom> atoms;
   std::vector<Bond> bonds;  // sorted by (a, b), no duplicates, no self bonds
-  bool bondsFromFile;       // false: perceived by perceiveBonds (XYZ, PDB without CONECT)
+  bool bondsFromFile;       // false: perceived by perceiveBonds (XYZ, mmCIF, PDB without CONECT)
 };
 
-enum class Format { Xyz, Mol, Pdb, Cml };
+enum class Format { Xyz, Mol, Pdb, Mmcif, Cml };
+
+// What to take from a file that holds more than one structure (PDB and mmCIF; plain values).
+struct ReadOptions {
+  // The Nth model in file order, 1-based (not the number on the MODEL record or in
+  // pdbx_PDB_model_num, which need not start at 1). Beyond the last model is an error naming how
+  // many the file has. Formats without models (XYZ, MOL/SDF, CML) accept only 1.
+  int model = 1;
+  // false: per atom, the alternate location with the highest occupancy (ties: the first in the
+  // file), as Mol* and PyMOL show; atoms without an altloc are always kept. true: every altloc
+  // (as Open Babel reads them), for comparing with it.
+  bool allAltlocs = false;
+};
 
 inline constexpr std::size_t kMaxAtoms = 2'000'000;
 
@@ -42,18 +55,22 @@ struct ReadResult {
   std::vector<std::string> warnings;
 };
 
-// Format from the file name (case-insensitive): .xyz; .mol, .sdf, .sd, .mdl; .pdb, .ent; .cml.
-// std::nullopt for anything else (including .gz: readMolecule then says to decompress first).
+// Format from the file name (case-insensitive): .xyz; .mol, .sdf, .sd, .mdl; .pdb, .ent; .cif,
+// .mmcif; .cml; PDB and mmCIF also with .gz (.pdb.gz, .ent.gz, .cif.gz, .mmcif.gz). std::nullopt
+// for anything else (including other .gz files: readMolecule then says to decompress first).
 std::optional<Format> formatFromPath(std::string_view path);
 
-// Reads a file, choosing the format by extension. Files without bonds (XYZ, PDB without CONECT)
-// get perceived bonds. A file with no atoms, more than kMaxAtoms atoms, a non-finite coordinate or
-// any malformed record is an error; nothing here throws for bad input.
-ReadResult readMolecule(const std::string& path);
+// Reads a file (at most 1 GiB), choosing the format by extension. Files without bonds (XYZ,
+// mmCIF, PDB without CONECT) get perceived bonds; PDB CONECT bonds are kept for the atoms they
+// name. A file with no atoms, more than kMaxAtoms atoms, a non-finite coordinate or any malformed
+// record is an error; nothing here throws for bad input (gemmi's exceptions become errors).
+ReadResult readMolecule(const std::string& path, const ReadOptions& options = {});
 
 // The same for text in memory; nameForErrors prefixes the error messages (and names the molecule
-// when the file carries no name).
-ReadResult readMoleculeText(std::string_view text, Format format, const std::string& nameForErrors);
+// when the file carries no name). PDB and mmCIF text may be gzip data (decompressed in memory, at
+// most 1 GiB); for the other formats gzip data is an error.
+ReadResult readMoleculeText(std::string_view text, Format format, const std::string& nameForErrors,
+                            const ReadOptions& options = {});
 
 // Open Babel's distance rule (ConnectTheDots): bond i-j when
 // 0.4 A < d < r_cov(i) + r_cov(j) + 0.45 A, on a uniform grid of cell size
