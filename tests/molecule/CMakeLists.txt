@@ -1,6 +1,6 @@
 # jcf_molecule tests: real files from Debian packages cross-checked against Open Babel, the bad
-# input corpus (bad/expected.txt), perception at 100,000 atoms; and the molecule fuzz
-# target.
+# input corpus (bad/expected.txt), perception at 100,000 atoms; the PDB/mmCIF peer tally; and the
+# molecule fuzz target.
 if(NOT TARGET GTest::gtest_main)
   find_package(GTest REQUIRED CONFIG)
 endif()
@@ -15,6 +15,15 @@ if(COMMAND jcf_project_warnings)
   jcf_project_warnings(molecule_tests)
 endif()
 gtest_discover_tests(molecule_tests DISCOVERY_TIMEOUT 60)
+
+# Every PDB/mmCIF file of python-biopython-doc and pymol-data against Open Babel, with a tally.
+find_package(Threads REQUIRED)
+add_executable(molecule_peer_tally peer_tally_test.cpp)
+target_link_libraries(molecule_peer_tally PRIVATE jcf_molecule GTest::gtest_main Threads::Threads)
+if(COMMAND jcf_project_warnings)
+  jcf_project_warnings(molecule_peer_tally)
+endif()
+gtest_discover_tests(molecule_peer_tally DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 240)
 
 # Fuzz target over readMoleculeText in every format. With JCF_FUZZ (clang) a libFuzzer binary run
 # for JCF_FUZZ_SECONDS; otherwise it replays the bad corpus and the real files as a regression test.
