@@ -42,8 +42,10 @@ struct LoadedMolecule {
   std::size_t atoms = 0, bonds = 0;
 };
 
-std::optional<LoadedMolecule> loadMolecule(const std::string& path, std::string& error) {
-  molecule::ReadResult read = molecule::readMolecule(path);
+std::optional<LoadedMolecule> loadMolecule(const std::string& path, int model, std::string& error) {
+  molecule::ReadOptions options;
+  options.model = model;
+  molecule::ReadResult read = molecule::readMolecule(path, options);
   for (const std::string& warning : read.warnings)
     std::cerr << "molrender: warning: " << warning << "\n";
   if (!read.molecule) {
@@ -135,7 +137,7 @@ int run(int argc, char** argv) {
   // Everything that can fail on input is read before the GL context exists.
   std::vector<LoadedMolecule> molecules;
   for (const auto& m : options.molecules) {
-    auto loaded = loadMolecule(m.path, error);
+    auto loaded = loadMolecule(m.path, options.model, error);
     if (!loaded) return fail(error);
     molecules.push_back(std::move(*loaded));
   }

@@ -10,12 +10,16 @@ namespace jcf::molrender {
 const char* const kUsage = R"(molrender - render molecules with JCF bundles, headless
 
 Usage:
-  molrender --bundle B --molecule FILE -o OUT.png [--size WxH] [--frames N] [--stats]
+  molrender --bundle B --molecule FILE -o OUT.png [--size WxH] [--frames N] [--model N] [--stats]
   molrender --sheet --bundle B1 --bundle B2 ... --molecule F1 --molecule F2 ... -o SHEET.png
             [--size WxH] [--title TEXT]
 
   --bundle B          a bundle written by `jcfc compile`
-  --molecule FILE     .xyz, .mol/.sdf (V2000), .pdb/.ent, .cml
+  --molecule FILE     .xyz, .mol/.sdf (V2000), .pdb/.ent, .cif/.mmcif (PDB and mmCIF also .gz),
+                      .cml
+  --model N           PDB/mmCIF: render the Nth model in the file (default 1; 1-based, in file
+                      order, not the MODEL number); each atom shows its alternate location of
+                      highest occupancy
   -o OUT.png          the image (written atomically)
   --size WxH          output size in pixels (default 800x600; with --sheet the size of one cell,
                       default 400x300)
@@ -80,6 +84,14 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
       if (!value(v)) return false;
       if (std::sscanf(v.c_str(), "%d", &o.frames) != 1 || o.frames < 1 || o.frames > 100000) {
         error = "--frames wants 1..100000, got '" + v + "'";
+        return false;
+      }
+    } else if (a == "--model") {
+      if (!value(v)) return false;
+      char rest = 0;
+      if (std::sscanf(v.c_str(), "%d%c", &o.model, &rest) != 1 || o.model < 1) {
+        error =
+            "--model wants a model number 1, 2, ... (the Nth model in the file), got '" + v + "'";
         return false;
       }
     } else if (a == "--stats") {

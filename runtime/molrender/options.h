@@ -15,6 +15,7 @@ struct Options {
   std::vector<Labelled> bundles, molecules;
   std::string output, programCache, title;
   int width = 800, height = 600, frames = 1;
+  int model = 1;  // PDB/mmCIF: the Nth model in the file (1-based)
   bool sheet = false, stats = false, sizeGiven = false;
 };
 

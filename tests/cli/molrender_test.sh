@@ -41,8 +41,7 @@ check "the sheet frames its cells with labels ($size)" "[[ ${size%x*} -gt 80 && 
 
 # Every paper config on every test molecule of the contact sheet, with no GL error (render
 # checks glGetError after each frame and molrender exits 1 on one).
-protein=$work/1A8O.pdb
-gzip -dc /usr/share/doc/python-biopython-doc/Tests/PDB/1A8O.pdb.gz >"$protein"
+protein=/usr/share/doc/python-biopython-doc/Tests/PDB/1A8O.cif.gz  # mmCIF, read as .gz
 all=()
 for s in advertisement education scientific future; do all+=(--bundle "$root/generated/$s.bundle"); done
 "$molrender" --sheet "${all[@]}" --molecule "$c60" \
@@ -51,12 +50,13 @@ for s in advertisement education scientific future; do all+=(--bundle "$root/gen
   -o "$work/all.png" >"$work/all.txt" 2>&1
 check "4 configs x 4 molecules render without a GL error" "[[ $? -eq 0 ]] && grep -q '4 styles x 4 molecules' '$work/all.txt'"
 
-# Scale: the 6,468-atom protein 7DDO (python-biopython-doc) and a synthetic 101,614-atom
-# lattice (298,309 perceived bonds) render in the heaviest style (shadows, DoF, SSAO).
-gzip -dc /usr/share/doc/python-biopython-doc/Tests/PDB/7DDO.pdb.gz >"$work/7DDO.pdb"
-"$molrender" --bundle "$root/generated/advertisement.bundle" --molecule "$work/7DDO.pdb" \
+# Scale: the protein 7DDO (python-biopython-doc, read as .pdb.gz; 6,468 atom records, 6,461 atoms
+# with one altloc per atom) and a synthetic 101,614-atom lattice (298,309 perceived bonds) render
+# in the heaviest style (shadows, DoF, SSAO).
+"$molrender" --bundle "$root/generated/advertisement.bundle" \
+  --molecule /usr/share/doc/python-biopython-doc/Tests/PDB/7DDO.pdb.gz \
   --size 160x120 -o "$work/7ddo.png" >"$work/7ddo.txt" 2>&1
-check "the 6,468-atom protein renders" "[[ $? -eq 0 ]] && grep -q '6468 atoms' '$work/7ddo.txt'"
+check "the 6,461-atom protein renders" "[[ $? -eq 0 ]] && grep -q '6461 atoms' '$work/7ddo.txt'"
 awk 'BEGIN { print 47 * 47 * 46; print "synthetic lattice, 1.5 A spacing"
   for (i = 0; i < 47; i++) for (j = 0; j < 47; j++) for (k = 0; k < 46; k++)
     printf "C %.2f %.2f %.2f\n", i * 1.5, j * 1.5, k * 1.5 }' >"$work/lattice.xyz"
@@ -83,6 +83,24 @@ check "-o equal to --bundle is refused, the bundle kept" \
   "[[ $? -eq 2 ]] && grep -q 'is the input' '$work/same.err' && cmp -s '$work/e.bundle' '$root/generated/education.bundle'"
 "$molrender" --bundle "$work/e.bundle" --molecule "$c60" -o "$c60" --size 32x24 >/dev/null 2>&1
 check "-o equal to --molecule is refused" "[[ $? -eq 2 ]]"
+# Models: the Nth in the file; beyond the last names the count; legacy element columns warn.
+models=/usr/share/doc/python-biopython-doc/Tests/PDB/1SSU_mod.pdb
+"$molrender" --bundle "$root/generated/scientific.bundle" --molecule "$models" --model 2 \
+  --size 32x24 -o "$work/m2.png" >"$work/m2.txt" 2>&1
+check "--model 2 renders the second model" "[[ $? -eq 0 ]] && grep -q '2 atoms' '$work/m2.txt'"
+"$molrender" --bundle "$root/generated/scientific.bundle" --molecule "$models" --model 3 \
+  --size 32x24 -o "$work/m3.png" >/dev/null 2>"$work/m3.err"
+check "--model beyond the last exits 1 naming the count" \
+  "[[ $? -eq 1 ]] && grep -q 'model 3 requested but the file has 2 models' '$work/m3.err'"
+"$molrender" --bundle "$root/generated/scientific.bundle" --molecule "$models" --model 0 \
+  -o "$work/m0.png" >/dev/null 2>&1
+check "--model 0 is a usage error" "[[ $? -eq 2 ]]"
+"$molrender" --bundle "$root/generated/scientific.bundle" \
+  --molecule /usr/share/pymol/test/dat/helix_amber.pdb --size 32x24 -o "$work/amber.png" \
+  >/dev/null 2>"$work/amber.err"
+check "a legacy PDB renders with one element warning" \
+  "[[ $? -eq 0 ]] && [[ \$(grep -c 'warning:.*element inferred from the atom name' '$work/amber.err') -eq 1 ]]"
+
 mkfifo "$work/fifo.xyz"
 timeout 10 "$molrender" --bundle "$work/e.bundle" --molecule "$work/fifo.xyz" -o "$work/f.png" \
   --size 32x24 >/dev/null 2>"$work/fifo.err"
