@@ -177,6 +177,7 @@ Key keyOf(double x, double y, double z) {
 struct Tally {
   std::string file;
   bool matched = false;
+  bool readByUs = false;
   std::string verdict;  // what differs, or "match"
   std::string detail;   // the figures
 };
@@ -226,6 +227,7 @@ Tally compare(const fs::path& path, const fs::path& tmp) {
     }
     return t;
   }
+  t.readByUs = true;
   const Molecule& m = *ours.molecule;
   // The default policy (one altloc per atom) must pick from the same atoms.
   const ReadResult one = readMolecule(path.string());
@@ -425,7 +427,7 @@ TEST(MoleculePeerTally, EveryBiopythonAndPymolStructureAgainstObabel) {
   std::size_t matched = 0, documented = 0, read = 0;
   std::vector<std::string> failures;
   for (const Tally& t : tallies) {
-    read += t.verdict != "unread by us";
+    read += t.readByUs;
     const auto doc = kDocumented.find(t.file);
     std::printf("[tally] %-22s %s\n        %s\n", t.file.c_str(), t.verdict.c_str(),
                 t.detail.c_str());

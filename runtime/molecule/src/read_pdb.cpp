@@ -131,7 +131,11 @@ ReadResult readPdb(std::string_view text, const std::string& file, const ReadOpt
       modelOpen = false;
       continue;
     }
-    if (isRecord(line, "END") && (line.size() == 3 || line[3] == ' ')) break;
+    // gemmi stops at END followed by nothing, a control byte or one of " !\"#$%&'()*+,-./".
+    if (isRecord(line, "END") &&
+        (line.size() == 3 || (static_cast<unsigned char>(line[3]) & ~0x20u & ~0xfu) == 0)) {
+      break;
+    }
     if (isRecord(line, "MODE")) {
       ++modelOrdinal;
       modelOpen = true;
