@@ -30,6 +30,7 @@ add_library(jcf_molecule STATIC
   src/gunzip.cpp
   src/read.cpp
   src/read_cml.cpp
+  src/read_mmcif.cpp
   src/read_mol.cpp
   src/read_pdb.cpp
   src/read_structure.cpp
@@ -40,6 +41,9 @@ target_include_directories(jcf_molecule PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_include_directories(jcf_molecule SYSTEM PRIVATE ${GEMMI_INCLUDE_DIR} ${PEGTL_INCLUDE_DIR})
 target_link_libraries(jcf_molecule PRIVATE pugixml::pugixml jcf_fileio ZLIB::ZLIB)
 target_compile_features(jcf_molecule PUBLIC cxx_std_20)
+# gemmi 0.5.7's CIF document (cifdoc.hpp) does not compile with clang in C++20; this one file,
+# which only parses mmCIF into gemmi's structure, is C++17 (the flag comes after -std=c++20).
+set_source_files_properties(src/read_mmcif.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
 if(COMMAND jcf_project_warnings)
   jcf_project_warnings(jcf_molecule)
 endif()

@@ -481,6 +481,26 @@ TEST(Text, PdbLegacyElementsAreInferredWithAWarning) {
       << r.warnings[0];
 }
 
+// A UTF-8 byte order mark, UTF-8 text in a REMARK and lines longer than gemmi's 120 columns are
+// fine; a non-ASCII byte in an ATOM record is an error.
+TEST(Text, PdbBomUtf8RemarksAndLongLines) {
+  const std::string atom2 =
+      "ATOM      2  CA  ALA A   1      11.639   6.071  -5.147  1.00  0.00           C";
+  const std::string pdb =
+      "\xEF\xBB\xBFHEADER    BOM\nREMARK   1 \xC3\x85ngstr\xC3\xB6m\n"
+      "ATOM      1  N   ALA A   1      11.104   6.134  -6.504  1.00  0.00"
+      "           N  " +
+      std::string(100, 'x') + "\n" + atom2 + "\n";
+  const ReadResult r = readMoleculeText(pdb, Format::Pdb, "bom.pdb");
+  ASSERT_TRUE(r.molecule) << r.error;
+  ASSERT_EQ(r.molecule->atoms.size(), 2u);
+  EXPECT_EQ(r.molecule->atoms[1].element, 6);
+  EXPECT_TRUE(r.warnings.empty());
+  const ReadResult bad = readMoleculeText(atom2 + "\xFF\n", Format::Pdb, "high.pdb");
+  EXPECT_NE(bad.error.find("high.pdb:1: non-ASCII byte in column 79"), std::string::npos)
+      << bad.error;
+}
+
 // Per atom the altloc with the highest occupancy (ties: the first); CONECT to a dropped altloc is
 // skipped; allAltlocs keeps every one.
 TEST(Text, PdbAltlocsAndConect) {

@@ -12,6 +12,7 @@
 //   Biopython) and written into columns 77-78 of a copy of the text that gemmi reads; junk in
 //   79-80 is blanked. gemmi's own name rule is not used: it misses left-justified names such as
 //   AMBER's "CH3 ". One summarized warning says which records got an inferred element.
+#include <cstdio>
 #include <gemmi/pdb.hpp>
 #include <string>
 #include <unordered_map>
@@ -100,6 +101,10 @@ bool chargeOk(char a, char b) {
   return !isDigit(a) && !isDigit(b);  // gemmi ignores a field without digits
 }
 
+// gemmi reads 120 characters of a line and skips the rest up to the newline, but stops skipping
+// at a NUL or a byte >= 0x80 (its getc returns a signed char) and reads the rest as a line.
+constexpr std::size_t kGemmiLine = 120;
+
 struct LegacyFix {
   std::size_t line;      // 0-based index
   std::uint8_t element;  // inferred, 0 = none
@@ -116,17 +121,42 @@ struct Conect {
 }  // namespace
 
 ReadResult readPdb(std::string_view text, const std::string& file, const ReadOptions& options) {
+  // A UTF-8 byte order mark (some editors write one) is not part of the first record.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   const std::vector<std::string_view> lines = splitLines(text);
   std::vector<Conect> conects;
   std::vector<std::size_t> inferredLines;  // 1-based, in the selected model
   std::vector<LegacyFix> fixes;            // records whose columns 77-80 are rewritten
   std::size_t badCharges = 0;              // in the selected model
   std::size_t atomRecords = 0;
+  std::size_t modelRecords = 0;  // ATOM/HETATM records of the selected model
+  bool longLines = false;
   int modelOrdinal = 0;  // as gemmi counts: MODEL, or the first atom after ENDMDL, opens one
   bool modelOpen = false;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const std::string_view line = lines[i];
     const std::size_t lineNo = i + 1;
+    // gemmi reads record names with shifts of (signed) char: bytes >= 0x80 there are undefined
+    // behaviour in it, and never a PDB record.
+    if (line.size() > kGemmiLine) longLines = true;
+    // gemmi reads record names with shifts of (signed) char: bytes >= 0x80 there are undefined
+    // behaviour in it, and never a PDB record.
+    for (std::size_t k = 0; k < line.size() && k < 7; ++k) {
+      if (static_cast<unsigned char>(line[k]) >= 0x80) {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(line[k]));
+        return fail(file, lineNo,
+                    std::string("byte ") + hex + " in column " + std::to_string(k + 1) +
+                        " (the record name); PDB files are ASCII text (UTF-16 or binary? save "
+                        "it as plain ASCII)");
+      }
+    }
+    // gemmi measures a line with strlen and then skips the next one up to its newline.
+    if (const std::size_t nul = line.find('\0'); nul != std::string_view::npos) {
+      return fail(file, lineNo,
+                  "NUL byte in column " + std::to_string(nul + 1) +
+                      "; PDB files are text (UTF-16, or a damaged download?)");
+    }
     if (isRecord(line, "ENDM")) {
       modelOpen = false;
       continue;
@@ -147,6 +177,19 @@ ReadResult readPdb(std::string_view text, const std::string& file, const ReadOpt
         modelOpen = true;
       }
       ++atomRecords;
+      // gemmi compares residue names with the same signed shifts (Residue::is_water).
+      for (std::size_t k = 0; k < line.size(); ++k) {
+        if (static_cast<unsigned char>(line[k]) >= 0x80) {
+          return fail(file, lineNo,
+                      "non-ASCII byte in column " + std::to_string(k + 1) +
+                          " of an ATOM/HETATM record; names and numbers there are ASCII");
+        }
+      }
+      if (modelOrdinal == options.model && ++modelRecords > kMaxAtoms) {
+        return fail(file, lineNo,
+                    "more than " + std::to_string(kMaxAtoms) +
+                        " atoms in the model; split the structure (or keep one MODEL)");
+      }
       if (line.size() < 54) {
         return fail(file, lineNo,
                     "ATOM/HETATM record is " + std::to_string(line.size()) +
@@ -209,16 +252,17 @@ ReadResult readPdb(std::string_view text, const std::string& file, const ReadOpt
                 "no ATOM or HETATM records; a PDB file needs atoms in fixed columns");
   }
 
-  // gemmi wants each ATOM line to end in a newline (it counts it in the length) and reads
-  // columns 77-80 itself: give it a rewritten copy only when one of those needs fixing.
+  // gemmi wants each ATOM line to end in a newline (it counts it in the length), reads columns
+  // 77-80 itself and at most 120 characters a line: give it a rewritten copy only when one of
+  // those needs fixing.
   std::string fixed;
   std::string_view forGemmi = text;
-  if (!fixes.empty() || (!text.empty() && text.back() != '\n')) {
+  if (!fixes.empty() || longLines || (!text.empty() && text.back() != '\n')) {
     fixed.reserve(text.size() + 81 * fixes.size() / 4 + 1);
     std::size_t nextFix = 0;
     for (std::size_t i = 0; i < lines.size(); ++i) {
       const std::size_t start = fixed.size();
-      fixed.append(lines[i]);
+      fixed.append(lines[i].substr(0, kGemmiLine));
       if (nextFix < fixes.size() && fixes[nextFix].line == i) {
         const LegacyFix& f = fixes[nextFix++];
         if (fixed.size() - start < 80) fixed.resize(start + 80, ' ');
@@ -259,10 +303,11 @@ ReadResult readPdb(std::string_view text, const std::string& file, const ReadOpt
   if (!inferredLines.empty() || badCharges > 0) {
     std::string w = file + ":" + std::to_string(inferredLines.empty() ? 1 : inferredLines.front()) +
                     ": " + std::to_string(inferredLines.size()) + " of " +
-                    std::to_string(selected.atoms.size()) +
+                    std::to_string(modelRecords) +
                     " records have no element symbol in columns 77-78 (blank, or a legacy "
-                    "segment id / serial there; lines " +
-                    lineRanges(inferredLines) + "): element inferred from the atom name";
+                    "segment id / serial there; " +
+                    (inferredLines.size() == 1 ? "line " : "lines ") + lineRanges(inferredLines) +
+                    "): element inferred from the atom name";
     if (badCharges > 0) {
       w += "; columns 79-80 of " + std::to_string(badCharges) + " records are no charge: ignored";
     }
