@@ -17,23 +17,31 @@ namespace {
 // occupancy, B_iso_or_equiv or auth_seq_id is missing, though only coordinates and names matter
 // here; files written by PyMOL and other programs omit some. Missing ones are added with what
 // they mean when absent (auth_seq_id = label_seq_id, no altloc, full occupancy).
-// Also returns what is wrong with the loop: gemmi compares residue names with shifts of signed
-// char (Residue::is_water), undefined for bytes >= 0x80, so _atom_site must be ASCII.
-std::string completeAtomSite(gemmi::cif::Block& block) {
-  const gemmi::cif::Item* item =
-      block.find_loop_item("_atom_site.cartn_x");  // lower case: gemmi 0.5.7 compares it as is
-  if (!item) return {};
-  gemmi::cif::Loop& loop = const_cast<gemmi::cif::Item*>(item)->loop;
+// Also returns what is wrong with the loop, where gemmi has undefined behaviour (found by the
+// fuzzer): it compares residue names with shifts of signed char (Residue::is_water), so values
+// must be ASCII, and it reads integers without an overflow check, so no value may start with more
+// than 9 digits.
+std::string completeAtomSite(gemmi::cif::Loop& loop) {
   const std::size_t width = loop.width();
   if (width == 0 || loop.values.size() % width != 0) return {};
   const std::size_t rows = loop.length();
   for (std::size_t v = 0; v < loop.values.size(); ++v) {
-    for (char c : loop.values[v]) {
+    const std::string& value = loop.values[v];
+    const auto where = [&] {
+      return "_atom_site row " + std::to_string(v / width + 1) + ", " + loop.tags[v % width];
+    };
+    for (char c : value) {
       if (static_cast<unsigned char>(c) >= 0x80) {
-        return "_atom_site row " + std::to_string(v / width + 1) + ", " + loop.tags[v % width] +
-               ": non-ASCII byte; atom site values are ASCII";
+        return where() + ": non-ASCII byte; atom site values are ASCII";
       }
     }
+    std::size_t i = 0;
+    while (i < value.size() && (value[i] == ' ' || value[i] == '+' || value[i] == '-')) ++i;
+    std::size_t digits = 0;
+    while (i + digits < value.size() && value[i + digits] >= '0' && value[i + digits] <= '9') {
+      ++digits;
+    }
+    if (digits > 9) return where() + " starts with more than 9 digits; it is no coordinate or id";
   }
   struct Column {
     const char* tag;
@@ -81,18 +89,39 @@ ReadResult readMmcif(std::string_view text, const std::string& file, const ReadO
     if (doc.blocks.empty()) {
       return fail(file, 1, "no data_ block; an mmCIF file starts with data_NAME");
     }
-    gemmi::cif::Block& block = doc.blocks[0];
-    if (std::string e = completeAtomSite(block); !e.empty()) {
-      ReadResult result;
-      result.error = file + ": " + e;
-      return result;
+    // The first block with atom sites (deposition files may carry restraints in others).
+    gemmi::cif::Block* block = &doc.blocks[0];
+    gemmi::cif::Item* atomSite = nullptr;
+    for (gemmi::cif::Block& b : doc.blocks) {
+      for (gemmi::cif::Item& item : b.items) {
+        if (item.type == gemmi::cif::ItemType::Loop &&
+            item.loop.find_tag("_atom_site.cartn_x") >= 0) {
+          atomSite = &item;
+          break;
+        }
+      }
+      if (atomSite) {
+        block = &b;
+        break;
+      }
     }
-    smallMolecule = block.has_tag("_atom_site_fract_x") || block.has_tag("_atom_site.fract_x");
-    const gemmi::Structure structure = gemmi::make_structure(doc);
-    if (std::string e = selectAtoms(structure, options, selected); !e.empty()) {
-      ReadResult result;
-      result.error = file + ": " + e;
-      return result;
+    smallMolecule = block->has_tag("_atom_site_fract_x") || block->has_tag("_atom_site.fract_x");
+    if (atomSite) {  // else: no atoms, reported below
+      if (std::string e = completeAtomSite(atomSite->loop); !e.empty()) {
+        ReadResult result;
+        result.error = file + ": " + e;
+        return result;
+      }
+      // gemmi gets the atom sites only: nothing else is used here, and every other category it
+      // would interpret (entities, assemblies, secondary structure, SIFTS) is more code to trust.
+      gemmi::cif::Block atomsOnly(block->name);
+      atomsOnly.items.push_back(std::move(*atomSite));
+      const gemmi::Structure structure = gemmi::make_structure_from_block(atomsOnly);
+      if (std::string e = selectAtoms(structure, options, selected); !e.empty()) {
+        ReadResult result;
+        result.error = file + ": " + e;
+        return result;
+      }
     }
   } catch (const std::exception& e) {
     return gemmiFailure(file, e.what());
