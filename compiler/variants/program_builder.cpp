@@ -104,6 +104,18 @@ spirv::SpirvResult ProgramBuilder::specialized(Stage stage, const std::string& p
 }
 
 spirv::Result<BuiltProgram> ProgramBuilder::build(const ProgramRequest& request) {
+  spirv::Result<BuiltProgram> out =
+      built_.get(std::make_tuple(request.vertexShader, request.fragmentShader, request.defines,
+                                 request.constants),
+                 [&] { return buildOnce(request); });
+  // The memo's result may come from a twin request that differs only in these.
+  out.value.program.name = request.name;
+  out.value.program.variantKey = request.variantKey;
+  out.value.program.values = request.values;
+  return out;
+}
+
+spirv::Result<BuiltProgram> ProgramBuilder::buildOnce(const ProgramRequest& request) {
   spirv::Result<BuiltProgram> out;
   auto& diags = out.diagnostics;
   const std::string context = "program " + request.name;

@@ -38,6 +38,8 @@ class ProgramBuilder {
   using StageKey = std::tuple<int, std::string, spirv::Defines>;
   using SpecializedKey =
       std::tuple<int, std::string, spirv::Defines, std::map<std::uint32_t, spirv::SpecValue>>;
+  using ProgramKey = std::tuple<std::string, std::string, spirv::Defines, Constants>;
+  spirv::Result<BuiltProgram> buildOnce(const ProgramRequest& request);
   spirv::SpirvResult compiled(spirv::Stage stage, const std::string& path,
                               const spirv::Defines& defines);
   spirv::SpirvResult specialized(spirv::Stage stage, const std::string& path,
@@ -51,6 +53,8 @@ class ProgramBuilder {
   Memo<StageKey, spirv::SpirvResult> compiled_;
   Memo<SpecializedKey, spirv::SpirvResult> specialized_;
   Memo<StageKey, spirv::SpirvResult> unspecialized_;
+  // Whole programs by what their code depends on (not the name, variant key or uniform values).
+  Memo<ProgramKey, spirv::Result<BuiltProgram>> built_;
 };
 
 }  // namespace jcf::variants
