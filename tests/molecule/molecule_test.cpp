@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "jcf/molecule/elements.hpp"
+#include "shell_command.h"
 
 namespace fs = std::filesystem;
 using namespace jcf::molecule;
@@ -33,21 +34,8 @@ const std::string kAnthracene = kAvogadro + "aromatics/anthracene.cml";
 const std::string kPymol = "/usr/share/pymol/test/dat/";
 const std::string kBiopython = "/usr/share/doc/python-biopython-doc/Tests/PDB/";
 
-struct Output {
-  int rc;
-  std::string text;
-};
-
-Output run(const std::string& command) {
-  Output out{-1, {}};
-  FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r");
-  if (!pipe) return out;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) out.text.append(buffer, n);
-  out.rc = pclose(pipe);
-  return out;
-}
+using jcf::molecule::test::Output;
+using jcf::molecule::test::run;
 
 bool haveObabel() { return run("command -v obabel").rc == 0; }
 

@@ -33,6 +33,7 @@
 
 #include "jcf/molecule/elements.hpp"
 #include "jcf/molecule/molecule.hpp"
+#include "shell_command.h"
 
 namespace fs = std::filesystem;
 using namespace jcf::molecule;
@@ -84,22 +85,8 @@ const std::map<std::string, Documented> kDocumented = {
       "mercury"}},
 };
 
-struct Output {
-  int rc;
-  std::string text;
-};
-
-Output run(const std::string& command) {
-  Output out{-1, {}};
-  FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r");
-  if (!pipe) return out;
-  char buffer[65536];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) out.text.append(buffer, n);
-  const int status = pclose(pipe);
-  out.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
+using jcf::molecule::test::Output;
+using jcf::molecule::test::run;
 
 struct PeerAtom {
   std::uint8_t element;
