@@ -38,6 +38,11 @@ add_test(NAME memory_cap_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/memory_cap_test.sh $<TARGET_FILE:jcfc>
           $<TARGET_FILE:molrender> ${PROJECT_SOURCE_DIR} ${memory_cap_mode})
 
+# The CMake package: install, find_package(jcfc), jcf_add_bundle() in a consumer (docs/cmake.md).
+add_test(NAME cmake_package
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmake_package_test.sh ${CMAKE_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR})
+
 # The pass executor never compares a name (the bundle is the contract; docs/runtime.md).
 file(GLOB renderer_sources ${PROJECT_SOURCE_DIR}/runtime/render/*.cpp
      ${PROJECT_SOURCE_DIR}/runtime/render/include/jcf/render/*.h)

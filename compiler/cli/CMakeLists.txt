@@ -9,3 +9,16 @@ add_executable(jcfc main.cpp)
 target_compile_definitions(jcfc PRIVATE JCF_VERSION="${PROJECT_VERSION}")
 target_link_libraries(jcfc PRIVATE jcf_cli)
 jcf_project_warnings(jcfc)
+
+# The CMake package (docs/cmake.md): jcfc, its budget profiles and jcf_add_bundle().
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS jcfc EXPORT jcfcTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/budgets/
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/jcf-render/budgets FILES_MATCHING PATTERN "*.json")
+install(EXPORT jcfcTargets NAMESPACE jcf:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/jcfc)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/jcfcConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_SOURCE_DIR}/cmake/jcfcConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/jcfcConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/jcfc)

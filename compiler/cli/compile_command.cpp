@@ -38,6 +38,15 @@ std::string profilePath(const std::string& profile) {
   if (isPath) return profile;
   std::string local = "configs/budgets/" + profile + ".json";
   if (std::filesystem::exists(local)) return local;
+  // An installed jcfc (bin/jcfc) finds the profiles installed beside it in
+  // share/jcf-render/budgets; a build-tree jcfc finds them in the source tree.
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const std::filesystem::path installed =
+        exe.parent_path().parent_path() / "share/jcf-render/budgets" / (profile + ".json");
+    if (std::filesystem::exists(installed, error)) return installed.string();
+  }
   return std::string(JCF_PROFILE_DIR) + "/" + profile + ".json";
 }
 

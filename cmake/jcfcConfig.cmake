@@ -1,0 +1,52 @@
+# find_package(jcfc): the imported executable jcf::jcfc and jcf_add_bundle(), which compiles a
+# JCF into a bundle at build time (docs/cmake.md).
+include(${CMAKE_CURRENT_LIST_DIR}/jcfcTargets.cmake)
+
+# jcf_add_bundle(<target> CONFIG <file.json> [OUTPUT <file.bundle>] [PROFILE <name|file.json>]
+#                [REPORTS <file.md|file.json>...] [JOBS <n>])
+#
+# Adds a custom target <target> (built by default) whose output is the bundle, default
+# ${CMAKE_CURRENT_BINARY_DIR}/<config stem>.bundle. It rebuilds when the JCF, a profile file or
+# jcfc changes (the uber-shaders are inside jcfc) and fails the build, with jcfc's messages,
+# when the config is invalid or over budget. The bundle's path is the target property
+# JCF_BUNDLE.
+function(jcf_add_bundle target)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "CONFIG;OUTPUT;PROFILE;JOBS" "REPORTS")
+  if(ARG_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "jcf_add_bundle(${target}): unknown arguments ${ARG_UNPARSED_ARGUMENTS}")
+  endif()
+  if(NOT ARG_CONFIG)
+    message(FATAL_ERROR "jcf_add_bundle(${target}): CONFIG <file.json> is required")
+  endif()
+  cmake_path(ABSOLUTE_PATH ARG_CONFIG BASE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  if(NOT ARG_OUTPUT)
+    cmake_path(GET ARG_CONFIG STEM stem)
+    set(ARG_OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${stem}.bundle)
+  endif()
+  cmake_path(ABSOLUTE_PATH ARG_OUTPUT BASE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set(arguments compile ${ARG_CONFIG} -o ${ARG_OUTPUT} --quiet)
+  set(depends ${ARG_CONFIG} jcf::jcfc)
+  if(ARG_PROFILE)
+    if(ARG_PROFILE MATCHES "/|\\.json$")
+      cmake_path(ABSOLUTE_PATH ARG_PROFILE BASE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+      list(APPEND depends ${ARG_PROFILE})
+    endif()
+    list(APPEND arguments --profile ${ARG_PROFILE})
+  endif()
+  set(reports "")
+  foreach(report IN LISTS ARG_REPORTS)
+    cmake_path(ABSOLUTE_PATH report BASE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    list(APPEND arguments --report ${report})
+    list(APPEND reports ${report})
+  endforeach()
+  if(ARG_JOBS)
+    list(APPEND arguments -j ${ARG_JOBS})
+  endif()
+  add_custom_command(OUTPUT ${ARG_OUTPUT} ${reports}
+    COMMAND jcf::jcfc ${arguments}
+    DEPENDS ${depends}
+    COMMENT "jcfc: ${ARG_CONFIG} -> ${ARG_OUTPUT}"
+    VERBATIM)
+  add_custom_target(${target} ALL DEPENDS ${ARG_OUTPUT})
+  set_target_properties(${target} PROPERTIES JCF_BUNDLE ${ARG_OUTPUT})
+endfunction()

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The CMake package as a build system uses it: install jcfc, find_package(jcfc) from a consumer
+# project, compile a JCF at build time; nothing is redone when nothing changed, an edited JCF
+# is recompiled, an over-budget JCF fails the build with jcfc's message.
+set -u
+build=$1 root=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail=0
+check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
+
+cmake --install "$build" --prefix "$work/prefix" >"$work/install.txt" 2>&1
+check "cmake --install puts jcfc, its profiles and the package in the prefix" \
+  "[[ -x '$work/prefix/bin/jcfc' && -f '$work/prefix/share/jcf-render/budgets/low-end.json' \
+     && -f '$work/prefix/lib/cmake/jcfc/jcfcConfig.cmake' ]]"
+cp "$root/configs/education.json" "$work/education.json"
+cmake -S "$root/tests/cmake_package" -B "$work/consumer" -G Ninja \
+  -DCMAKE_PREFIX_PATH="$work/prefix" -DSTYLE_CONFIG="$work/education.json" >"$work/configure.txt" 2>&1
+check "a consumer project finds the package" "grep -q 'style bundle: .*styles/style.bundle' '$work/configure.txt'"
+cmake --build "$work/consumer" >"$work/build1.txt" 2>&1
+check "the build compiles the JCF into bundles and a report" \
+  "[[ $? -eq 0 && -f '$work/consumer/styles/style.bundle' && -f '$work/consumer/styles/phone.bundle' \
+     && -f '$work/consumer/style.md' ]]"
+check "the bundle is the one jcfc compile writes" \
+  "cmp -s '$work/consumer/styles/style.bundle' '$root/generated/education.bundle'"
+cmake --build "$work/consumer" >"$work/build2.txt" 2>&1
+check "nothing changed: nothing is rebuilt" "grep -q 'no work to do' '$work/build2.txt'"
+sed -i 's/"steps": 4/"steps": 5/' "$work/education.json"
+cmake --build "$work/consumer" >"$work/build3.txt" 2>&1
+check "an edited JCF is recompiled" \
+  "[[ $? -eq 0 ]] && ! cmp -s '$work/consumer/styles/style.bundle' '$root/generated/education.bundle'"
+cp "$root/tests/cli/over_budget.json" "$work/education.json"
+cmake --build "$work/consumer" >"$work/build4.txt" 2>&1
+check "an over-budget JCF fails the build with jcfc's message" \
+  "[[ $? -ne 0 ]] && grep -q 'over budget' '$work/build4.txt'"
+exit $fail
