@@ -18,7 +18,10 @@ target_link_libraries(gles_tests PRIVATE jcf_gles GTest::gtest_main)
 if(COMMAND jcf_project_warnings)
   jcf_project_warnings(gles_tests)
 endif()
-gtest_discover_tests(gles_tests DISCOVERY_TIMEOUT 60)
+# The program-cache tests need Mesa's shader cache, which the sanitizer run otherwise turns off
+# (gles_environment.cpp); elsewhere this is Mesa's default.
+gtest_discover_tests(gles_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=false")
 # The program cache once more where the driver offers no binary format: it must only compile.
 add_test(NAME gles.ProgramCacheWithoutDriverBinaries
          COMMAND gles_tests --gtest_filter=ProgramCacheTest.*:-ProgramCacheTest.DamagedEntriesAreRefusedAndReplaced:ProgramCacheTest.UnwritableDirectoryStillBuilds:ProgramCacheTest.EntriesThatAreNotFilesAreMisses)

@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <utility>
+#include <vector>
 
 #include "gles_fixture.h"
 
@@ -75,7 +79,8 @@ TEST_F(GlesTest, CheckGlErrorReportsAndDrains) {
 }
 
 // The sanitizer run keeps GL test processes single-threaded (gles_environment.cpp says why):
-// after a context has drawn and compiled a program, no Mesa thread may exist.
+// after a context has drawn and compiled a program, the only thread besides the main one may be
+// Mesa's disk-cache queue, and only where a test asked for the shader cache.
 TEST_F(GlesTest, SanitizerRunsAreSingleThreaded) {
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
@@ -85,18 +90,25 @@ TEST_F(GlesTest, SanitizerRunsAreSingleThreaded) {
 #ifndef JCF_TEST_UNDER_ASAN
   GTEST_SKIP() << "only the AddressSanitizer build keeps Mesa single-threaded";
 #else
-  program(
-      "#version 300 es\nvoid main() { gl_Position = vec4(0.0, 0.0, 0.0, 1.0); }\n",
-      "#version 300 es\nprecision mediump float;\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n");
+  program("#version 300 es\nvoid main() { gl_Position = vec4(0.0, 0.0, 0.0, 1.0); }\n",
+          "#version 300 es\nprecision mediump float;\nout vec4 c;\nvoid main() { c = vec4(1.0); "
+          "}\n");
   glClear(GL_COLOR_BUFFER_BIT);
   glFinish();
-  std::size_t threads = 0;
+  const char* cacheSetting = std::getenv("MESA_SHADER_CACHE_DISABLE");
+  const bool cacheOff = cacheSetting != nullptr && std::string(cacheSetting) == "true";
+  std::vector<std::string> others;
   for (const auto& entry : std::filesystem::directory_iterator("/proc/self/task")) {
-    (void)entry;
-    ++threads;
+    if (entry.path().filename() == std::to_string(getpid())) continue;
+    std::ifstream comm(entry.path() / "comm");
+    std::string name;
+    std::getline(comm, name);
+    if (!cacheOff && name.find("disk$") != std::string::npos) continue;
+    others.push_back(name);
   }
-  EXPECT_EQ(threads, 1u) << "Mesa started threads; LP_NUM_THREADS=0 and "
-                            "MESA_SHADER_CACHE_DISABLE=true did not take effect";
+  EXPECT_TRUE(others.empty()) << "Mesa started " << others.size()
+                              << " threads (first: " << (others.empty() ? "" : others.front())
+                              << "); LP_NUM_THREADS=0 did not take effect";
 #endif
 }
 

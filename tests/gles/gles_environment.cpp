@@ -22,8 +22,10 @@
 // task is reaped), a window that widens when the machine is loaded; the driver's four other
 // threads are stopped and scanned on every exit too. With LP_NUM_THREADS=0 (llvmpipe draws on
 // the calling thread: the same pixels) and MESA_SHADER_CACHE_DISABLE=true there is no other
-// thread to race with. scripts/test sets the same for the sanitizer run's CLI tests, and
-// Gles.SanitizerRunsAreSingleThreaded checks it holds.
+// thread to race with. The program-cache tests need Mesa's shader cache (without it llvmpipe
+// offers no program binary format), so their ctest entries set MESA_SHADER_CACHE_DISABLE=false,
+// which is kept here; scripts/test sets LP_NUM_THREADS=0 for the sanitizer run's CLI tests, and
+// Gles.SanitizerRunsAreSingleThreaded checks what remains.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -40,7 +42,7 @@ class KeepDisplayInitialized : public ::testing::Environment {
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
     setenv("LP_NUM_THREADS", "0", 1);
-    setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+    setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
 #endif
 #endif
     std::string error;
