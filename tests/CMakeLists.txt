@@ -38,6 +38,15 @@ add_test(NAME memory_cap_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/memory_cap_test.sh $<TARGET_FILE:jcfc>
           $<TARGET_FILE:molrender> ${PROJECT_SOURCE_DIR} ${memory_cap_mode})
 
+# The costliest config the limits allow compiles to its full report (release only: under the
+# sanitizers it takes minutes, and its time is a bench figure, not a test).
+if(NOT JCF_SANITIZE)
+  add_test(NAME jcfc_max_config
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_max_config_test.sh $<TARGET_FILE:jcfc>
+            ${PROJECT_SOURCE_DIR})
+  set_tests_properties(jcfc_max_config PROPERTIES TIMEOUT 300)
+endif()
+
 # The CMake package: install, find_package(jcfc), jcf_add_bundle() in a consumer (docs/cmake.md).
 add_test(NAME cmake_package
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmake_package_test.sh ${CMAKE_BINARY_DIR}

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Whole-config compile time, as a build system pays it: one jcfc process per compile (cold: no
+# state survives between processes), for the four paper configs and the costliest config the
+# limits allow (bench/configs/max_everything.json: over budget, so every suggested fix is
+# measured), at -j 1 and -j N (N = the cores), interleaved in every round so that machine noise
+# hits them alike. Writes bench/results/compile.json: medians of wall and user CPU seconds and
+# the -j 1 / -j N wall ratio.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+jcfc=${JCFC:-$root/build/bin/jcfc}
+rounds=${ROUNDS:-3}
+jobs=$(nproc)
+out=${OUT:-$root/bench/results/compile.json}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+configs=(advertisement education scientific future max_everything)
+path() { [[ $1 == max_everything ]] && echo "$root/bench/configs/$1.json" || echo "$root/configs/$1.json"; }
+
+declare -A wall user
+for ((r = 0; r < rounds; r++)); do
+  for c in "${configs[@]}"; do
+    for j in 1 "$jobs"; do
+      /usr/bin/time -f "%e %U" -o "$work/t" "$jcfc" compile "$(path "$c")" -o "$work/$c.bundle" \
+        -j "$j" --quiet >/dev/null 2>&1 || true
+      read -r w u <"$work/t"
+      wall[$c.$j]+="$w "
+      user[$c.$j]+="$u "
+    done
+  done
+done
+
+median() { tr ' ' '\n' <<<"$1" | sed '/^$/d' | sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
+{
+  echo "{"
+  echo "  \"machine\": \"$(nproc) cores, $(uname -m)\", \"rounds\": $rounds, \"jobs\": $jobs,"
+  echo "  \"configs\": {"
+  n=0
+  for c in "${configs[@]}"; do
+    w1=$(median "${wall[$c.1]}") wn=$(median "${wall[$c.$jobs]}")
+    u1=$(median "${user[$c.1]}") un=$(median "${user[$c.$jobs]}")
+    ratio=$(awk -v a="$w1" -v b="$wn" 'BEGIN {printf "%.2f", (b > 0) ? a / b : 0}')
+    sep=$([[ $((++n)) -lt ${#configs[@]} ]] && echo "," || true)
+    echo "    \"$c\": {\"wall_j1_s\": $w1, \"wall_jN_s\": $wn, \"user_j1_s\": $u1, \"user_jN_s\": $un, \"speedup_jN\": $ratio}$sep"
+  done
+  echo "  }"
+  echo "}"
+} >"$out"
+cat "$out"
