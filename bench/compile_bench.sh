@@ -22,7 +22,7 @@ for ((r = 0; r < rounds; r++)); do
     for j in 1 "$jobs"; do
       /usr/bin/time -f "%e %U" -o "$work/t" "$jcfc" compile "$(path "$c")" -o "$work/$c.bundle" \
         -j "$j" --quiet >/dev/null 2>&1 || true
-      read -r w u <"$work/t"
+      read -r w u < <(tail -n 1 "$work/t")  # after "Command exited with non-zero status"
       wall[$c.$j]+="$w "
       user[$c.$j]+="$u "
     done
@@ -39,7 +39,8 @@ median() { tr ' ' '\n' <<<"$1" | sed '/^$/d' | sort -g | awk '{v[NR] = $1} END {
     w1=$(median "${wall[$c.1]}") wn=$(median "${wall[$c.$jobs]}")
     u1=$(median "${user[$c.1]}") un=$(median "${user[$c.$jobs]}")
     ratio=$(awk -v a="$w1" -v b="$wn" 'BEGIN {printf "%.2f", (b > 0) ? a / b : 0}')
-    sep=$([[ $((++n)) -lt ${#configs[@]} ]] && echo "," || true)
+    n=$((n + 1))
+    sep=$([[ $n -lt ${#configs[@]} ]] && echo "," || true)
     echo "    \"$c\": {\"wall_j1_s\": $w1, \"wall_jN_s\": $wn, \"user_j1_s\": $u1, \"user_jN_s\": $un, \"speedup_jN\": $ratio}$sep"
   done
   echo "  }"
