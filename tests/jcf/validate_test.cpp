@@ -126,6 +126,20 @@ TEST(Validation, ScaleAndBiasMustNotCancel) {
   EXPECT_TRUE(ok.config) << formatText(ok.diagnostics);
 }
 
+// steps 1 is valid but draws only the ambient term (issue 13): a warning says so.
+TEST(Validation, ASingleToonBandIsAWarning) {
+  LoadResult one = loadConfigText(
+      withShader(R"({"name": "s", "shader": "toon", "properties": {"steps": 1}})"), "t.json");
+  ASSERT_TRUE(one.config) << formatText(one.diagnostics);
+  const Diagnostic* d = findDiagnostic(one, "/shaders/0/properties/steps");
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->severity, Severity::Warning);
+  EXPECT_NE(d->message.find("only the ambient term"), std::string::npos) << d->message;
+  LoadResult two = loadConfigText(
+      withShader(R"({"name": "s", "shader": "toon", "properties": {"steps": 2}})"), "t.json");
+  EXPECT_EQ(findDiagnostic(two, "/shaders/0/properties/steps"), nullptr);
+}
+
 TEST(Validation, IntegersMustBeWrittenAsIntegers) {
   LoadResult r = loadConfigText(
       withShader(R"({"name": "s", "shader": "toon", "properties": {"steps": 4.0}})"), "t.json");
