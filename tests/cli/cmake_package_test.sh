@@ -4,10 +4,7 @@
 # is recompiled, an over-budget JCF fails the build with jcfc's message.
 set -u
 build=$1 root=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
+source "$(dirname "$0")/test_lib.sh"
 
 cmake --install "$build" --prefix "$work/prefix" >"$work/install.txt" 2>&1
 check "cmake --install puts jcfc, its profiles and the package in the prefix" \

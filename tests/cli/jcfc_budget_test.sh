@@ -3,10 +3,7 @@
 # low-end with a message naming the variant, the limit, the amount over and the JCF fix.
 set -u
 jcfc=$1 root=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
+source "$(dirname "$0")/test_lib.sh"
 
 for c in advertisement education scientific future; do
   "$jcfc" compile "$root/configs/$c.json" -o "$work/$c.bundle" --profile mid-range >"$work/$c.txt" 2>&1

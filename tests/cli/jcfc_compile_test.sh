@@ -2,10 +2,7 @@
 # jcfc compile / inspect as a build system and a person use them.
 set -u
 jcfc=$1 root=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
+source "$(dirname "$0")/test_lib.sh"
 
 "$jcfc" compile "$root/configs/advertisement.json" -o "$work/ad.bundle" >"$work/out.txt" 2>&1
 check "compile exits 0" "[[ $? -eq 0 ]]"

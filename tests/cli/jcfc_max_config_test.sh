@@ -5,10 +5,7 @@
 # (bench/compile_bench.sh), not a test; ctest's TIMEOUT only guards against a hang.
 set -u
 jcfc=$1 root=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
+source "$(dirname "$0")/test_lib.sh"
 config=$root/bench/configs/max_everything.json
 for j in 1 2; do
   "$jcfc" compile "$config" -o "$work/max.bundle" -j $j --report "$work/max.j$j.md" \

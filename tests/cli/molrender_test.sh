@@ -2,10 +2,7 @@
 # molrender as a person runs it: a real molecule file + a committed bundle -> a PNG.
 set -u
 molrender=$1 root=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
+source "$(dirname "$0")/test_lib.sh"
 c60=/usr/share/avogadro2/molecules/fullerenes/C60-buckminsterfullerene.cml
 [[ -f $c60 ]] || { echo "FAIL: $c60 missing: run scripts/install-deps (libavogadro-data)"; exit 1; }
 
