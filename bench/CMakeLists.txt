@@ -24,3 +24,10 @@ jcf_project_warnings(quality_bench)
 add_executable(bond_perception_bench bond_perception_bench.cpp)
 target_link_libraries(bond_perception_bench PRIVATE jcf_molecule benchmark::benchmark)
 jcf_project_warnings(bond_perception_bench)
+
+# One program's compile stage by stage, and whole paper configs (bench/results/compile_stages.json).
+add_executable(compile_stages_bench compile_stages_bench.cpp)
+target_link_libraries(compile_stages_bench PRIVATE jcf_pipeline jcf_budget jcf_model
+                                                   benchmark::benchmark)
+target_compile_definitions(compile_stages_bench PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+jcf_project_warnings(compile_stages_bench)
