@@ -13,7 +13,16 @@ Mat4 shadowBias() {
   return {0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, 0.5f, 0.5f, 0.5f - 0.0015f, 1};
 }
 
-std::vector<float> floats(const Mat4& m) { return {m.begin(), m.end()}; }
+template <std::size_t N>
+UniformValue valueOf(const std::array<float, N>& v) {
+  static_assert(N <= 16);
+  UniformValue out;
+  std::copy(v.begin(), v.end(), out.floats.begin());
+  out.size = N;
+  return out;
+}
+
+UniformValue valueOf(float x, float y) { return valueOf(std::array<float, 2>{x, y}); }
 
 const bundle::RuntimeLight* findLight(const std::vector<bundle::RuntimeLight>& lights,
                                       std::uint32_t slot) {
@@ -56,8 +65,8 @@ std::map<std::uint32_t, LightView> shadowLightViews(const std::vector<bundle::Ru
   return out;
 }
 
-std::vector<float> uniformValue(const bundle::UniformSlot& uniform, const bundle::Pass& pass,
-                                const FrameValues& frame) {
+UniformValue uniformValue(const bundle::UniformSlot& uniform, const bundle::Pass& pass,
+                          const FrameValues& frame) {
   const FrameCamera& camera = frame.camera;
   const LightView* viewpoint = nullptr;
   if (pass.lightSlot >= 0) {
@@ -67,19 +76,19 @@ std::vector<float> uniformValue(const bundle::UniformSlot& uniform, const bundle
   }
   switch (uniform.meaning) {
     case UniformMeaning::ModelView:
-      return floats(viewpoint ? multiply(viewpoint->view, camera.view) : camera.view);
+      return valueOf(viewpoint ? multiply(viewpoint->view, camera.view) : camera.view);
     case UniformMeaning::Projection:
-      return floats(viewpoint ? viewpoint->projection : camera.projection);
+      return valueOf(viewpoint ? viewpoint->projection : camera.projection);
     case UniformMeaning::MoleculeFrame:
-      return {camera.frame.begin(), camera.frame.end()};
+      return valueOf(camera.frame);
     case UniformMeaning::NearFar:
-      return {camera.nearPlane, camera.farPlane};
+      return valueOf(camera.nearPlane, camera.farPlane);
     case UniformMeaning::ProjectionScale:
-      return {camera.projScale[0], camera.projScale[1]};
+      return valueOf(camera.projScale[0], camera.projScale[1]);
     case UniformMeaning::TexelSize: {
       if (uniform.argument >= frame.targetSizes.size()) return {};
       const auto& size = frame.targetSizes[uniform.argument];
-      return {1.0f / static_cast<float>(size[0]), 1.0f / static_cast<float>(size[1])};
+      return valueOf(1.0f / static_cast<float>(size[0]), 1.0f / static_cast<float>(size[1]));
     }
     case UniformMeaning::LightPosition:
     case UniformMeaning::LightColor: {
@@ -87,12 +96,12 @@ std::vector<float> uniformValue(const bundle::UniformSlot& uniform, const bundle
       if (!light) return {};
       const auto& v =
           uniform.meaning == UniformMeaning::LightPosition ? light->position : light->color;
-      return {v.begin(), v.end()};
+      return valueOf(v);
     }
     case UniformMeaning::ShadowMatrix: {
       auto it = frame.lightViews.find(uniform.argument);
       if (it == frame.lightViews.end()) return {};
-      return floats(multiply(shadowBias(), multiply(it->second.projection, it->second.view)));
+      return valueOf(multiply(shadowBias(), multiply(it->second.projection, it->second.view)));
     }
   }
   return {};

@@ -338,19 +338,19 @@ void Renderer::setFrameUniforms(const Program& p, const bundle::Pass& pass,
   for (std::size_t i = 0; i < p.info->uniforms.size(); ++i) {
     GLint loc = p.uniformLocations[i];
     if (loc < 0) continue;
-    std::vector<float> v = uniformValue(p.info->uniforms[i], pass, frame);
-    switch (v.size()) {
+    const UniformValue v = uniformValue(p.info->uniforms[i], pass, frame);
+    switch (v.size) {
       case 2:
-        glUniform2fv(loc, 1, v.data());
+        glUniform2fv(loc, 1, v.floats.data());
         break;
       case 3:
-        glUniform3fv(loc, 1, v.data());
+        glUniform3fv(loc, 1, v.floats.data());
         break;
       case 4:
-        glUniform4fv(loc, 1, v.data());
+        glUniform4fv(loc, 1, v.floats.data());
         break;
       case 16:
-        glUniformMatrix4fv(loc, 1, GL_FALSE, v.data());
+        glUniformMatrix4fv(loc, 1, GL_FALSE, v.floats.data());
         break;
       default:
         break;

@@ -2,6 +2,8 @@
 // The lighting provider and the per-frame uniform values: what each UniformMeaning of the
 // bundle holds for one pass of one frame. Plain math, no GL.
 
+#include <array>
+#include <cstddef>
 #include <map>
 #include <vector>
 
@@ -29,9 +31,16 @@ struct FrameValues {
   const std::vector<std::array<int, 2>>& targetSizes;
 };
 
-// The value of `uniform` in `pass`, as 2, 3, 4 or 16 floats; empty if the bundle names a light
-// or target that is not there (checkExecutable rules that out for compiled bundles).
-std::vector<float> uniformValue(const bundle::UniformSlot& uniform, const bundle::Pass& pass,
-                                const FrameValues& frame);
+// A uniform's value this frame: 2, 3, 4 or 16 floats, held inline so that setting every
+// uniform of every pass allocates nothing per frame.
+struct UniformValue {
+  std::array<float, 16> floats{};
+  std::size_t size = 0;  // 0: no value
+};
+
+// The value of `uniform` in `pass`; size 0 if the bundle names a light or target that is not
+// there (checkExecutable rules that out for compiled bundles).
+UniformValue uniformValue(const bundle::UniformSlot& uniform, const bundle::Pass& pass,
+                          const FrameValues& frame);
 
 }  // namespace jcf::render
