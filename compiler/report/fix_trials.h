@@ -29,7 +29,6 @@ class FixTrials {
   // has no such limit.
   std::optional<double> measure(const Candidate& candidate, const std::string& subject,
                                 const std::string& limit);
-  int compiles() const { return static_cast<int>(trials_.size()); }
 
  private:
   struct Trial {

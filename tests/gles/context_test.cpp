@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gles_fixture.h"
+#include "under_asan.h"
 
 namespace jcf::gles::test {
 namespace {
@@ -80,16 +81,10 @@ TEST_F(GlesTest, CheckGlErrorReportsAndDrains) {
 
 // The sanitizer run keeps GL test processes single-threaded (gles_environment.cpp says why):
 // after a context has drawn and compiled a program, the only thread besides the main one may be
-// Mesa's disk-cache queue, and only where a test asked for the shader cache.
+// Mesa's disk-cache queue, and only where a test asked for the shader cache. Only the
+// AddressSanitizer build has this test: elsewhere Mesa keeps its threads.
+#ifdef JCF_UNDER_ASAN
 TEST_F(GlesTest, SanitizerRunsAreSingleThreaded) {
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define JCF_TEST_UNDER_ASAN 1
-#endif
-#endif
-#ifndef JCF_TEST_UNDER_ASAN
-  GTEST_SKIP() << "only the AddressSanitizer build keeps Mesa single-threaded";
-#else
   program("#version 300 es\nvoid main() { gl_Position = vec4(0.0, 0.0, 0.0, 1.0); }\n",
           "#version 300 es\nprecision mediump float;\nout vec4 c;\nvoid main() { c = vec4(1.0); "
           "}\n");
@@ -109,8 +104,8 @@ TEST_F(GlesTest, SanitizerRunsAreSingleThreaded) {
   EXPECT_TRUE(others.empty()) << "Mesa started " << others.size()
                               << " threads (first: " << (others.empty() ? "" : others.front())
                               << "); LP_NUM_THREADS=0 did not take effect";
-#endif
 }
+#endif
 
 }  // namespace
 }  // namespace jcf::gles::test

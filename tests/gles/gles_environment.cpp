@@ -33,17 +33,16 @@
 #include <string>
 
 #include "jcf/gles/headless_context.h"
+#include "under_asan.h"
 
 namespace {
 
 class KeepDisplayInitialized : public ::testing::Environment {
  public:
   void SetUp() override {
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
+#ifdef JCF_UNDER_ASAN
     setenv("LP_NUM_THREADS", "0", 1);
     setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
-#endif
 #endif
     std::string error;
     if (keeper == nullptr) {
