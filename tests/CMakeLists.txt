@@ -22,6 +22,10 @@ add_test(NAME generated_up_to_date
 add_test(NAME jcfc_compile_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_compile_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
 
+# The disk variant cache, several configs per call (docs/compiler.md, "The variant cache").
+add_test(NAME jcfc_variant_cache
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/variant_cache_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
+
 add_test(NAME jcfc_budget_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_budget_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
 

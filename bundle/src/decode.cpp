@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "jcf/bundle/codec.h"
 #include "jcf/bundle/fields.h"
 #include "section_reader.h"
 
@@ -118,3 +119,17 @@ std::string decodeSections(std::span<const std::uint8_t> file,
 }
 
 }  // namespace jcf::bundle::detail
+
+namespace jcf::bundle {
+
+ProgramRecordResult readProgramRecord(std::span<const std::uint8_t> bytes) {
+  detail::SectionReader r(bytes, 0, "program record");
+  detail::FieldReader f(r);
+  Program program;
+  f("program", program);
+  r.expectEnd();
+  if (r.failed()) return {std::nullopt, r.error()};
+  return {std::move(program), {}};
+}
+
+}  // namespace jcf::bundle

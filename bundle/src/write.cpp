@@ -143,4 +143,12 @@ std::vector<std::uint8_t> writeBundle(const Bundle& bundle) {
   return std::move(out);
 }
 
+std::vector<std::uint8_t> writeProgramRecord(const Program& program) {
+  ByteWriter w;
+  FieldWriter f(w);
+  f("program", program);
+  if (w.overflowed()) return {};
+  return std::move(w.data());
+}
+
 }  // namespace jcf::bundle

@@ -1,8 +1,9 @@
-add_library(jcf_cli STATIC cli_args.cpp check_command.cpp compile_command.cpp
+add_library(jcf_cli STATIC cli_args.cpp check_command.cpp compile_command.cpp compile_jobs.cpp
                            inspect_command.cpp bundle_json.cpp)
 target_include_directories(jcf_cli PUBLIC ${PROJECT_SOURCE_DIR}/compiler)
-target_link_libraries(jcf_cli PUBLIC jcf_model jcf_pipeline jcf_bundle jcf_report jcf_fileio)
-target_compile_definitions(jcf_cli PRIVATE JCF_PROFILE_DIR="${PROJECT_SOURCE_DIR}/configs/budgets")
+target_link_libraries(jcf_cli PUBLIC jcf_model jcf_pipeline jcf_bundle jcf_report jcf_fileio jcf_variant_cache)
+target_compile_definitions(jcf_cli PRIVATE JCF_PROFILE_DIR="${PROJECT_SOURCE_DIR}/configs/budgets"
+                                          JCF_VERSION="${PROJECT_VERSION}")
 jcf_project_warnings(jcf_cli)
 
 add_executable(jcfc main.cpp)

@@ -20,6 +20,8 @@ std::string usageText() {
 Usage:
   jcfc check [--json] [--summary] [--warnings-as-errors] FILE...
   jcfc compile CONFIG -o OUT.bundle [--profile NAME|FILE] [--report FILE.json|FILE.md]... [-j N]
+               [--cache-dir DIR | --no-cache] [--cache-size MB] [--verbose]
+  jcfc compile CONFIG... -o DIR [options as above]
   jcfc inspect [--json] [--source PROGRAM] BUNDLE
   jcfc --help | help
   jcfc --version
@@ -43,12 +45,21 @@ Commands:
             exits 1 without writing the bundle. On any error no bundle is left behind.
             -o OUT.bundle          where to write the bundle (required); like every output,
                                    never an input, a directory or a device (exit 2)
+            -o DIR                 with several CONFIGs: DIR/STEM.bundle for each (STEM: the
+                                   file name without .json), reports DIR/STEM.report.EXT;
+                                   one process, one variant cache, exit 1 if any fails
             --profile NAME|FILE    budget profile: low-end, mid-range (default), es3-minimum
                                    (configs/budgets/NAME.json) or a profile file
             --report FILE.json|.md also write the budget report there (repeatable)
             --quiet                print only the budget table
             -j N, --jobs N         compile on N threads (default: one per hardware thread);
                                    the bundle and reports are byte-identical for every N
+            --cache-dir DIR        the variant cache (default $XDG_CACHE_HOME/jcfc, else
+                                   ~/.cache/jcfc): compiled programs are reused from it by
+                                   content, across runs and concurrent jcfc processes
+            --no-cache             neither read nor write the variant cache
+            --cache-size MB        evict least recently used entries beyond MB (default 512)
+            --verbose              say which programs came from the cache, and its totals
   inspect   Print what a bundle holds: targets, passes, programs (like Filament's matinfo).
             --json                 the same as JSON (passes, programs with both stages'
                                    source, targets, camera, lights; see docs/bundle.md)
@@ -67,6 +78,14 @@ The JCF format is documented in docs/jcf.md.
 namespace {
 
 constexpr int kMaxJobs = 256;
+constexpr std::uint64_t kMaxCacheMegabytes = 1 << 20;  // 1 TiB
+
+bool parseMegabytes(const std::string& text, std::uint64_t& megabytes) {
+  if (text.empty() || text.size() > 7 || text.find_first_not_of("0123456789") != std::string::npos)
+    return false;
+  megabytes = std::stoull(text);
+  return megabytes >= 1 && megabytes <= kMaxCacheMegabytes;
+}
 
 bool parseJobs(const std::string& text, int& jobs) {
   if (text.empty() || text.size() > 3 || text.find_first_not_of("0123456789") != std::string::npos)
@@ -134,6 +153,23 @@ ArgsResult parseArgs(const std::vector<std::string>& argv) {
           args.compile.reports.push_back(argv[++i]);
       } else if (a == "--quiet") {
         args.compile.quiet = true;
+      } else if (a == "--verbose") {
+        args.compile.verbose = true;
+      } else if (a == "--no-cache") {
+        args.compile.noCache = true;
+      } else if (a == "--cache-dir" || a == "--cache-size") {
+        if (i + 1 == argv.size()) {
+          result.error = a + " needs a value";
+          return result;
+        }
+        const std::string& value = argv[++i];
+        if (a == "--cache-dir") {
+          args.compile.cacheDir = value;
+        } else if (!parseMegabytes(value, args.compile.cacheMaxMegabytes)) {
+          result.error = "--cache-size takes megabytes from 1 to " +
+                         std::to_string(kMaxCacheMegabytes) + ", got '" + value + "'";
+          return result;
+        }
       } else if (a == "-j" || a == "--jobs" || (a.rfind("-j", 0) == 0 && a.size() > 2)) {
         std::string value = a.size() > 2 && a[1] == 'j' ? a.substr(2) : std::string();
         if (value.empty()) {
@@ -151,15 +187,16 @@ ArgsResult parseArgs(const std::vector<std::string>& argv) {
       } else if (a.size() > 1 && a[0] == '-') {
         result.error = "unknown option '" + a + "' for compile";
         return result;
-      } else if (args.compile.config.empty()) {
-        args.compile.config = a;
       } else {
-        result.error = "compile takes one CONFIG, got a second: '" + a + "'";
-        return result;
+        args.compile.configs.push_back(a);
       }
     }
-    if (args.compile.config.empty() || args.compile.output.empty()) {
-      result.error = "compile needs CONFIG and -o OUT.bundle";
+    if (args.compile.configs.empty() || args.compile.output.empty()) {
+      result.error = "compile needs CONFIG and -o OUT.bundle (or CONFIG... and -o DIR)";
+      return result;
+    }
+    if (args.compile.noCache && !args.compile.cacheDir.empty()) {
+      result.error = "--no-cache and --cache-dir contradict each other: give one";
       return result;
     }
     for (const auto& report : args.compile.reports)

@@ -2,6 +2,7 @@
 // `jcfc compile`: load -> compile (plan, specialize, reconcile, assemble, prove) -> budget ->
 // write. Nothing is written before every stage has run.
 
+#include <cstdint>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -15,12 +16,19 @@ enum class ReportFormat { Json, Markdown };
 std::optional<ReportFormat> reportFormatOf(const std::string& path);
 
 struct CompileOptions {
-  std::string config;
-  std::string output;                 // bundle path
+  std::vector<std::string> configs;
+  // One config: the bundle path. Several: a directory, which gets STEM.bundle for each.
+  std::string output;
   std::string profile = "mid-range";  // budget profile: a name in configs/budgets/ or a path
-  std::vector<std::string> reports;   // --report FILE.json / FILE.md (checked by parseArgs)
-  bool quiet = false;                 // no pass list (the budget table is still printed)
-  int jobs = 0;                       // threads (-j); 0 = one per hardware thread
+  // --report FILE.json / FILE.md (checked by parseArgs); with several configs only the
+  // extension counts: each config's report is DIR/STEM.report.json or .md.
+  std::vector<std::string> reports;
+  bool quiet = false;    // no pass list (the budget table is still printed)
+  bool verbose = false;  // say which programs came from the variant cache
+  int jobs = 0;          // threads (-j); 0 = one per hardware thread
+  std::string cacheDir;  // --cache-dir; "" = the default (XDG cache directory)
+  bool noCache = false;  // --no-cache
+  std::uint64_t cacheMaxMegabytes = 512;
 };
 
 // Runs the pipeline; returns the exit status (0 written, 1 error or over budget, 2 usage).

@@ -8,6 +8,7 @@
 
 #include "cli/check_command.h"
 #include "cli/cli_args.h"
+#include "jcf/spirv/versions.hpp"
 
 #ifndef JCF_VERSION
 #define JCF_VERSION "0.0.0"
@@ -27,7 +28,7 @@ int run(int argc, char** argv) {
       std::cout << jcf::cli::usageText();
       return 0;
     case jcf::cli::Command::Version:
-      std::cout << "jcfc " << JCF_VERSION << "\n";
+      std::cout << "jcfc " << JCF_VERSION << " (" << jcf::spirv::libraryVersions() << ")\n";
       return 0;
     case jcf::cli::Command::Check:
       return jcf::cli::runCheck(parsed.args->check, std::cout);

@@ -26,6 +26,7 @@ std::map<std::string, variants::BuiltProgram> buildPrograms(const plan::FramePla
   std::map<std::string, variants::BuiltProgram> built;
   for (std::size_t i = 0; i < results.size(); ++i) {
     for (auto& d : results[i].diagnostics) out.diagnostics.push_back(d);
+    out.programsFromCache.emplace_back(plan.programs[i].name, results[i].value.fromCache);
     if (results[i].ok()) built.emplace(plan.programs[i].name, std::move(results[i].value));
   }
   return built;

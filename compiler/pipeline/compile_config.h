@@ -19,6 +19,8 @@ struct CompileOutput {
   plan::FramePlan plan;  // as reconciled with the programs: what the bundle holds
   std::vector<CompiledProgram> programs;
   std::vector<spirv::Diagnostic> diagnostics;
+  // Each requested program in plan order, and whether the disk cache held it (--verbose).
+  std::vector<std::pair<std::string, bool>> programsFromCache;
   bool ok() const { return !spirv::hasErrors(diagnostics); }
 };
 

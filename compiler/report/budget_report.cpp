@@ -107,12 +107,18 @@ bool BudgetReport::pass() const {
 BudgetReport buildReport(const Config& config, const std::string& configName,
                          const pipeline::CompileOutput& compiled, const budget::Profile& profile,
                          int jobs) {
+  variants::ProgramBuilder builder;
+  return buildReport(config, configName, compiled, profile, builder, jobs);
+}
+
+BudgetReport buildReport(const Config& config, const std::string& configName,
+                         const pipeline::CompileOutput& compiled, const budget::Profile& profile,
+                         variants::ProgramBuilder& builder, int jobs) {
   BudgetReport report;
   report.config = configName;
   report.profile = profile.name;
   report.throughput = profile.throughput;
   auto costs = costsOf(compiled);
-  variants::ProgramBuilder builder;
   report.programs.resize(compiled.programs.size());
   pipeline::runIndexed(compiled.programs.size(), jobs, [&](std::size_t i) {
     const auto& p = compiled.programs[i];
@@ -124,7 +130,7 @@ BudgetReport buildReport(const Config& config, const std::string& configName,
   const std::vector<OverLine> over = overLines(report, compiled);
   std::vector<std::vector<Candidate>> candidates;
   for (const OverLine& o : over) candidates.push_back(candidateFixes(config, o.scope));
-  FixTrials trials(configName, profile);
+  FixTrials trials(configName, profile, builder);
   trials.prepare(candidates, jobs);
   for (std::size_t i = 0; i < over.size(); ++i)
     report.overMessages.push_back(fixMessage(over[i], candidates[i], trials, profile));

@@ -42,7 +42,11 @@ struct BudgetReport {
 
 // Costs every program of `compiled` (and its unspecialized baseline), checks the profile, and
 // for each OVER tries the JCF changes that would fix it, measuring each by recompiling. Works on
-// up to `jobs` threads; the report is the same for every `jobs`.
+// up to `jobs` threads; the report is the same for every `jobs`. The baselines and the fix
+// trials are built with `builder` (the compile's own, so that its memo and disk cache serve).
+BudgetReport buildReport(const Config& config, const std::string& configName,
+                         const pipeline::CompileOutput& compiled, const budget::Profile& profile,
+                         variants::ProgramBuilder& builder, int jobs = 1);
 BudgetReport buildReport(const Config& config, const std::string& configName,
                          const pipeline::CompileOutput& compiled, const budget::Profile& profile,
                          int jobs = 1);

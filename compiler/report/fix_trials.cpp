@@ -10,8 +10,9 @@
 
 namespace jcf::report {
 
-FixTrials::FixTrials(std::string configName, const budget::Profile& profile)
-    : configName_(std::move(configName)), profile_(profile) {}
+FixTrials::FixTrials(std::string configName, const budget::Profile& profile,
+                     variants::ProgramBuilder& builder)
+    : configName_(std::move(configName)), profile_(profile), builder_(builder) {}
 
 FixTrials::Trial FixTrials::compile(const Candidate& candidate) {
   Trial trial;

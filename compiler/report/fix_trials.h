@@ -18,7 +18,9 @@ namespace jcf::report {
 
 class FixTrials {
  public:
-  FixTrials(std::string configName, const budget::Profile& profile);
+  // Trials compile with `builder`: a trial rebuilds only the programs it changes.
+  FixTrials(std::string configName, const budget::Profile& profile,
+            variants::ProgramBuilder& builder);
 
   // Compiles every candidate not yet tried, on up to `jobs` threads, so that measure() only
   // looks results up. Optional: measure() compiles a candidate it has not seen.
@@ -41,7 +43,7 @@ class FixTrials {
 
   std::string configName_;
   const budget::Profile& profile_;
-  variants::ProgramBuilder builder_;     // shared: a trial rebuilds only the programs it changes
+  variants::ProgramBuilder& builder_;
   std::map<std::string, Trial> trials_;  // by candidate description, unique within a report
 };
 

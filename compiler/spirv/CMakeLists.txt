@@ -22,6 +22,7 @@ add_library(jcf_spirv STATIC
   src/specialize.cpp
   src/reflect.cpp
   src/interface.cpp
+  src/versions.cpp
 )
 target_include_directories(jcf_spirv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -12,6 +12,7 @@
 #include "jcf/spirv/reflect.hpp"
 #include "jcf/spirv/specialize.hpp"
 #include "shaders/embedded_shaders.h"
+#include "variants/stored_variants.h"
 
 namespace jcf::variants {
 namespace {
@@ -59,6 +60,15 @@ spirv::SpirvResult ProgramBuilder::unspecialized(Stage stage, const std::string&
                                                  const spirv::Defines& defines) {
   return unspecialized_.get(std::make_tuple(static_cast<int>(stage), path, defines), [&] {
     spirv::SpirvResult r;
+    const std::string key = unspecializedStageKey(stage, path, defines);
+    if (disk_)
+      if (auto bytes = disk_->load(key)) {
+        if (auto words = decodeWords(*bytes)) {
+          r.value = std::move(*words);
+          return r;
+        }
+        disk_->reject(key, "not a SPIR-V word list");
+      }
     if (auto source = shaders::findShaderSource(path)) {
       r = spirv::compileToSpirv(stage, constantsAsUniforms(*source), "unspecialized/" + path,
                                 defines);
@@ -66,6 +76,7 @@ spirv::SpirvResult ProgramBuilder::unspecialized(Stage stage, const std::string&
     } else {
       r.diagnostics.push_back(error(path, "no uber-shader named " + path));
     }
+    if (disk_ && r.diagnostics.empty()) disk_->store(key, encodeWords(r.value));
     return r;
   });
 }
@@ -107,11 +118,30 @@ spirv::Result<BuiltProgram> ProgramBuilder::build(const ProgramRequest& request)
   spirv::Result<BuiltProgram> out =
       built_.get(std::make_tuple(request.vertexShader, request.fragmentShader, request.defines,
                                  request.constants),
-                 [&] { return buildOnce(request); });
+                 [&] { return buildThroughDisk(request); });
   // The memo's result may come from a twin request that differs only in these.
   out.value.program.name = request.name;
   out.value.program.variantKey = request.variantKey;
   out.value.program.values = request.values;
+  return out;
+}
+
+spirv::Result<BuiltProgram> ProgramBuilder::buildThroughDisk(const ProgramRequest& request) {
+  if (!disk_) return buildOnce(request);
+  const std::string key =
+      programKey(request.vertexShader, request.fragmentShader, request.defines, request.constants);
+  if (auto bytes = disk_->load(key)) {
+    if (auto built = decodeBuiltProgram(*bytes)) {
+      spirv::Result<BuiltProgram> out;
+      out.value = std::move(*built);
+      out.value.fromCache = true;
+      return out;
+    }
+    disk_->reject(key, "not a stored program");
+  }
+  spirv::Result<BuiltProgram> out = buildOnce(request);
+  if (out.diagnostics.empty())
+    if (auto payload = encodeBuiltProgram(out.value); !payload.empty()) disk_->store(key, payload);
   return out;
 }
 

@@ -103,17 +103,20 @@ std::string checkOutputPath(const std::string& path, std::span<const std::string
 }
 
 std::string writeFileAtomically(const std::string& path, std::span<const std::uint8_t> bytes,
-                                std::span<const std::string> inputs) {
+                                std::span<const std::string> inputs, Durability durability) {
   if (std::string e = checkOutputPath(path, inputs); !e.empty()) return e;
+  const bool flush = durability == Durability::Durable;
   const std::string dir = directoryOf(path);
   const std::string base = std::filesystem::path(path).filename().string();
   Temporary t;
   if (std::string e = openTemporary(dir, base, t); !e.empty()) return e;
-  if (!writeAll(t.fd, bytes) || ::fsync(t.fd) != 0) return "cannot write " + path + ": " + reason();
+  if (!writeAll(t.fd, bytes) || (flush && ::fsync(t.fd) != 0))
+    return "cannot write " + path + ": " + reason();
   if (std::string e = nameTemporary(dir, base, t); !e.empty()) return e;
   if (::rename(t.name.c_str(), path.c_str()) != 0)
     return "cannot replace " + path + ": " + reason();
   t.name.clear();  // renamed: nothing to remove
+  if (!flush) return {};
   // The rename is durable only once the directory is on disk too.
   int dirFd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dirFd >= 0) {

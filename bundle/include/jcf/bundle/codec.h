@@ -28,4 +28,17 @@ ReadResult readBundle(std::span<const std::uint8_t> bytes);
 // Reads the file at `path` and parses it with readBundle; I/O failures are errors too.
 ReadResult readBundleFile(const std::string& path);
 
+// One Program in exactly the encoding a bundle's programs section gives each element (its field
+// list), for stores of programs outside a bundle (jcfc's variant cache). No header, checksum or
+// validation: the store checks its own integrity. Empty only past the format's 32-bit sizes.
+std::vector<std::uint8_t> writeProgramRecord(const Program& program);
+
+struct ProgramRecordResult {
+  std::optional<Program> program;  // set exactly when error is empty
+  std::string error;
+};
+
+// Decodes a writeProgramRecord record, bounds-checked; the bytes must hold exactly one record.
+ProgramRecordResult readProgramRecord(std::span<const std::uint8_t> bytes);
+
 }  // namespace jcf::bundle

@@ -20,9 +20,15 @@ namespace jcf::fileio {
 // file as one of `inputs` (same device and inode). Written for the user: what, and the fix.
 std::string checkOutputPath(const std::string& path, std::span<const std::string> inputs = {});
 
+// Durable: the file and the rename are flushed to disk before returning (outputs). Unflushed:
+// no fsync, for a cache whose entries carry their own checksum, so that a file a crash left
+// empty or torn is detected and rebuilt; readers still only ever see whole renamed files.
+enum class Durability { Durable, Unflushed };
+
 // Writes `bytes` to `path` as described above, after checkOutputPath. Returns "" or the error,
 // naming the path and the system's reason (e.g. "No space left on device").
 std::string writeFileAtomically(const std::string& path, std::span<const std::uint8_t> bytes,
-                                std::span<const std::string> inputs = {});
+                                std::span<const std::string> inputs = {},
+                                Durability durability = Durability::Durable);
 
 }  // namespace jcf::fileio
