@@ -31,3 +31,10 @@ target_link_libraries(compile_stages_bench PRIVATE jcf_pipeline jcf_budget jcf_m
                                                    benchmark::benchmark)
 target_compile_definitions(compile_stages_bench PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 jcf_project_warnings(compile_stages_bench)
+
+# jcfc against the same variants through the command-line tools as processes
+# (bench/results/cli_peer.json).
+add_executable(cli_peer_bench cli_peer_bench.cpp)
+target_link_libraries(cli_peer_bench PRIVATE jcf_pipeline jcf_model nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_peer_bench PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+jcf_project_warnings(cli_peer_bench)
