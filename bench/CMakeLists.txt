@@ -12,11 +12,10 @@ add_executable(quality_bench
   quality/config_variants.cpp
   quality/static_cost.cpp
   quality/frame_timing.cpp
-  quality/quality_report.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/molrender/molecule_scene.cpp)
-target_include_directories(quality_bench PRIVATE ${PROJECT_SOURCE_DIR}/runtime/molrender)
+  quality/quality_report.cpp)
 target_link_libraries(quality_bench PRIVATE jcf_reference_post jcf_pipeline jcf_budget
-                                            jcf_molecule jcf_gles nlohmann_json::nlohmann_json)
+                                            jcf_molecule jcf_scene jcf_gles
+                                            nlohmann_json::nlohmann_json)
 target_compile_definitions(quality_bench PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 jcf_project_warnings(quality_bench)
 

@@ -23,7 +23,7 @@
 #include "jcf/reference/ambient_occlusion.h"
 #include "jcf/reference/post_readback.h"
 #include "jcf/render/readback.h"
-#include "molecule_scene.h"
+#include "jcf/scene/molecule_scene.h"
 #include "quality_report.h"
 #include "static_cost.h"
 
@@ -290,7 +290,7 @@ int run(int argc, char** argv) {
   if (!context) throw std::runtime_error(error);
   molecule::ReadResult read = molecule::readMolecule(kMolecule);
   if (!read.molecule) throw std::runtime_error(std::string(kMolecule) + ": " + read.error);
-  bench.scene = molrender::sceneOf(*read.molecule);
+  bench.scene = scene::sceneOf(*read.molecule);
   auto profile =
       budget::loadProfile(std::string(JCF_SOURCE_DIR) + "/configs/budgets/mid-range.json");
   if (!profile.ok()) throw std::runtime_error(std::get<1>(profile.value));

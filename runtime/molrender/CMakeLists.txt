@@ -7,8 +7,7 @@ target_include_directories(jcf_png PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(jcf_png PUBLIC PkgConfig::JCF_PNG jcf_fileio)
 jcf_project_warnings(jcf_png)
 
-add_executable(molrender main.cpp options.cpp molecule_scene.cpp image.cpp label_font.cpp
-                         contact_sheet.cpp)
-target_link_libraries(molrender PRIVATE jcf_render jcf_molecule jcf_gles jcf_bundle jcf_png
-                                        jcf_fileio)
+add_executable(molrender main.cpp options.cpp image.cpp label_font.cpp contact_sheet.cpp)
+target_link_libraries(molrender PRIVATE jcf_render jcf_scene jcf_molecule jcf_gles jcf_bundle
+                                        jcf_png jcf_fileio)
 jcf_project_warnings(molrender)

@@ -16,7 +16,7 @@
 #include "jcf/gles/headless_context.h"
 #include "jcf/gles/program_cache.h"
 #include "jcf/render/renderer.h"
-#include "molecule_scene.h"
+#include "jcf/scene/molecule_scene.h"
 #include "options.h"
 #include "png_writer.h"
 
@@ -56,7 +56,7 @@ std::optional<LoadedMolecule> loadMolecule(const std::string& path, int model, s
     error = path + ": the file has no atoms";
     return std::nullopt;
   }
-  return LoadedMolecule{molrender::sceneOf(*read.molecule), read.molecule->atoms.size(),
+  return LoadedMolecule{scene::sceneOf(*read.molecule), read.molecule->atoms.size(),
                         read.molecule->bonds.size()};
 }
 

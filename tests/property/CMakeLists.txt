@@ -7,13 +7,11 @@ add_library(jcf_property_support STATIC
   property_check.cpp
   property_scene.cpp
   property_run.cpp
-  ${PROJECT_SOURCE_DIR}/tests/stability/nan_probe.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/molrender/molecule_scene.cpp)
+  ${PROJECT_SOURCE_DIR}/tests/stability/nan_probe.cpp)
 target_include_directories(jcf_property_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-                                                       ${PROJECT_SOURCE_DIR}/tests/stability
-                                                       ${PROJECT_SOURCE_DIR}/runtime/molrender)
+                                                       ${PROJECT_SOURCE_DIR}/tests/stability)
 target_link_libraries(jcf_property_support PUBLIC jcf_pipeline jcf_render jcf_gles jcf_bundle
-                                                  jcf_molecule nlohmann_json::nlohmann_json)
+                                                  jcf_molecule jcf_scene nlohmann_json::nlohmann_json)
 jcf_project_warnings(jcf_property_support)
 
 # Configs per ctest run (JCF_PROPERTY_CONFIGS in the environment overrides it): sanitized

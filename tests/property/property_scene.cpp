@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "jcf/molecule/molecule.hpp"
-#include "molecule_scene.h"
+#include "jcf/scene/molecule_scene.h"
 
 namespace jcf::property {
 
@@ -24,7 +24,7 @@ H    2.9422    1.3270    0.0000
       molecule::readMoleculeText(kEthanol, molecule::Format::Xyz, "ethanol.xyz");
   // The text is fixed: failing to read it is a bug in this file, not in what is tested.
   if (!read.molecule) throw std::logic_error("ethanol.xyz: " + read.error);
-  return molrender::sceneOf(*read.molecule);
+  return scene::sceneOf(*read.molecule);
 }
 
 }  // namespace jcf::property

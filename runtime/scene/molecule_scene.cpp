@@ -1,11 +1,11 @@
-#include "molecule_scene.h"
+#include "jcf/scene/molecule_scene.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "jcf/molecule/elements.hpp"
 
-namespace jcf::molrender {
+namespace jcf::scene {
 namespace {
 
 std::array<std::uint8_t, 4> srgb(std::uint8_t z) {
@@ -38,4 +38,4 @@ render::Scene sceneOf(const molecule::Molecule& m) {
   return scene;
 }
 
-}  // namespace jcf::molrender
+}  // namespace jcf::scene
