@@ -10,11 +10,6 @@
 
 namespace jcf::molecule::detail {
 
-bool isGzip(std::string_view data) {
-  return data.size() >= 2 && static_cast<unsigned char>(data[0]) == 0x1f &&
-         static_cast<unsigned char>(data[1]) == 0x8b;
-}
-
 std::string gunzip(std::string_view data, std::size_t limit, std::string& out) {
   out.clear();
   z_stream z{};

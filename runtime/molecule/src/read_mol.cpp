@@ -76,11 +76,14 @@ ReadResult readMol(std::string_view text, const std::string& file) {
                     std::to_string(bondCount) + " bonds but only " + std::to_string(available) +
                     " lines follow; fix the counts or restore the truncated blocks");
   }
+  // Both counts fit the lines present, so size_t holds them (32 bits in WebAssembly).
+  const auto atomN = static_cast<std::size_t>(atomCount);
+  const auto bondN = static_cast<std::size_t>(bondCount);
   Molecule molecule;
   molecule.bondsFromFile = true;
   molecule.name = std::string(trim(lines[0]));
-  molecule.atoms.reserve(atomCount);
-  for (std::size_t i = 0; i < atomCount; ++i) {
+  molecule.atoms.reserve(atomN);
+  for (std::size_t i = 0; i < atomN; ++i) {
     const std::string_view line = lines[4 + i];
     const std::size_t lineNo = 5 + i;
     Atom atom{};
@@ -98,10 +101,10 @@ ReadResult readMol(std::string_view text, const std::string& file) {
     }
     molecule.atoms.push_back(atom);
   }
-  molecule.bonds.reserve(bondCount);
-  for (std::size_t i = 0; i < bondCount; ++i) {
-    const std::string_view line = lines[4 + atomCount + i];
-    const std::size_t lineNo = 5 + atomCount + i;
+  molecule.bonds.reserve(bondN);
+  for (std::size_t i = 0; i < bondN; ++i) {
+    const std::string_view line = lines[4 + atomN + i];
+    const std::size_t lineNo = 5 + atomN + i;
     std::int64_t a = 0, b = 0, type = 0;
     if (!parseBondFixed(line, a, b, type) && !parseBondWords(line, a, b, type)) {
       return fail(file, lineNo,

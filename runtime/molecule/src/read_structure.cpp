@@ -46,7 +46,8 @@ ReadResult gemmiFailure(const std::string& file, const char* what) {
     if (colon != std::string::npos &&
         parseUnsigned(std::string_view(message).substr(problem.size(), colon - problem.size()),
                       line)) {
-      return fail(file, line,
+      // A line number of a file that was read into memory fits size_t.
+      return fail(file, static_cast<std::size_t>(line),
                   std::string(trim(std::string_view(message).substr(colon + 1))) +
                       "; fix or remove the record");
     }

@@ -34,11 +34,13 @@ ReadResult readXyz(std::string_view text, const std::string& file) {
                     " atom lines follow the comment line; fix the count or restore the "
                     "truncated atom lines");
   }
+  // At most the lines present, so size_t holds it (32 bits in WebAssembly).
+  const auto atomN = static_cast<std::size_t>(count);
   Molecule molecule;
   molecule.bondsFromFile = false;
   molecule.name = std::string(trim(lines[first + 1]));
-  molecule.atoms.reserve(count);
-  for (std::size_t i = 0; i < count; ++i) {
+  molecule.atoms.reserve(atomN);
+  for (std::size_t i = 0; i < atomN; ++i) {
     const std::size_t index = first + 2 + i;
     const std::size_t lineNo = index + 1;
     const std::vector<std::string_view> words = splitWords(lines[index]);
@@ -74,7 +76,7 @@ ReadResult readXyz(std::string_view text, const std::string& file) {
   }
   // Whatever follows must be blank or the next frame (its count line); anything else means the
   // count on the first line is too small.
-  std::size_t next = first + 2 + count;
+  std::size_t next = first + 2 + atomN;
   while (next < lines.size() && trim(lines[next]).empty()) ++next;
   std::uint64_t nextCount = 0;
   if (next < lines.size() && !parseUnsigned(lines[next], nextCount)) {

@@ -118,8 +118,12 @@ bool perceiveForFile(const std::vector<Atom>& atoms, const std::string& file,
 // Bonds to (a < b), sorted, duplicates merged (the highest order wins).
 void normalizeBonds(std::vector<Bond>& bonds);
 
-// True when the data starts with the gzip magic bytes.
-bool isGzip(std::string_view data);
+// True when the data starts with the gzip magic bytes. Inline, not in gunzip.cpp: the web build
+// has no zlib (runtime/web/no_gunzip.cpp) and still tells gzip data apart.
+inline bool isGzip(std::string_view data) {
+  return data.size() >= 2 && static_cast<unsigned char>(data[0]) == 0x1f &&
+         static_cast<unsigned char>(data[1]) == 0x8b;
+}
 
 // Inflates gzip data (one or more members) into out; at most limit bytes. Returns "" or what is
 // wrong ("gzip data is corrupt ...; ..."), and then out is empty.
