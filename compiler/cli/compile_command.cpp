@@ -117,6 +117,7 @@ struct Session {
   const std::string& profileFile;
   const budget::Profile& profile;
   variants::ProgramBuilder& builder;
+  report::CostMemo& costs;
   int jobs;
 };
 
@@ -142,8 +143,9 @@ int compileOne(const CompileJob& job, const Session& session, std::ostream& out,
         << "with this JCF); " << job.output << " not written\n";
     return 1;
   }
-  report::BudgetReport budgetReport = report::buildReport(
-      *loaded.config, name, compiled, session.profile, session.builder, session.jobs);
+  report::BudgetReport budgetReport =
+      report::buildReport(*loaded.config, name, compiled, session.profile, session.builder,
+                          session.costs, session.jobs);
   std::vector<std::uint8_t> bytes = bundle::writeBundle(compiled.bundle);
   if (!session.options.quiet) printPlan(job, compiled, bytes.size(), out);
   if (session.options.verbose) printOrigins(compiled, out);
@@ -240,7 +242,8 @@ int runCompile(const CompileOptions& options, std::ostream& out, std::ostream& e
   std::unique_ptr<cache::VariantCache> cache = openCache(options, out);
   // One builder for every config: its memo and the disk cache serve them all.
   variants::ProgramBuilder builder(cache.get());
-  const Session session{options, profileFile, profile.profile(), builder, jobs};
+  report::CostMemo costs;
+  const Session session{options, profileFile, profile.profile(), builder, costs, jobs};
   int status = 0;
   for (const CompileJob& job : planned.jobs)
     status = std::max(status, compileOne(job, session, out, err));

@@ -72,7 +72,7 @@ std::string fixMessage(const OverLine& over, const std::vector<Candidate>& candi
 
 ProgramRow rowOf(const pipeline::CompiledProgram& p, const pipeline::CompileOutput& compiled,
                  const budget::ProgramCost& cost, const budget::Profile& profile,
-                 variants::ProgramBuilder& builder) {
+                 variants::ProgramBuilder& builder, CostMemo& costs) {
   ProgramRow row;
   row.program = p.name;
   for (const auto& pass : compiled.bundle.passes)
@@ -83,7 +83,7 @@ ProgramRow rowOf(const pipeline::CompiledProgram& p, const pipeline::CompileOutp
   if (const auto* request = requestFor(compiled, p.name)) {
     auto baseline = builder.buildUnspecialized(*request);
     if (baseline.ok()) {
-      budget::StageCost fs = budget::analyzeStage(baseline.value.fragment, budget::Stage::Fragment);
+      budget::StageCost fs = costs.stage(baseline.value.fragment, budget::Stage::Fragment);
       if (fs.longestPath) {
         row.unspecializedFragmentCycles = longestCycles(fs, profile.throughput);
         row.unspecializedArithmetic = fs.longestPath->arithmetic();
@@ -108,21 +108,22 @@ BudgetReport buildReport(const Config& config, const std::string& configName,
                          const pipeline::CompileOutput& compiled, const budget::Profile& profile,
                          int jobs) {
   variants::ProgramBuilder builder;
-  return buildReport(config, configName, compiled, profile, builder, jobs);
+  CostMemo costs;
+  return buildReport(config, configName, compiled, profile, builder, costs, jobs);
 }
 
 BudgetReport buildReport(const Config& config, const std::string& configName,
                          const pipeline::CompileOutput& compiled, const budget::Profile& profile,
-                         variants::ProgramBuilder& builder, int jobs) {
+                         variants::ProgramBuilder& builder, CostMemo& memo, int jobs) {
   BudgetReport report;
   report.config = configName;
   report.profile = profile.name;
   report.throughput = profile.throughput;
-  auto costs = costsOf(compiled);
+  auto costs = costsOf(compiled, memo);
   report.programs.resize(compiled.programs.size());
   pipeline::runIndexed(compiled.programs.size(), jobs, [&](std::size_t i) {
     const auto& p = compiled.programs[i];
-    report.programs[i] = rowOf(p, compiled, costs.at(p.name), profile, builder);
+    report.programs[i] = rowOf(p, compiled, costs.at(p.name), profile, builder, memo);
   });
   report.frame = budget::frameCost(compiled.bundle, costs, profile);
   report.frameVerdict = budget::checkFrame(configName, report.frame, profile);
@@ -130,7 +131,7 @@ BudgetReport buildReport(const Config& config, const std::string& configName,
   const std::vector<OverLine> over = overLines(report, compiled);
   std::vector<std::vector<Candidate>> candidates;
   for (const OverLine& o : over) candidates.push_back(candidateFixes(config, o.scope));
-  FixTrials trials(configName, profile, builder);
+  FixTrials trials(configName, profile, builder, memo);
   trials.prepare(candidates, jobs);
   for (std::size_t i = 0; i < over.size(); ++i)
     report.overMessages.push_back(fixMessage(over[i], candidates[i], trials, profile));

@@ -13,6 +13,7 @@
 #include "jcf/budget/verdict.h"
 #include "jcf/model.h"
 #include "pipeline/compile_config.h"
+#include "report/program_costs.h"
 
 namespace jcf::report {
 
@@ -43,10 +44,11 @@ struct BudgetReport {
 // Costs every program of `compiled` (and its unspecialized baseline), checks the profile, and
 // for each OVER tries the JCF changes that would fix it, measuring each by recompiling. Works on
 // up to `jobs` threads; the report is the same for every `jobs`. The baselines and the fix
-// trials are built with `builder` (the compile's own, so that its memo and disk cache serve).
+// trials are built with `builder` (the compile's own, so that its memo and disk cache serve)
+// and costed through `costs` (shared by every config of one jcfc call).
 BudgetReport buildReport(const Config& config, const std::string& configName,
                          const pipeline::CompileOutput& compiled, const budget::Profile& profile,
-                         variants::ProgramBuilder& builder, int jobs = 1);
+                         variants::ProgramBuilder& builder, CostMemo& costs, int jobs = 1);
 BudgetReport buildReport(const Config& config, const std::string& configName,
                          const pipeline::CompileOutput& compiled, const budget::Profile& profile,
                          int jobs = 1);

@@ -11,8 +11,8 @@
 namespace jcf::report {
 
 FixTrials::FixTrials(std::string configName, const budget::Profile& profile,
-                     variants::ProgramBuilder& builder)
-    : configName_(std::move(configName)), profile_(profile), builder_(builder) {}
+                     variants::ProgramBuilder& builder, CostMemo& costs)
+    : configName_(std::move(configName)), profile_(profile), builder_(builder), costs_(costs) {}
 
 FixTrials::Trial FixTrials::compile(const Candidate& candidate) {
   Trial trial;
@@ -20,7 +20,7 @@ FixTrials::Trial FixTrials::compile(const Candidate& candidate) {
       pipeline::compileConfig(candidate.changed, "", configName_, builder_);
   if (compiled.ok()) {
     trial.compiled = true;
-    trial.costs = costsOf(compiled);
+    trial.costs = costsOf(compiled, costs_);
     trial.bundle = std::move(compiled.bundle);
   }
   return trial;

@@ -12,15 +12,17 @@
 #include "jcf/budget/profile.h"
 #include "jcf/bundle/bundle.h"
 #include "report/fix_suggestions.h"
+#include "report/program_costs.h"
 #include "variants/program_builder.h"
 
 namespace jcf::report {
 
 class FixTrials {
  public:
-  // Trials compile with `builder`: a trial rebuilds only the programs it changes.
+  // Trials compile with `builder` (a trial rebuilds only the programs it changes) and are
+  // costed through `costs` (a trial's unchanged programs are not analyzed again).
   FixTrials(std::string configName, const budget::Profile& profile,
-            variants::ProgramBuilder& builder);
+            variants::ProgramBuilder& builder, CostMemo& costs);
 
   // Compiles every candidate not yet tried, on up to `jobs` threads, so that measure() only
   // looks results up. Optional: measure() compiles a candidate it has not seen.
@@ -44,6 +46,7 @@ class FixTrials {
   std::string configName_;
   const budget::Profile& profile_;
   variants::ProgramBuilder& builder_;
+  CostMemo& costs_;
   std::map<std::string, Trial> trials_;  // by candidate description, unique within a report
 };
 
