@@ -10,7 +10,7 @@ add_library(jcf_bundle STATIC
   src/sha256.cpp
   src/validate.cpp
   src/write.cpp)
-target_include_directories(jcf_bundle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(jcf_bundle PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_features(jcf_bundle PUBLIC cxx_std_20)
 # The version-refusal message names the jcfc that writes this runtime's format version.
 target_compile_definitions(jcf_bundle PRIVATE JCF_VERSION="${PROJECT_VERSION}")

@@ -1,6 +1,14 @@
 # find_package(jcfc): the imported executable jcf::jcfc and jcf_add_bundle(), which compiles a
-# JCF into a bundle at build time (docs/cmake.md).
+# JCF into a bundle at build time, and jcf::runtime, which renders it (docs/cmake.md).
 include(${CMAKE_CURRENT_LIST_DIR}/jcfcTargets.cmake)
+
+# jcf::runtime, the device runtime an app links, and what its static libraries need.
+include(CMakeFindDependencyMacro)
+find_dependency(PkgConfig)
+pkg_check_modules(JCF_GLES REQUIRED IMPORTED_TARGET glesv2 egl)
+find_dependency(pugixml CONFIG)
+find_dependency(ZLIB)
+include(${CMAKE_CURRENT_LIST_DIR}/jcfRuntimeTargets.cmake)
 
 # jcf_add_bundle(<target> CONFIG <file.json> [OUTPUT <file.bundle>] [PROFILE <name|file.json>]
 #                [REPORTS <file.md|file.json>...] [JOBS <n>])

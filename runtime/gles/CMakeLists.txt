@@ -9,7 +9,7 @@ add_library(jcf_gles_core STATIC
   program_builder.cpp
   program_cache.cpp
 )
-target_include_directories(jcf_gles_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(jcf_gles_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(jcf_gles_core PRIVATE jcf_fileio)
 target_compile_features(jcf_gles_core PUBLIC cxx_std_20)
 if(COMMAND jcf_project_warnings)

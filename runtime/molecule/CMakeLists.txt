@@ -55,7 +55,7 @@ add_library(jcf_molecule STATIC
   src/read_structure.cpp
   src/read_xyz.cpp
   ${JCF_MOLECULE_PLATFORM_SOURCES})
-target_include_directories(jcf_molecule PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(jcf_molecule PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                 ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # SYSTEM: gemmi's headers are not held to our warning flags.

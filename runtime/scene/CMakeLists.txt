@@ -1,5 +1,5 @@
 # jcf_scene: a molecule -> the renderer's scene (what molrender and the web page draw).
 add_library(jcf_scene STATIC molecule_scene.cpp)
-target_include_directories(jcf_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(jcf_scene PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(jcf_scene PUBLIC jcf_molecule jcf_render)
 jcf_project_warnings(jcf_scene)

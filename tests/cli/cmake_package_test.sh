@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The CMake package as a build system uses it: install jcfc, find_package(jcfc) from a consumer
-# project, compile a JCF at build time; nothing is redone when nothing changed, an edited JCF
-# is recompiled, an over-budget JCF fails the build with jcfc's message.
+# The CMake package as a build system uses it: install jcfc and the runtime, find_package(jcfc)
+# from a consumer project, compile a JCF at build time and render it with jcf::runtime; nothing
+# is redone when nothing changed, an edited JCF is recompiled, an over-budget JCF fails the
+# build with jcfc's message.
 set -u
 build=$1 root=$2
 source "$(dirname "$0")/test_lib.sh"
@@ -11,7 +12,9 @@ check "cmake --install puts jcfc, its profiles and the package in the prefix" \
   "[[ -x '$work/prefix/bin/jcfc' && -f '$work/prefix/share/jcf-render/budgets/low-end.json' \
      && -f '$work/prefix/lib/cmake/jcfc/jcfcConfig.cmake' ]]"
 cp "$root/configs/education.json" "$work/education.json"
-cmake -S "$root/tests/cmake_package" -B "$work/consumer" -G Ninja \
+# The app builds with the compiler the package was built with (a sanitized package is clang's).
+compiler=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")
+cmake -S "$root/tests/cmake_package" -B "$work/consumer" -G Ninja -DCMAKE_CXX_COMPILER="$compiler" \
   -DCMAKE_PREFIX_PATH="$work/prefix" -DSTYLE_CONFIG="$work/education.json" >"$work/configure.txt" 2>&1
 check "a consumer project finds the package" "grep -q 'style bundle: .*styles/style.bundle' '$work/configure.txt'"
 cmake --build "$work/consumer" >"$work/build1.txt" 2>&1
@@ -20,6 +23,12 @@ check "the build compiles the JCF into bundles and a report" \
      && -f '$work/consumer/style.md' ]]"
 check "the bundle is the one jcfc compile writes" \
   "cmp -s '$work/consumer/styles/style.bundle' '$root/generated/education.bundle'"
+c60=/usr/share/avogadro2/molecules/fullerenes/C60-buckminsterfullerene.cml
+"$work/consumer/render_style" "$work/consumer/styles/style.bundle" "$c60" >"$work/render.txt" 2>&1
+check "the app renders the bundle with the installed runtime (jcf::runtime)" \
+  "[[ $? -eq 0 ]] && grep -Eq 'rendered [0-9]{3,} of' '$work/render.txt'"
+check "the runtime's headers are installed" \
+  "[[ -f '$work/prefix/include/jcf/render/renderer.h' && -f '$work/prefix/include/jcf/bundle/codec.h' ]]"
 cmake --build "$work/consumer" >"$work/build2.txt" 2>&1
 check "nothing changed: nothing is rebuilt" "grep -q 'no work to do' '$work/build2.txt'"
 sed -i 's/"steps": 4/"steps": 5/' "$work/education.json"
