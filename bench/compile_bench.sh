@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Whole-config compile time, as a build system pays it: one jcfc process per compile (cold: no
-# state survives between processes), for the four paper configs and the costliest config the
-# limits allow (bench/configs/max_everything.json: over budget, so every suggested fix is
-# measured), at -j 1 and -j N (N = the cores), interleaved in every round so that machine noise
-# hits them alike. Writes bench/results/compile.json: medians of wall and user CPU seconds and
-# the -j 1 / -j N wall ratio.
+# Whole-config compile time, as a build system pays it: one jcfc process per compile, for the
+# four paper configs and the costliest config the limits allow (bench/configs/max_everything.json:
+# over budget, so every suggested fix is measured). Cold (--no-cache) at -j 1 and -j N (N = the
+# cores), and warm (nothing changed: every program in the variant cache) at -j N, interleaved in
+# every round so that machine noise hits them alike. Writes bench/results/compile.json: medians
+# of wall and user CPU seconds, the -j 1 / -j N wall ratio and warm / cold.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 jcfc=${JCFC:-$root/build/bin/jcfc}
@@ -16,15 +16,19 @@ trap 'rm -rf "$work"' EXIT
 configs=(advertisement education scientific future max_everything)
 path() { [[ $1 == max_everything ]] && echo "$root/bench/configs/$1.json" || echo "$root/configs/$1.json"; }
 
+for c in "${configs[@]}"; do  # fill the cache for the warm runs
+  "$jcfc" compile "$(path "$c")" -o "$work/$c.bundle" --cache-dir "$work/cache" --quiet >/dev/null 2>&1 || true
+done
 declare -A wall user
 for ((r = 0; r < rounds; r++)); do
   for c in "${configs[@]}"; do
-    for j in 1 "$jobs"; do
+    for run in 1 "$jobs" warm; do
+      if [[ $run == warm ]]; then cache=(--cache-dir "$work/cache" -j "$jobs"); else cache=(--no-cache -j "$run"); fi
       /usr/bin/time -f "%e %U" -o "$work/t" "$jcfc" compile "$(path "$c")" -o "$work/$c.bundle" \
-        -j "$j" --quiet >/dev/null 2>&1 || true
+        "${cache[@]}" --quiet >/dev/null 2>&1 || true
       read -r w u < <(tail -n 1 "$work/t")  # after "Command exited with non-zero status"
-      wall[$c.$j]+="$w "
-      user[$c.$j]+="$u "
+      wall[$c.$run]+="$w "
+      user[$c.$run]+="$u "
     done
   done
 done
@@ -36,12 +40,13 @@ median() { tr ' ' '\n' <<<"$1" | sed '/^$/d' | sort -g | awk '{v[NR] = $1} END {
   echo "  \"configs\": {"
   n=0
   for c in "${configs[@]}"; do
-    w1=$(median "${wall[$c.1]}") wn=$(median "${wall[$c.$jobs]}")
+    w1=$(median "${wall[$c.1]}") wn=$(median "${wall[$c.$jobs]}") ww=$(median "${wall[$c.warm]}")
     u1=$(median "${user[$c.1]}") un=$(median "${user[$c.$jobs]}")
     ratio=$(awk -v a="$w1" -v b="$wn" 'BEGIN {printf "%.2f", (b > 0) ? a / b : 0}')
+    warm=$(awk -v a="$ww" -v b="$wn" 'BEGIN {printf "%.3f", (b > 0) ? a / b : 0}')
     n=$((n + 1))
     sep=$([[ $n -lt ${#configs[@]} ]] && echo "," || true)
-    echo "    \"$c\": {\"wall_j1_s\": $w1, \"wall_jN_s\": $wn, \"user_j1_s\": $u1, \"user_jN_s\": $un, \"speedup_jN\": $ratio}$sep"
+    echo "    \"$c\": {\"wall_j1_s\": $w1, \"wall_jN_s\": $wn, \"user_j1_s\": $u1, \"user_jN_s\": $un, \"speedup_jN\": $ratio, \"wall_warm_s\": $ww, \"warm_over_cold\": $warm}$sep"
   done
   echo "  }"
   echo "}"
