@@ -58,3 +58,39 @@ function(jcf_add_bundle target)
   add_custom_target(${target} ALL DEPENDS ${ARG_OUTPUT})
   set_target_properties(${target} PROPERTIES JCF_BUNDLE ${ARG_OUTPUT})
 endfunction()
+
+# jcf_add_bundles(<target> CONFIGS <file.json>... [OUTPUT_DIR <dir>] [PROFILE <name|file.json>]
+#                 [JOBS <n>])
+#
+# One jcf_add_bundle() edge per config, so that Ninja compiles them in parallel and an edited
+# JCF rebuilds only its own bundle (unchanged programs come from jcfc's variant cache), and one
+# target <target> that depends on all of them. Bundles are <dir>/<config stem>.bundle (default
+# ${CMAKE_CURRENT_BINARY_DIR}); the target property JCF_BUNDLES lists them.
+function(jcf_add_bundles target)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "OUTPUT_DIR;PROFILE;JOBS" "CONFIGS")
+  if(ARG_UNPARSED_ARGUMENTS OR NOT ARG_CONFIGS)
+    message(FATAL_ERROR "jcf_add_bundles(${target} CONFIGS <file.json>...): "
+                        "unknown arguments '${ARG_UNPARSED_ARGUMENTS}' or no CONFIGS")
+  endif()
+  if(NOT ARG_OUTPUT_DIR)
+    set(ARG_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
+  set(options "")
+  foreach(option PROFILE JOBS)
+    if(ARG_${option})
+      list(APPEND options ${option} ${ARG_${option}})
+    endif()
+  endforeach()
+  set(bundles "")
+  set(edges "")
+  foreach(config IN LISTS ARG_CONFIGS)
+    cmake_path(GET config STEM stem)
+    set(edge ${target}.${stem})
+    jcf_add_bundle(${edge} CONFIG ${config} OUTPUT ${ARG_OUTPUT_DIR}/${stem}.bundle ${options})
+    get_target_property(bundle ${edge} JCF_BUNDLE)
+    list(APPEND bundles ${bundle})
+    list(APPEND edges ${edge})
+  endforeach()
+  add_custom_target(${target} ALL DEPENDS ${edges})
+  set_target_properties(${target} PROPERTIES JCF_BUNDLES "${bundles}")
+endfunction()

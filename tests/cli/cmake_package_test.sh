@@ -12,10 +12,12 @@ check "cmake --install puts jcfc, its profiles and the package in the prefix" \
   "[[ -x '$work/prefix/bin/jcfc' && -f '$work/prefix/share/jcf-render/budgets/low-end.json' \
      && -f '$work/prefix/lib/cmake/jcfc/jcfcConfig.cmake' ]]"
 cp "$root/configs/education.json" "$work/education.json"
+cp "$root/configs/future.json" "$root/configs/scientific.json" "$work/"
 # The app builds with the compiler the package was built with (a sanitized package is clang's).
 compiler=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")
 cmake -S "$root/tests/cmake_package" -B "$work/consumer" -G Ninja -DCMAKE_CXX_COMPILER="$compiler" \
-  -DCMAKE_PREFIX_PATH="$work/prefix" -DSTYLE_CONFIG="$work/education.json" >"$work/configure.txt" 2>&1
+  -DCMAKE_PREFIX_PATH="$work/prefix" -DSTYLE_CONFIG="$work/education.json" \
+  -DEXTRA_CONFIGS="$work/future.json;$work/scientific.json" >"$work/configure.txt" 2>&1
 check "a consumer project finds the package" "grep -q 'style bundle: .*styles/style.bundle' '$work/configure.txt'"
 cmake --build "$work/consumer" >"$work/build1.txt" 2>&1
 check "the build compiles the JCF into bundles and a report" \
@@ -23,6 +25,9 @@ check "the build compiles the JCF into bundles and a report" \
      && -f '$work/consumer/style.md' ]]"
 check "the bundle is the one jcfc compile writes" \
   "cmp -s '$work/consumer/styles/style.bundle' '$root/generated/education.bundle'"
+check "jcf_add_bundles compiles each config on its own edge" \
+  "cmp -s '$work/consumer/all/future.bundle' '$root/generated/future.bundle' \
+   && cmp -s '$work/consumer/all/scientific.bundle' '$root/generated/scientific.bundle'"
 c60=/usr/share/avogadro2/molecules/fullerenes/C60-buckminsterfullerene.cml
 "$work/consumer/render_style" "$work/consumer/styles/style.bundle" "$c60" >"$work/render.txt" 2>&1
 check "the app renders the bundle with the installed runtime (jcf::runtime)" \
@@ -35,6 +40,10 @@ sed -i 's/"steps": 4/"steps": 5/' "$work/education.json"
 cmake --build "$work/consumer" >"$work/build3.txt" 2>&1
 check "an edited JCF is recompiled" \
   "[[ $? -eq 0 ]] && ! cmp -s '$work/consumer/styles/style.bundle' '$root/generated/education.bundle'"
+touch "$work/future.json"
+cmake --build "$work/consumer" >"$work/build5.txt" 2>&1
+check "a touched config rebuilds only its own bundle" \
+  "grep -q 'future.json ->' '$work/build5.txt' && ! grep -q 'scientific.json ->' '$work/build5.txt'"
 cp "$root/tests/cli/over_budget.json" "$work/education.json"
 cmake --build "$work/consumer" >"$work/build4.txt" 2>&1
 check "an over-budget JCF fails the build with jcfc's message" \

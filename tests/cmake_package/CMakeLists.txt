@@ -5,6 +5,7 @@ project(jcf_consumer LANGUAGES CXX)
 find_package(jcfc 0.1 REQUIRED)
 jcf_add_bundle(style CONFIG ${STYLE_CONFIG} OUTPUT styles/style.bundle REPORTS style.md JOBS 2)
 jcf_add_bundle(phone CONFIG ${STYLE_CONFIG} OUTPUT styles/phone.bundle PROFILE low-end)
+jcf_add_bundles(all_styles CONFIGS ${EXTRA_CONFIGS} OUTPUT_DIR all JOBS 1)
 get_target_property(bundle style JCF_BUNDLE)
 message(STATUS "style bundle: ${bundle}")
 
