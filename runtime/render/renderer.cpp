@@ -420,6 +420,9 @@ void Renderer::bindInputs(const bundle::Pass& pass, const Program& program, bool
 
 std::string Renderer::render(const Scene& scene, bool timePasses) {
   timings_.clear();
+  // Earlier frames may still be queued (the driver runs behind the calls): without waiting for
+  // them the first timed pass would absorb their work.
+  if (timePasses) glFinish();
   atomCount_ = scene.atoms.size();
   connectorCount_ = scene.connectors.size();
   glBindBuffer(GL_ARRAY_BUFFER, atomInstances_);

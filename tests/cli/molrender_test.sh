@@ -13,6 +13,16 @@ check "writes a PNG" "[[ \$(head -c 8 '$work/c60.png' | od -An -tx1 | tr -d ' \n
 check "reports atoms and bonds" "grep -q '60 atoms, 90 bonds' '$work/out.txt'"
 check "--stats prints per-pass times" "grep -q 'pass atom.hull' '$work/out.txt' && grep -q 'frame time' '$work/out.txt'"
 
+# The timed frame's passes add up to about one frame, not to the frames still queued before it
+# (the first pass took 9x the frame time over 10 frames when nothing waited for them). The bound
+# is loose against noise: with the bug the sum is about the number of frames times a frame.
+"$molrender" --bundle "$root/generated/scientific.bundle" --molecule "$c60" -o "$work/t.png" \
+  --size 512x512 --frames 12 --stats >"$work/timed.txt" 2>&1
+check "--stats pass times sum to at most 2.5 frame times over --frames 12" "awk '
+  /^  pass / { sum += \$(NF - 1) }
+  /frame time/ { frame = \$3 }
+  END { printf \"passes %.1f ms, frame %.1f ms\\n\", sum, frame; exit !(frame > 0 && sum <= 2.5 * frame) }' '$work/timed.txt'"
+
 "$molrender" --bundle "$root/generated/education.bundle" --molecule /nonexistent.xyz -o "$work/x.png" >/dev/null 2>"$work/e1.txt"
 check "missing molecule exits 1" "[[ $? -eq 1 ]] && [[ ! -e '$work/x.png' ]]"
 head -c 100 "$root/generated/education.bundle" >"$work/bad.bundle"
