@@ -1,5 +1,5 @@
 add_library(jcf_cli STATIC cli_args.cpp check_command.cpp compile_command.cpp compile_jobs.cpp
-                           inspect_command.cpp bundle_json.cpp)
+                           compile_setup.cpp compile_step.cpp inspect_command.cpp bundle_json.cpp)
 target_include_directories(jcf_cli PUBLIC ${PROJECT_SOURCE_DIR}/compiler)
 target_link_libraries(jcf_cli PUBLIC jcf_model jcf_pipeline jcf_bundle jcf_report jcf_fileio jcf_variant_cache)
 target_compile_definitions(jcf_cli PRIVATE JCF_PROFILE_DIR="${PROJECT_SOURCE_DIR}/configs/budgets"

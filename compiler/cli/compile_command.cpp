@@ -3,24 +3,16 @@
 #include <algorithm>
 #include <filesystem>
 #include <memory>
-#include <optional>
 #include <ostream>
 #include <span>
-#include <thread>
 
-#include "cache/cache_location.h"
-#include "cache/variant_cache.h"
 #include "cli/compile_jobs.h"
+#include "cli/compile_setup.h"
+#include "cli/compile_step.h"
 #include "jcf/budget/profile.h"
-#include "jcf/bundle/checksum.h"
-#include "jcf/bundle/codec.h"
 #include "jcf/fileio/atomic_write.h"
-#include "jcf/fileio/read_file.h"
-#include "jcf/spirv/versions.hpp"
-#include "jcf/validate.h"
 #include "pipeline/compile_config.h"
 #include "report/budget_report.h"
-#include "shaders/embedded_shaders.h"
 
 namespace jcf::cli {
 namespace {
@@ -32,34 +24,6 @@ bool writeOutput(const std::string& path, const std::vector<std::uint8_t>& bytes
     return false;
   }
   return true;
-}
-
-#ifndef JCF_VERSION
-#define JCF_VERSION "0.0.0"
-#endif
-
-#ifndef JCF_PROFILE_DIR
-#define JCF_PROFILE_DIR "configs/budgets"
-#endif
-
-// NAME -> configs/budgets/NAME.json (next to the working directory, else the source tree);
-// anything with a slash or ending in .json is a path.
-std::string profilePath(const std::string& profile) {
-  bool isPath = profile.find('/') != std::string::npos ||
-                (profile.size() > 5 && profile.compare(profile.size() - 5, 5, ".json") == 0);
-  if (isPath) return profile;
-  std::string local = "configs/budgets/" + profile + ".json";
-  if (std::filesystem::exists(local)) return local;
-  // An installed jcfc (bin/jcfc) finds the profiles installed beside it in
-  // share/jcf-render/budgets; a build-tree jcfc finds them in the source tree.
-  std::error_code error;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (!error) {
-    const std::filesystem::path installed =
-        exe.parent_path().parent_path() / "share/jcf-render/budgets" / (profile + ".json");
-    if (std::filesystem::exists(installed, error)) return installed.string();
-  }
-  return std::string(JCF_PROFILE_DIR) + "/" + profile + ".json";
 }
 
 bool writeReports(const CompileJob& job, const report::BudgetReport& r,
@@ -115,38 +79,27 @@ void printOrigins(const pipeline::CompileOutput& compiled, std::ostream& out) {
 struct Session {
   const CompileOptions& options;
   const std::string& profileFile;
-  const budget::Profile& profile;
-  variants::ProgramBuilder& builder;
-  int jobs;
+  const CompileContext& context;
 };
 
-// One config: load -> compile -> budget -> write. Returns 0 when its bundle is written.
+// One config: load -> compile -> budget (compile_step.cpp), then write. Returns 0 when its
+// bundle is written.
 int compileOne(const CompileJob& job, const Session& session, std::ostream& out,
                std::ostream& err) {
-  std::string text;
-  if (std::string e = fileio::readFileLimited(job.config, kMaxDocumentBytes, text); !e.empty()) {
-    err << job.config << ":1:1: error: " << e << "\n";
-    return 1;
-  }
-  LoadResult loaded = loadConfigText(text, job.config);
-  err << formatText(loaded.diagnostics);
-  if (!loaded.config) return 1;
-  const std::vector<std::string> inputs{job.config, session.profileFile};
-
-  std::string name = std::filesystem::path(job.config).filename().string();
-  pipeline::CompileOutput compiled =
-      pipeline::compileConfig(*loaded.config, text, name, session.builder, session.jobs);
-  if (!compiled.ok()) {
-    err << spirv::formatDiagnostics(compiled.diagnostics);
+  CompileStep step = compileFile(job.config, session.context);
+  err << formatText(step.diagnostics);
+  if (!step.config) return 1;
+  if (!step.compiled->ok()) {
+    err << spirv::formatDiagnostics(step.compiled->diagnostics);
     err << job.config << ": error: compilation failed (a compiler bug: please report it "
         << "with this JCF); " << job.output << " not written\n";
     return 1;
   }
-  report::BudgetReport budgetReport = report::buildReport(
-      *loaded.config, name, compiled, session.profile, session.builder, session.jobs);
-  std::vector<std::uint8_t> bytes = bundle::writeBundle(compiled.bundle);
-  if (!session.options.quiet) printPlan(job, compiled, bytes.size(), out);
-  if (session.options.verbose) printOrigins(compiled, out);
+  const std::vector<std::string> inputs{job.config, session.profileFile};
+  const report::BudgetReport& budgetReport = *step.report;
+  const std::vector<std::uint8_t>& bytes = step.bundleBytes;
+  if (!session.options.quiet) printPlan(job, *step.compiled, bytes.size(), out);
+  if (session.options.verbose) printOrigins(*step.compiled, out);
   out << report::renderText(budgetReport);
   if (!writeReports(job, budgetReport, inputs, err)) return 1;
   if (!budgetReport.pass()) {
@@ -160,49 +113,6 @@ int compileOne(const CompileJob& job, const Session& session, std::ostream& out,
   }
   if (!writeOutput(job.output, bytes, inputs, err)) return 1;
   return 0;
-}
-
-// The uber-shaders are compiled into jcfc, so the executable's identity covers them already;
-// their digest makes the dependency explicit (raw SHA-256 bytes: the identity is hashed).
-std::string shaderSourcesDigest() {
-  std::string all;
-  for (std::string_view path : shaders::shaderPaths()) {
-    all.append(path);
-    all.push_back('\0');
-    all.append(*shaders::findShaderSource(path));
-    all.push_back('\0');
-  }
-  const auto digest =
-      bundle::sha256(std::span(reinterpret_cast<const std::uint8_t*>(all.data()), all.size()));
-  return std::string(digest.begin(), digest.end());
-}
-
-std::unique_ptr<cache::VariantCache> openCache(const CompileOptions& options, std::ostream& out) {
-  if (options.noCache) return nullptr;
-  std::optional<std::filesystem::path> dir;
-  if (!options.cacheDir.empty())
-    dir = options.cacheDir;
-  else
-    dir = cache::defaultCacheDirectory();
-  auto identity = cache::compilerIdentity(
-      JCF_VERSION, spirv::libraryVersions() + "; shader_src " + shaderSourcesDigest());
-  if (!dir || !identity) {
-    if (options.verbose)
-      out << "variant cache: off (" << (dir ? "the executable cannot be examined" : "no HOME")
-          << ")\n";
-    return nullptr;
-  }
-  return std::make_unique<cache::VariantCache>(*dir, *identity, options.cacheMaxMegabytes << 20u);
-}
-
-void reportCache(const cache::VariantCache& cache, bool verbose, std::ostream& out,
-                 std::ostream& err) {
-  for (const std::string& w : cache.warnings()) err << "jcfc: warning: " << w << "\n";
-  if (!verbose) return;
-  const cache::CacheStats s = cache.stats();
-  out << "variant cache " << cache.directory().string() << ": " << s.hits << " read, " << s.misses
-      << " not there, " << s.stored << " stored, " << s.corrupt << " corrupt (rebuilt), "
-      << s.evicted << " evicted\n";
 }
 
 }  // namespace
@@ -234,13 +144,12 @@ int runCompile(const CompileOptions& options, std::ostream& out, std::ostream& e
     err << "jcfc: --profile " << options.profile << ": " << profile.error() << "\n";
     return 2;
   }
-  const int jobs = options.jobs > 0
-                       ? options.jobs
-                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::unique_ptr<cache::VariantCache> cache = openCache(options, out);
+  std::unique_ptr<cache::VariantCache> cache = openCache(
+      {options.cacheDir, options.noCache, options.cacheMaxMegabytes, options.verbose}, out);
   // One builder for every config: its memo and the disk cache serve them all.
   variants::ProgramBuilder builder(cache.get());
-  const Session session{options, profileFile, profile.profile(), builder, jobs};
+  const CompileContext context{profile.profile(), builder, threadCount(options.jobs)};
+  const Session session{options, profileFile, context};
   int status = 0;
   for (const CompileJob& job : planned.jobs)
     status = std::max(status, compileOne(job, session, out, err));

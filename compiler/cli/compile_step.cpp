@@ -1,0 +1,33 @@
+#include "cli/compile_step.h"
+
+#include <filesystem>
+
+#include "jcf/bundle/codec.h"
+#include "jcf/fileio/read_file.h"
+#include "jcf/json_document.h"
+#include "jcf/validate.h"
+
+namespace jcf::cli {
+
+CompileStep compileFile(const std::string& path, const CompileContext& context) {
+  CompileStep step;
+  if (std::string e = fileio::readFileLimited(path, kMaxDocumentBytes, step.text); !e.empty()) {
+    step.text.clear();
+    step.diagnostics.add({Severity::Error, path, {1, 1}, "", e, ""});
+    return step;
+  }
+  LoadResult loaded = loadConfigText(step.text, path);
+  step.diagnostics = std::move(loaded.diagnostics);
+  if (!loaded.config) return step;
+  step.config = std::move(loaded.config);
+  const std::string name = std::filesystem::path(path).filename().string();
+  step.compiled =
+      pipeline::compileConfig(*step.config, step.text, name, context.builder, context.jobs);
+  if (!step.compiled->ok()) return step;
+  step.report = report::buildReport(*step.config, name, *step.compiled, context.profile,
+                                    context.builder, context.jobs);
+  step.bundleBytes = bundle::writeBundle(step.compiled->bundle);
+  return step;
+}
+
+}  // namespace jcf::cli
