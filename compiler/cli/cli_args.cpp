@@ -23,6 +23,8 @@ Usage:
                [--cache-dir DIR | --no-cache] [--cache-size MB] [--verbose]
   jcfc compile CONFIG... -o DIR [options as above]
   jcfc inspect [--json] [--source PROGRAM] BUNDLE
+  jcfc serve CONFIG... [--molecule FILE]... [--port P] [--profile NAME|FILE] [--web-root DIR]
+             [-j N] [--cache-dir DIR | --no-cache] [--cache-size MB]
   jcfc --help | help
   jcfc --version
 
@@ -64,6 +66,20 @@ Commands:
             --json                 the same as JSON (passes, programs with both stages'
                                    source, targets, camera, lights; see docs/bundle.md)
             --source PROGRAM       print one program's GLSL ES 3.00 vertex and fragment source
+
+  serve     A live preview on http://127.0.0.1:P/ (127.0.0.1 only; --host is refused): the
+            page draws each CONFIG's bundle on the molecules (WebGL 2, the web build of the
+            runtime), with the budget table and the browser's frame time. Each save of a
+            CONFIG recompiles it (only the programs it changed: the variant cache) and pushes
+            the bundle, budget and diagnostics to the page; a CONFIG with errors shows them
+            with their lines and the last good bundle keeps drawing. Over budget is previewed
+            and marked OVER. Serves only the page, the bundles and the molecules named here
+            (docs/compiler.md "Live preview: jcfc serve"). Runs until Ctrl-C.
+            --molecule FILE        a molecule to draw (repeatable; .xyz .mol .sdf .pdb .cif ...)
+            --port P               the port (default 8000; 0: any free one, printed)
+            --web-root DIR         the web build's page (default build-web/web, from
+                                   scripts/build-web, here or in jcfc's source tree)
+            --profile, -j, --cache-dir, --no-cache, --cache-size   as for compile
 
 Exit status:
   0  success: every file is valid (warnings allowed); compile: the bundle is written
@@ -204,6 +220,78 @@ ArgsResult parseArgs(const std::vector<std::string>& argv) {
         result.error = "--report " + report + ": the file name must end in .json or .md";
         return result;
       }
+  } else if (command == "serve") {
+    args.command = Command::Serve;
+    ServeOptions& serve = args.serve;
+    for (std::size_t i = 1; i < argv.size(); ++i) {
+      const std::string& a = argv[i];
+      const bool takesValue = a == "--molecule" || a == "--port" || a == "--profile" ||
+                              a == "--web-root" || a == "--host" || a == "--bind" ||
+                              a == "--cache-dir" || a == "--cache-size" || a == "-j" ||
+                              a == "--jobs";
+      if (takesValue && i + 1 == argv.size()) {
+        result.error = a + " needs a value";
+        return result;
+      }
+      if (a == "--molecule") {
+        serve.molecules.push_back(argv[++i]);
+      } else if (a == "--port") {
+        const std::string& value = argv[++i];
+        if (value.empty() || value.size() > 5 ||
+            value.find_first_not_of("0123456789") != std::string::npos ||
+            std::stoi(value) > 65535) {
+          result.error = "--port takes 0 (any free port) to 65535, got '" + value + "'";
+          return result;
+        }
+        serve.port = std::stoi(value);
+      } else if (a == "--profile") {
+        serve.profile = argv[++i];
+      } else if (a == "--web-root") {
+        serve.webRoot = argv[++i];
+      } else if (a == "--host" || a == "--bind" || a.rfind("--host=", 0) == 0 ||
+                 a.rfind("--bind=", 0) == 0) {
+        const std::string value =
+            a.find('=') != std::string::npos ? a.substr(a.find('=') + 1) : argv[++i];
+        if (value != "127.0.0.1" && value != "localhost") {
+          result.error = "jcfc serve binds 127.0.0.1 only, refusing " + a.substr(0, 6) + " " +
+                         value +
+                         ": the preview hands your files to whoever can connect. From another "
+                         "machine, forward the port (ssh -L 8000:127.0.0.1:8000 HOST)";
+          return result;
+        }
+      } else if (a == "--no-cache") {
+        serve.cache.disabled = true;
+      } else if (a == "--cache-dir") {
+        serve.cache.directory = argv[++i];
+      } else if (a == "--cache-size") {
+        const std::string& value = argv[++i];
+        if (!parseMegabytes(value, serve.cache.maxMegabytes)) {
+          result.error = "--cache-size takes megabytes from 1 to " +
+                         std::to_string(kMaxCacheMegabytes) + ", got '" + value + "'";
+          return result;
+        }
+      } else if (a == "-j" || a == "--jobs") {
+        const std::string& value = argv[++i];
+        if (!parseJobs(value, serve.jobs)) {
+          result.error = "-j takes a number of threads from 1 to " + std::to_string(kMaxJobs) +
+                         ", got '" + value + "'";
+          return result;
+        }
+      } else if (a.size() > 1 && a[0] == '-') {
+        result.error = "unknown option '" + a + "' for serve";
+        return result;
+      } else {
+        serve.configs.push_back(a);
+      }
+    }
+    if (serve.configs.empty()) {
+      result.error = "serve needs at least one CONFIG";
+      return result;
+    }
+    if (serve.cache.disabled && !serve.cache.directory.empty()) {
+      result.error = "--no-cache and --cache-dir contradict each other: give one";
+      return result;
+    }
   } else if (command == "inspect") {
     args.command = Command::Inspect;
     for (std::size_t i = 1; i < argv.size(); ++i) {

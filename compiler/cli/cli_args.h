@@ -7,10 +7,11 @@
 
 #include "cli/compile_command.h"
 #include "cli/inspect_command.h"
+#include "cli/serve_command.h"
 
 namespace jcf::cli {
 
-enum class Command { Help, Version, Check, Compile, Inspect };
+enum class Command { Help, Version, Check, Compile, Inspect, Serve };
 
 struct CheckOptions {
   std::vector<std::string> files;
@@ -24,6 +25,7 @@ struct Args {
   CheckOptions check;
   CompileOptions compile;
   InspectOptions inspect;
+  ServeOptions serve;
 };
 
 struct ArgsResult {

@@ -36,6 +36,8 @@ int run(int argc, char** argv) {
       return jcf::cli::runCompile(parsed.args->compile, std::cout, std::cerr);
     case jcf::cli::Command::Inspect:
       return jcf::cli::runInspect(parsed.args->inspect, std::cout, std::cerr);
+    case jcf::cli::Command::Serve:
+      return jcf::cli::runServe(parsed.args->serve, std::cout, std::cerr);
   }
   return 2;
 }
