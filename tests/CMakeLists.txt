@@ -26,6 +26,11 @@ add_test(NAME jcfc_compile_cli
 add_test(NAME jcfc_variant_cache
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/variant_cache_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
 
+# jcfc serve against curl: what it serves and what it refuses (docs/compiler.md "Live preview").
+add_test(NAME jcfc_serve_security
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_serve_security_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(jcfc_serve_security PROPERTIES TIMEOUT 300)
+
 add_test(NAME jcfc_budget_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_budget_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
 
