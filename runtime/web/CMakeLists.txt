@@ -12,6 +12,6 @@ target_link_options(jcf_web PRIVATE
   -sMODULARIZE=1 -sEXPORT_NAME=createJcfModule -sENVIRONMENT=web
   -sEXPORTED_FUNCTIONS=_malloc,_free
   -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,HEAPU8)
-foreach(page index.html app.js)
+foreach(page index.html app.js serve.html serve.js)
   configure_file(${page} ${CMAKE_BINARY_DIR}/web/${page} COPYONLY)
 endforeach()

@@ -4,7 +4,9 @@
 //
 // Query parameters: bundle=URL, molecule=URL (the first shown), styles=URL,URL,... and
 // molecules=URL,URL,... (the select lists; the 4 committed bundles by default), size=WxH.
-// window.jcf is the API the tests drive: ready, load, render, readPixels, orbit, info.
+// window.jcf is the API the tests drive: ready, load, render, readPixels, orbit, info, present,
+// lights, setLight, frameTime. Shift-drag moves the movable light chosen in #light (if the page
+// has one; else the first). A page without the #style select (serve.html) loads on its own.
 'use strict';
 
 (() => {
@@ -19,6 +21,7 @@
   const status = document.getElementById('status');
   const styleSelect = document.getElementById('style');
   const moleculeSelect = document.getElementById('molecule');
+  const lightSelect = document.getElementById('light');
   view.width = viewW;
   view.height = viewH;
 
@@ -89,6 +92,7 @@
           call('jcf_load_molecule', ['number', 'number', 'string'], [p, molecule.length, name]));
         if (error) throw new Error(error);
       }
+      if (bundle) listLights();
       const result = { ok: true, error: '', atoms: module._jcf_atoms(), bonds: module._jcf_bonds(),
                        warnings: call('jcf_warnings', [], []) };
       show(`${module._jcf_atoms()} atoms, ${module._jcf_bonds()} bonds; ` +
@@ -114,32 +118,111 @@
     return module.HEAPU8.slice(pointer, pointer + module._jcf_pixels_size());
   }
 
+  // The frame time: GPU time from EXT_disjoint_timer_query_webgl2 where the browser offers it,
+  // else CPU time around render() (which ends by reading the frame back, so it waits for the
+  // GPU). `method` says which.
+  const timing = { ms: NaN, method: 'cpu', gl: null, ext: null, pending: null };
+  function startTiming() {
+    if (!timing.gl) {
+      timing.gl = document.getElementById('jcf-gl').getContext('webgl2');
+      timing.ext = timing.gl && timing.gl.getExtension('EXT_disjoint_timer_query_webgl2');
+      if (timing.ext) timing.method = 'gpu';
+    }
+    const { gl, ext } = timing;
+    if (!ext) return null;
+    if (timing.pending) {
+      const q = timing.pending;
+      if (!gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE)) return null;
+      if (!gl.getParameter(ext.GPU_DISJOINT_EXT))
+        timing.ms = gl.getQueryParameter(q, gl.QUERY_RESULT) / 1e6;
+      gl.deleteQuery(q);
+      timing.pending = null;
+    }
+    const query = gl.createQuery();
+    gl.beginQuery(ext.TIME_ELAPSED_EXT, query);
+    return query;
+  }
+
   function present() {
-    if (!render(view.width, view.height).ok) return;
+    const query = startTiming();
+    const start = performance.now();
+    const ok = render(view.width, view.height).ok;
+    if (query) {
+      timing.gl.endQuery(timing.ext.TIME_ELAPSED_EXT);
+      timing.pending = query;
+    } else if (!timing.ext) {
+      timing.ms = performance.now() - start;
+    }
+    if (!ok) return false;
     const image = new ImageData(new Uint8ClampedArray(readPixels().buffer), view.width,
                                 view.height);
     view.getContext('2d').putImageData(image, 0, 0);
+    view.dispatchEvent(new CustomEvent('jcf-frame'));
+    return true;
   }
 
-  // Orbit: a drag across the view turns the molecule by about a half turn.
+  // The bundle's movable lights (view space, bounding radii), and the one shift-drag moves.
+  let lights = [];
+  let selectedLight = null;
+  function listLights() {
+    lights = JSON.parse(call('jcf_movable_lights', [], []));
+    if (!lights.some((l) => l.slot === selectedLight))
+      selectedLight = lights.length ? lights[0].slot : null;
+    if (!lightSelect) return;
+    lightSelect.replaceChildren(...lights.map((l) => {
+      const option = document.createElement('option');
+      option.value = String(l.slot);
+      option.textContent = `${l.kind} light ${l.slot}`;
+      return option;
+    }));
+    lightSelect.disabled = !lights.length;
+    if (selectedLight !== null) lightSelect.value = String(selectedLight);
+  }
+  if (lightSelect)
+    lightSelect.addEventListener('change', () => { selectedLight = Number(lightSelect.value); });
+
+  function setLight(slot, x, y, z) {
+    const error = call('jcf_set_light', ['number', 'number', 'number', 'number'],
+                       [slot, x, y, z]);
+    const light = lights.find((l) => l.slot === slot);
+    if (!error && light) light.position = [x, y, z];
+    return { ok: !error, error };
+  }
+
+  // A drag across the view turns the molecule by about a half turn; a shift-drag moves the
+  // selected light across the view plane, 4 bounding radii per view width.
   let drag = null;
-  view.addEventListener('mousedown', (e) => { drag = { x: e.clientX, y: e.clientY }; });
+  view.addEventListener('mousedown', (e) => {
+    drag = { x: e.clientX, y: e.clientY, light: e.shiftKey && selectedLight !== null };
+  });
   window.addEventListener('mouseup', () => { drag = null; });
   window.addEventListener('mousemove', (e) => {
     if (!drag || !module) return;
-    yaw += ((e.clientX - drag.x) / view.width) * Math.PI;
-    pitch += ((e.clientY - drag.y) / view.height) * Math.PI;
-    drag = { x: e.clientX, y: e.clientY };
+    const dx = (e.clientX - drag.x) / view.width;
+    const dy = (e.clientY - drag.y) / view.height;
+    if (drag.light) {
+      const light = lights.find((l) => l.slot === selectedLight);
+      if (light) {
+        const [x, y, z] = light.position;
+        setLight(light.slot, x + dx * 4, y - dy * 4, z);
+      }
+    } else {
+      yaw += dx * Math.PI;
+      pitch += dy * Math.PI;
+    }
+    drag = { ...drag, x: e.clientX, y: e.clientY };
     requestAnimationFrame(present);
   });
 
   async function choose() {
     if ((await load(styleSelect.value, moleculeSelect.value)).ok) present();
   }
-  styleSelect.addEventListener('change', () => load(styleSelect.value, null).then(
-    (r) => r.ok && present()));
-  moleculeSelect.addEventListener('change', () => load(null, moleculeSelect.value).then(
-    (r) => r.ok && present()));
+  if (styleSelect) {
+    styleSelect.addEventListener('change', () => load(styleSelect.value, null).then(
+      (r) => r.ok && present()));
+    moleculeSelect.addEventListener('change', () => load(null, moleculeSelect.value).then(
+      (r) => r.ok && present()));
+  }
 
   const ready = createJcfModule().then((m) => {
     module = m;
@@ -155,8 +238,15 @@
     readPixels,
     orbit(newYaw, newPitch) { yaw = newYaw; pitch = newPitch; },
     info: () => call('jcf_context_info', [], []),
+    present,
+    lights: () => lights.map((l) => ({ ...l })),
+    setLight,
+    selectLight(slot) { selectedLight = slot; if (lightSelect) lightSelect.value = String(slot); },
+    frameTime: () => ({ ms: timing.ms, method: timing.method }),
+    show,
   };
 
+  if (!styleSelect) return;
   fill(styleSelect, styleUrls, params.get('bundle') || styleUrls[0]);
   fill(moleculeSelect, moleculeUrls, params.get('molecule'));
   if (moleculeSelect.value) ready.then(choose);

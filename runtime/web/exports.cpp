@@ -49,6 +49,17 @@ EMSCRIPTEN_KEEPALIVE const char* jcf_load_molecule(const char* text, int size,
 
 EMSCRIPTEN_KEEPALIVE void jcf_set_orbit(float yaw, float pitch) { app.setOrbit(yaw, pitch); }
 
+EMSCRIPTEN_KEEPALIVE const char* jcf_movable_lights() {
+  return guarded([&] { return app.movableLights(); });
+}
+
+EMSCRIPTEN_KEEPALIVE const char* jcf_set_light(int slot, float x, float y, float z) {
+  return guarded([&] {
+    if (slot < 0) return std::string("no light slot ") + std::to_string(slot);
+    return app.setLight(static_cast<std::uint32_t>(slot), {x, y, z});
+  });
+}
+
 EMSCRIPTEN_KEEPALIVE const char* jcf_render(int width, int height) {
   return guarded([&] { return app.render(width, height); });
 }

@@ -45,6 +45,34 @@ void WebApp::setOrbit(float yaw, float pitch) {
   pitch_ = pitch;
 }
 
+std::string WebApp::movableLights() const {
+  std::string out = "[";
+  if (renderer_)
+    for (const bundle::RuntimeLight& l : renderer_->bundle().lights) {
+      if (!l.movable) continue;
+      auto vec = [](const std::array<float, 3>& v) {
+        return "[" + std::to_string(v[0]) + "," + std::to_string(v[1]) + "," +
+               std::to_string(v[2]) + "]";
+      };
+      if (out.size() > 1) out += ",";
+      out += "{\"slot\":" + std::to_string(l.slot) + ",\"kind\":\"" +
+             (l.kind == bundle::LightKind::Point ? "point" : "directional") +
+             "\",\"position\":" + vec(l.position) + ",\"color\":" + vec(l.color) + "}";
+    }
+  return out + "]";
+}
+
+std::string WebApp::setLight(std::uint32_t slot, const std::array<float, 3>& position) {
+  if (!renderer_) return "no bundle loaded";
+  for (const bundle::RuntimeLight& l : renderer_->bundle().lights)
+    if (l.slot == slot && l.movable) {
+      const std::array<float, 3> color = l.color;
+      renderer_->setLight(slot, position, color);
+      return "";
+    }
+  return "light slot " + std::to_string(slot) + " is not movable in this bundle";
+}
+
 std::string WebApp::render(int width, int height) {
   if (!renderer_) return "no bundle loaded";
   if (!scene_) return "no molecule loaded";

@@ -4,6 +4,7 @@
 // readers, jcf_scene); only the context and the orbit are the browser's. Every call returns ""
 // or an error sentence and leaves the previous state working on failure: never an abort.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -26,6 +27,11 @@ class WebApp {
   // A molecule file's text (already gunzipped); `fileName` gives the format and names errors.
   std::string loadMolecule(std::string_view text, const std::string& fileName);
   void setOrbit(float yaw, float pitch);
+  // The bundle's movable lights as JSON: [{"slot", "kind", "position", "color"}], position in
+  // view space in bounding radii (a direction for directional lights).
+  std::string movableLights() const;
+  // Moves movable light `slot` to `position` (view space), keeping its colour.
+  std::string setLight(std::uint32_t slot, const std::array<float, 3>& position);
   // Draws one frame at width x height and reads it back (pixels(): RGBA8, top row first, as
   // molrender's PNG).
   std::string render(int width, int height);
