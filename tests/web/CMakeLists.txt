@@ -1,8 +1,15 @@
-# The runtime in the browser: the WebAssembly build against molrender, pixel by pixel (release
-# builds only: the sanitized molrender would only make it slower, the module is the same).
+# The runtime in the browser: the WebAssembly build against molrender, pixel by pixel, and the
+# live preview of `jcfc serve` (release builds only: the sanitized binaries would only make them
+# slower, the module is the same). Both build the page: one at a time.
 if(NOT JCF_SANITIZE)
   add_test(NAME web_pixel_agreement
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web_test.sh $<TARGET_FILE:molrender> ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(web_pixel_agreement PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  set_tests_properties(web_pixel_agreement PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
+                                                      RESOURCE_LOCK web_build)
+  add_test(NAME jcfc_serve_browser
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(jcfc_serve_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
+                                                     RESOURCE_LOCK web_build)
 endif()
