@@ -52,6 +52,8 @@ function save(text) {
 const server = spawn(args.jcfc, ['serve', config, '--molecule', molecule, '--port', '0',
                                  '--web-root', args.web, '--cache-dir', join(work, 'cache')],
                      { stdio: ['ignore', 'pipe', 'pipe'] });
+// However this script ends, jcfc serve ends with it.
+process.on('exit', () => { if (server.exitCode === null) server.kill('SIGTERM'); });
 let serverLog = '';
 server.stderr.on('data', (d) => { serverLog += d; });
 const url = await new Promise((resolve, reject) => {
