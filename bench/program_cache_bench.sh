@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # How much faster a second start links its programs with the glProgramBinary cache.
-# Each start is a fresh molrender process building the programs of the four paper bundles
+# Each start is a fresh jcf-render process building the programs of the four paper bundles
 # (--stats prints the build time per bundle; their sum is one start). Conditions, interleaved
 # in every round so that machine noise hits them alike:
 #   cold        empty Mesa shader cache, empty program cache: an app's very first start
@@ -10,7 +10,7 @@
 # Writes bench/results/program_cache.json: medians over the rounds and ratios to cold.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-molrender=${MOLRENDER:-$root/build/bin/molrender}
+jcf_render=${JCF_RENDER:-$root/build/bin/jcf-render}
 rounds=${ROUNDS:-9}
 out=${OUT:-$root/bench/results/program_cache.json}
 molecule=/usr/share/avogadro2/molecules/aromatics/anthracene.cml
@@ -19,10 +19,10 @@ trap 'rm -rf "$work"' EXIT
 bundles=()
 for s in advertisement education scientific future; do bundles+=(--bundle "$root/generated/$s.bundle"); done
 
-start() {  # MESA_CACHE_DIR [molrender args...] -> milliseconds to build all programs
+start() {  # MESA_CACHE_DIR [jcf-render args...] -> milliseconds to build all programs
   local mesa=$1
   shift
-  MESA_SHADER_CACHE_DIR=$mesa "$molrender" --sheet "${bundles[@]}" --molecule "$molecule" \
+  MESA_SHADER_CACHE_DIR=$mesa "$jcf_render" --sheet "${bundles[@]}" --molecule "$molecule" \
     -o "$work/sheet.png" --size 32x24 --stats "$@" |
     sed -n 's/.* programs built in \([0-9.]*\) ms.*/\1/p' | awk '{s += $1} END {printf "%.3f", s}'
 }
@@ -39,7 +39,7 @@ done
 
 median() { tr ' ' '\n' <<<"$1" | sed '/^$/d' | sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 cold=$(median "${times[cold]}")
-stats=$(MESA_SHADER_CACHE_DIR=$work/mesa "$molrender" --sheet "${bundles[@]}" --molecule "$molecule" \
+stats=$(MESA_SHADER_CACHE_DIR=$work/mesa "$jcf_render" --sheet "${bundles[@]}" --molecule "$molecule" \
   -o "$work/sheet.png" --size 32x24 --stats)
 renderer=$(sed -n 's/^context: //p' <<<"$stats" | sed 's/"/\\"/g')
 programs=$(sed -n 's/.*: \([0-9]*\) programs built.*/\1/p' <<<"$stats" | awk '{s += $1} END {print s}')

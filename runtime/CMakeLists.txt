@@ -7,6 +7,6 @@ if(JCF_WEB)
   # WebGL 2 in a page instead of headless EGL (docs/runtime.md "In the browser (WebGL 2)").
   add_subdirectory(web)
 else()
-  add_subdirectory(molrender)
+  add_subdirectory(jcf-render)
   include(${PROJECT_SOURCE_DIR}/cmake/RuntimeInstall.cmake)
 endif()

@@ -34,8 +34,8 @@ set_tests_properties(jcfc_serve_security PROPERTIES TIMEOUT 300)
 add_test(NAME jcfc_budget_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_budget_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
 
-add_test(NAME molrender_cli
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/molrender_test.sh $<TARGET_FILE:molrender> ${PROJECT_SOURCE_DIR})
+add_test(NAME jcf_render_cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcf_render_test.sh $<TARGET_FILE:jcf-render> ${PROJECT_SOURCE_DIR})
 
 # Hostile inputs under a 1 GiB address-space cap: refused, never bad_alloc (issue 14).
 if(JCF_SANITIZE)
@@ -45,7 +45,7 @@ else()
 endif()
 add_test(NAME memory_cap_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/memory_cap_test.sh $<TARGET_FILE:jcfc>
-          $<TARGET_FILE:molrender> ${PROJECT_SOURCE_DIR} ${memory_cap_mode})
+          $<TARGET_FILE:jcf-render> ${PROJECT_SOURCE_DIR} ${memory_cap_mode})
 
 # The costliest config the limits allow compiles to its full report (release only: under the
 # sanitizers it takes minutes, and its time is a bench figure, not a test).

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Builds mg-hcp-cluster.xyz, the magnesium of the paper's Table 1: a small hcp cluster cut
 from the crystal in Debian's `libavogadro-data` (crystals/elements/Mg-Magnesium.cif, COD
-9008506, Wyckoff 1963). Run once by hand; the output is committed (molrender reads no CIF).
+9008506, Wyckoff 1963). Run once by hand; the output is committed (jcf-render reads no CIF).
 
     python3 data/molecules/make_mg_hcp_cluster.py > data/molecules/mg-hcp-cluster.xyz
 

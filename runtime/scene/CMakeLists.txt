@@ -1,4 +1,4 @@
-# jcf_scene: a molecule -> the renderer's scene (what molrender and the web page draw).
+# jcf_scene: a molecule -> the renderer's scene (what jcf-render and the web page draw).
 add_library(jcf_scene STATIC molecule_scene.cpp)
 target_include_directories(jcf_scene PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(jcf_scene PUBLIC jcf_molecule jcf_render)

@@ -9,7 +9,7 @@ ReadResult readCml(std::string_view, const std::string& file) {
   result.error = file +
                  ": CML is not read in the browser build (it has no XML parser); convert it to "
                  "MOL/SDF, e.g. `obabel " +
-                 file + " -O molecule.sdf`, or use molrender";
+                 file + " -O molecule.sdf`, or use jcf-render";
   return result;
 }
 

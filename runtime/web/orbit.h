@@ -2,7 +2,7 @@
 // Mouse orbit for the page: turns the scene about its bounding-sphere centre instead of moving
 // the camera. The renderer frames the scene with the bundle's camera and keeps the lights in
 // view space, so turning the molecule by R is the same picture as orbiting the camera by R^-1,
-// and the renderer stays exactly the one molrender runs.
+// and the renderer stays exactly the one jcf-render runs.
 
 #include "jcf/render/camera.h"
 #include "jcf/render/scene.h"

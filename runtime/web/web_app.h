@@ -1,6 +1,6 @@
 #pragma once
 // What the page drives: one WebGL 2 context, the current bundle's renderer and the current
-// molecule's scene, the same runtime code molrender runs (bundle reader, jcf_render, molecule
+// molecule's scene, the same runtime code jcf-render runs (bundle reader, jcf_render, molecule
 // readers, jcf_scene); only the context and the orbit are the browser's. Every call returns ""
 // or an error sentence and leaves the previous state working on failure: never an abort.
 
@@ -33,7 +33,7 @@ class WebApp {
   // Moves movable light `slot` to `position` (view space), keeping its colour.
   std::string setLight(std::uint32_t slot, const std::array<float, 3>& position);
   // Draws one frame at width x height and reads it back (pixels(): RGBA8, top row first, as
-  // molrender's PNG).
+  // jcf-render's PNG).
   std::string render(int width, int height);
 
   const std::vector<std::uint8_t>& pixels() const { return pixels_; }

@@ -32,6 +32,8 @@ c60=/usr/share/avogadro2/molecules/fullerenes/C60-buckminsterfullerene.cml
 "$work/consumer/render_style" "$work/consumer/styles/style.bundle" "$c60" >"$work/render.txt" 2>&1
 check "the app renders the bundle with the installed runtime (jcf::runtime)" \
   "[[ $? -eq 0 ]] && grep -Eq 'rendered [0-9]{3,} of' '$work/render.txt'"
+check "jcf-render is installed, with the old name molrender linked to it for one release" \
+  "[[ -x '$work/prefix/bin/jcf-render' && \$(readlink '$work/prefix/bin/molrender') == jcf-render ]]"
 check "the runtime's headers are installed" \
   "[[ -f '$work/prefix/include/jcf/render/renderer.h' && -f '$work/prefix/include/jcf/bundle/codec.h' ]]"
 cmake --build "$work/consumer" >"$work/build2.txt" 2>&1

@@ -4,7 +4,7 @@
 # (exit 134), and never past 10 s. The sanitizer build cannot run under ulimit -v (its shadow
 # memory reserves terabytes of address space), so it passes "skip".
 set -u
-jcfc=$1 molrender=$2 root=$3 mode=${4:-run}
+jcfc=$1 jcf_render=$2 root=$3 mode=${4:-run}
 if [[ $mode == skip ]]; then echo "skipped: ulimit -v and AddressSanitizer do not mix"; exit 0; fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -48,11 +48,11 @@ with open(f"{work}/coincident.xyz", "w") as f:
 PY
 bundle=$root/generated/education.bundle
 capped "a dense molecule is refused naming the cube" 1 "dense.xyz: bonds cannot be perceived: [0-9]+ atoms lie in one" \
-  "$molrender" --bundle "$bundle" --molecule "$work/dense.xyz" -o "$work/d.png"
+  "$jcf_render" --bundle "$bundle" --molecule "$work/dense.xyz" -o "$work/d.png"
 capped "200,000 coincident atoms are refused" 1 "200000 atoms lie in one" \
-  "$molrender" --bundle "$bundle" --molecule "$work/coincident.xyz" -o "$work/c.png"
+  "$jcf_render" --bundle "$bundle" --molecule "$work/coincident.xyz" -o "$work/c.png"
 capped "an ordinary render fits under the cap" 0 "60 atoms, 90 bonds" \
-  "$molrender" --bundle "$bundle" --molecule \
+  "$jcf_render" --bundle "$bundle" --molecule \
   /usr/share/avogadro2/molecules/fullerenes/C60-buckminsterfullerene.cml -o "$work/c60.png" \
   --size 64x48
 [[ ! -e $work/d.png && ! -e $work/c.png && ! -e $work/huge.bundle ]] ||

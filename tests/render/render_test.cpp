@@ -61,7 +61,7 @@ TEST_P(PaperStyles, RenderTheMoleculeOverTheBackground) {
   auto rgba = renderer->readOutput();
   ASSERT_EQ(rgba.size(), static_cast<std::size_t>(kW * kH * 4));
   EXPECT_EQ(
-      molrender::writePng(std::string(JCF_OUTPUT_DIR) + "/" + GetParam() + ".png", kW, kH, rgba),
+      render_cli::writePng(std::string(JCF_OUTPUT_DIR) + "/" + GetParam() + ".png", kW, kH, rgba),
       "");
   auto pixel = [&](int x, int y) {
     const std::uint8_t* p = &rgba[static_cast<std::size_t>((y * kW + x) * 4)];

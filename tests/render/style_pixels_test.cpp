@@ -73,7 +73,7 @@ class StylePixels : public gles::test::WithGlesContext<> {
             frameScene(b.camera, scene, static_cast<float>(w) / static_cast<float>(h))};
     // Kept next to the test binary for a person to look at when a check fails.
     const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    molrender::writePng(
+    render_cli::writePng(
         std::string(JCF_OUTPUT_DIR) + "/" + name + "-" + std::to_string(++frames_) + ".png", w, h,
         f.rgba);
     return f;

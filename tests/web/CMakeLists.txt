@@ -1,9 +1,9 @@
-# The runtime in the browser: the WebAssembly build against molrender, pixel by pixel, and the
+# The runtime in the browser: the WebAssembly build against jcf-render, pixel by pixel, and the
 # live preview of `jcfc serve` (release builds only: the sanitized binaries would only make them
 # slower, the module is the same). Both build the page: one at a time.
 if(NOT JCF_SANITIZE)
   add_test(NAME web_pixel_agreement
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web_test.sh $<TARGET_FILE:molrender> ${PROJECT_SOURCE_DIR}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web_test.sh $<TARGET_FILE:jcf-render> ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(web_pixel_agreement PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
                                                       RESOURCE_LOCK web_build)

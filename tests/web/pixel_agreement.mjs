@@ -1,9 +1,9 @@
 // The runtime in the browser draws what the native runtime draws: the 4 styles x 4 molecules of
 // the contact sheet rendered by the WebAssembly build in chromium-headless-shell (WebGL 2 on
-// ANGLE + SwiftShader) and by molrender (EGL, Mesa llvmpipe) at the same size and view, compared
+// ANGLE + SwiftShader) and by jcf-render (EGL, Mesa llvmpipe) at the same size and view, compared
 // pixel by pixel; plus mouse orbit and the error paths of the page's API.
 //
-//   node pixel_agreement.mjs --root REPO --web DIR --molrender BIN --out DIR [--chromium BIN]
+//   node pixel_agreement.mjs --root REPO --web DIR --jcf-render BIN --out DIR [--chromium BIN]
 //
 // Writes OUT/pixel_agreement.{md,json} and the browser's images (OUT/web-STYLE-MOLECULE.png).
 import { execFileSync } from 'node:child_process';
@@ -19,7 +19,7 @@ import { serve } from './static_server.mjs';
 
 const { values: args } = parseArgs({
   options: {
-    root: { type: 'string' }, web: { type: 'string' }, molrender: { type: 'string' },
+    root: { type: 'string' }, web: { type: 'string' }, 'jcf-render': { type: 'string' },
     out: { type: 'string' }, chromium: { type: 'string', default: '/usr/bin/chromium-headless-shell' },
   },
 });
@@ -68,8 +68,8 @@ function writePng(file, rgba) {
   png.data = Buffer.from(rgba);
   writeFileSync(file, pngjs.PNG.sync.write(png));
 }
-function molrender(bundle, molecule, file) {
-  execFileSync(args.molrender, ['--bundle', bundle, '--molecule', molecule, '-o', file, '--size',
+function jcfRender(bundle, molecule, file) {
+  execFileSync(args['jcf-render'], ['--bundle', bundle, '--molecule', molecule, '-o', file, '--size',
                                 `${W}x${H}`], { stdio: 'pipe' });
   return readPng(file);
 }
@@ -119,10 +119,10 @@ try {
       if (!web.ok) continue;
       const webPixels = new Uint8Array(Buffer.from(web.pixels, 'base64'));
       writePng(join(out, `web-${style}-${slug(m.name)}.png`), webPixels);
-      const native = molrender(bundle, m.file, join(out, `native-${style}-${slug(m.name)}.png`));
+      const native = jcfRender(bundle, m.file, join(out, `native-${style}-${slug(m.name)}.png`));
       const row = { style, molecule: m.name, ...compare(native, webPixels, W, H) };
       if (m.convert) {
-        const nativeSdf = molrender(bundle, m.webFile, join(out, `native-sdf-${style}-${slug(m.name)}.png`));
+        const nativeSdf = jcfRender(bundle, m.webFile, join(out, `native-sdf-${style}-${slug(m.name)}.png`));
         row.conversion = compare(native, nativeSdf, W, H);
       }
       rows.push(row);

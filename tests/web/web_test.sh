@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # ctest web_pixel_agreement: builds the runtime for the browser (scripts/build-web), then
-# pixel_agreement.mjs renders the contact sheet in chromium-headless-shell and with molrender
+# pixel_agreement.mjs renders the contact sheet in chromium-headless-shell and with jcf-render
 # and compares them (docs/runtime.md "In the browser (WebGL 2)").
-#   web_test.sh MOLRENDER REPO_ROOT OUT_DIR
+#   web_test.sh JCF_RENDER REPO_ROOT OUT_DIR
 set -euo pipefail
-molrender=$1 root=$2 out=$3
+jcf_render=$1 root=$2 out=$3
 export PATH="/usr/bin:$PATH"
 export NODE_PATH="${NODE_PATH:-/usr/share/nodejs}"
 # Skipped (ctest SKIP_RETURN_CODE 77) only without the two tools the web build is about.
@@ -28,4 +28,4 @@ if [[ ! -f $installed || $lock -nt $installed ]]; then
 fi
 mkdir -p "$out"
 node "$root/tests/web/pixel_agreement.mjs" --root "$root" --web "$root/build-web/web" \
-  --molrender "$molrender" --out "$out" --chromium "$chromium"
+  --jcf-render "$jcf_render" --out "$out" --chromium "$chromium"

@@ -1,6 +1,6 @@
 #pragma once
 // What the renderer draws: instanced atoms (spheres) and connectors (capped cylinders), in
-// angstrom, with sRGB colours. Filled from a molecule by the app (molrender) or by tests.
+// angstrom, with sRGB colours. Filled from a molecule by the app (jcf-render) or by tests.
 
 #include <array>
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// The molecule apps' scene objects (molrender, the web page): atoms as ball-and-stick spheres
+// The molecule apps' scene objects (jcf-render, the web page): atoms as ball-and-stick spheres
 // (display radius per element), bonds as cylinders coloured by their two atoms, framed by the
 // bounding sphere.
 

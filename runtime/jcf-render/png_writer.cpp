@@ -4,7 +4,7 @@
 
 #include "jcf/fileio/atomic_write.h"
 
-namespace jcf::molrender {
+namespace jcf::render_cli {
 
 std::string writePng(const std::string& path, int width, int height,
                      const std::vector<std::uint8_t>& rgba, std::span<const std::string> inputs) {
@@ -28,4 +28,4 @@ std::string writePng(const std::string& path, int width, int height,
   return fileio::writeFileAtomically(path, bytes, inputs);
 }
 
-}  // namespace jcf::molrender
+}  // namespace jcf::render_cli

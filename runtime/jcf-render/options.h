@@ -1,11 +1,11 @@
 #pragma once
-// molrender's command line: one molecule with one bundle, or a contact sheet of several
+// jcf-render's command line: one molecule with one bundle, or a contact sheet of several
 // bundles (columns) against several molecules (rows).
 
 #include <string>
 #include <vector>
 
-namespace jcf::molrender {
+namespace jcf::render_cli {
 
 struct Labelled {
   std::string label, path;  // "LABEL=PATH" on the command line, else the label is the file stem
@@ -24,4 +24,4 @@ extern const char* const kUsage;
 // False with `error` set on a usage error.
 bool parseOptions(int argc, char** argv, Options& options, std::string& error);
 
-}  // namespace jcf::molrender
+}  // namespace jcf::render_cli

@@ -1,9 +1,10 @@
-// molrender: draws real molecule files with bundles into a PNG, headless through EGL
+// jcf-render: draws real molecule files with bundles into a PNG, headless through EGL
 // (surfaceless on Mesa; the same code on a device's EGL). The pipeline reads top to bottom:
 // args -> bundles -> molecules -> scenes -> context + renderers -> frames -> image -> PNG.
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <new>
 #include <optional>
@@ -20,13 +21,13 @@
 #include "options.h"
 #include "png_writer.h"
 
-namespace jcf::molrender {
+namespace jcf::render_cli {
 // The EGL context lives until the process exits and is never destroyed: eglTerminate makes Mesa
 // unload its driver (swrast_dri.so), whose remaining allocations LeakSanitizer then reports from
 // an unknown module; no suppression can match them (evidence in tests/gles/gles_environment.cpp).
 // Reachable through this external pointer, it is not a leak; the OS reclaims it at exit.
 gles::HeadlessContext* keptContext = nullptr;
-}  // namespace jcf::molrender
+}  // namespace jcf::render_cli
 
 namespace {
 
@@ -47,7 +48,7 @@ std::optional<LoadedMolecule> loadMolecule(const std::string& path, int model, s
   options.model = model;
   molecule::ReadResult read = molecule::readMolecule(path, options);
   for (const std::string& warning : read.warnings)
-    std::cerr << "molrender: warning: " << warning << "\n";
+    std::cerr << "jcf-render: warning: " << warning << "\n";
   if (!read.molecule) {
     error = read.error;
     return std::nullopt;
@@ -61,14 +62,15 @@ std::optional<LoadedMolecule> loadMolecule(const std::string& path, int model, s
 }
 
 // Renders `frames` frames of `scene` and returns the last; prints timings with `stats`.
-std::optional<molrender::Image> renderFrames(render::Renderer& renderer, const render::Scene& scene,
-                                             const molrender::Options& o, std::string& error) {
+std::optional<render_cli::Image> renderFrames(render::Renderer& renderer,
+                                              const render::Scene& scene,
+                                              const render_cli::Options& o, std::string& error) {
   const auto start = Clock::now();
   for (int f = 0; f < o.frames; ++f) {
     error = renderer.render(scene, o.stats && f + 1 == o.frames);
     if (!error.empty()) return std::nullopt;
   }
-  molrender::Image image;
+  render_cli::Image image;
   image.width = renderer.width();
   image.height = renderer.height();
   image.rgba = renderer.readOutput();
@@ -82,8 +84,8 @@ std::optional<molrender::Image> renderFrames(render::Renderer& renderer, const r
   return image;
 }
 
-std::unique_ptr<render::Renderer> makeRenderer(const molrender::Labelled& bundlePath,
-                                               const molrender::Options& o,
+std::unique_ptr<render::Renderer> makeRenderer(const render_cli::Labelled& bundlePath,
+                                               const render_cli::Options& o,
                                                gles::ProgramBinaryCache* cache,
                                                std::string& error) {
   bundle::ReadResult read = bundle::readBundleFile(bundlePath.path);
@@ -111,7 +113,7 @@ std::unique_ptr<render::Renderer> makeRenderer(const molrender::Labelled& bundle
 }
 
 int fail(const std::string& error) {
-  std::cerr << "molrender: " << error << "\n";
+  std::cerr << "jcf-render: " << error << "\n";
   return 1;
 }
 
@@ -119,11 +121,19 @@ int fail(const std::string& error) {
 
 namespace {
 
+// The name this program had before 0.1 (see CMakeLists.txt: a link for one release).
+void noticeOldName(const char* argv0) {
+  if (argv0 && std::filesystem::path(argv0).filename() == "molrender")
+    std::cerr << "molrender: note: molrender is now called jcf-render (the old name is Mol*'s "
+                 "renderer on npm); this name goes away after 0.1\n";
+}
+
 int run(int argc, char** argv) {
-  molrender::Options options;
+  noticeOldName(argc > 0 ? argv[0] : nullptr);
+  render_cli::Options options;
   std::string error;
-  if (!molrender::parseOptions(argc, argv, options, error)) {
-    std::cerr << "molrender: " << error << "\n\n" << molrender::kUsage;
+  if (!render_cli::parseOptions(argc, argv, options, error)) {
+    std::cerr << "jcf-render: " << error << "\n\n" << render_cli::kUsage;
     return 2;
   }
   // The output may not be an input, a directory or a device: a usage error, before any work.
@@ -131,7 +141,7 @@ int run(int argc, char** argv) {
   for (const auto& list : {options.bundles, options.molecules})
     for (const auto& l : list) inputs.push_back(l.path);
   if (std::string e = fileio::checkOutputPath(options.output, inputs); !e.empty()) {
-    std::cerr << "molrender: " << e << "\n";
+    std::cerr << "jcf-render: " << e << "\n";
     return 2;
   }
   // Everything that can fail on input is read before the GL context exists.
@@ -143,16 +153,16 @@ int run(int argc, char** argv) {
   }
   auto context = gles::HeadlessContext::create(error);
   if (!context) return fail("no OpenGL ES 3 context: " + error);
-  molrender::keptContext = new gles::HeadlessContext(std::move(*context));
+  render_cli::keptContext = new gles::HeadlessContext(std::move(*context));
   if (options.stats)
-    std::printf("context: %s, %s (%s)\n", molrender::keptContext->renderer().c_str(),
-                molrender::keptContext->version().c_str(),
-                molrender::keptContext->platform().c_str());
+    std::printf("context: %s, %s (%s)\n", render_cli::keptContext->renderer().c_str(),
+                render_cli::keptContext->version().c_str(),
+                render_cli::keptContext->platform().c_str());
   std::optional<gles::ProgramBinaryCache> cache;
   if (!options.programCache.empty()) cache.emplace(options.programCache);
   gles::ProgramBinaryCache* cachePointer = cache ? &*cache : nullptr;
 
-  std::vector<std::vector<molrender::Image>> cells(molecules.size());
+  std::vector<std::vector<render_cli::Image>> cells(molecules.size());
   for (const auto& b : options.bundles) {
     auto renderer = makeRenderer(b, options, cachePointer, error);
     if (!renderer) return fail(error);
@@ -163,19 +173,19 @@ int run(int argc, char** argv) {
     }
   }
   if (cache && !cache->stats().lastWriteError.empty())
-    std::cerr << "molrender: warning: program cache: " << cache->stats().lastWriteError << "\n";
+    std::cerr << "jcf-render: warning: program cache: " << cache->stats().lastWriteError << "\n";
 
-  molrender::Image out;
+  render_cli::Image out;
   if (options.sheet) {
-    molrender::SheetLayout layout;
+    render_cli::SheetLayout layout;
     layout.title = options.title;
     for (const auto& b : options.bundles) layout.columnLabels.push_back(b.label);
     for (const auto& m : options.molecules) layout.rowLabels.push_back(m.label);
-    out = molrender::composeSheet(layout, cells);
+    out = render_cli::composeSheet(layout, cells);
   } else {
     out = std::move(cells[0][0]);
   }
-  error = molrender::writePng(options.output, out.width, out.height, out.rgba, inputs);
+  error = render_cli::writePng(options.output, out.width, out.height, out.rgba, inputs);
   if (!error.empty()) return fail(error);
   if (options.sheet) {
     std::cout << options.output << ": " << options.bundles.size() << " styles x "
@@ -195,9 +205,9 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const std::bad_alloc&) {
-    std::cerr << "molrender: out of memory\n";
+    std::cerr << "jcf-render: out of memory\n";
   } catch (const std::exception& e) {
-    std::cerr << "molrender: internal error: " << e.what() << "\n";
+    std::cerr << "jcf-render: internal error: " << e.what() << "\n";
   }
   return 1;
 }

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-namespace jcf::molrender {
+namespace jcf::render_cli {
 
 std::string writePng(const std::string& path, int width, int height,
                      const std::vector<std::uint8_t>& rgba,
                      std::span<const std::string> inputs = {});
 
-}  // namespace jcf::molrender
+}  // namespace jcf::render_cli

@@ -6,7 +6,7 @@
 
 #include "image.h"
 
-namespace jcf::molrender {
+namespace jcf::render_cli {
 
 struct SheetLayout {
   std::vector<std::string> columnLabels;  // styles
@@ -18,4 +18,4 @@ struct SheetLayout {
 // column with the row labels frame them; a thin gap separates the cells.
 Image composeSheet(const SheetLayout& layout, const std::vector<std::vector<Image>>& cells);
 
-}  // namespace jcf::molrender
+}  // namespace jcf::render_cli

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace jcf::molrender {
+namespace jcf::render_cli {
 
 using Rgba = std::array<std::uint8_t, 4>;
 
@@ -22,4 +22,4 @@ struct Image {
   void set(int x, int y, Rgba color);
 };
 
-}  // namespace jcf::molrender
+}  // namespace jcf::render_cli

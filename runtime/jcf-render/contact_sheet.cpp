@@ -4,7 +4,7 @@
 
 #include "label_font.h"
 
-namespace jcf::molrender {
+namespace jcf::render_cli {
 namespace {
 
 constexpr Rgba kPaper{250, 250, 250, 255}, kInk{24, 24, 24, 255}, kRule{200, 200, 200, 255};
@@ -45,4 +45,4 @@ Image composeSheet(const SheetLayout& layout, const std::vector<std::vector<Imag
   return sheet;
 }
 
-}  // namespace jcf::molrender
+}  // namespace jcf::render_cli

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
-namespace jcf::molrender {
+namespace jcf::render_cli {
 
 Image::Image(int w, int h, Rgba fill) : width(w), height(h) {
   rgba.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
@@ -38,4 +38,4 @@ void Image::paste(const Image& source, int x, int y) {
   }
 }
 
-}  // namespace jcf::molrender
+}  // namespace jcf::render_cli

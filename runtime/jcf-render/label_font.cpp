@@ -2,7 +2,7 @@
 
 #include <cstdint>
 
-namespace jcf::molrender {
+namespace jcf::render_cli {
 namespace {
 
 constexpr std::uint8_t kGlyphs[][kGlyphHeight] = {
@@ -30,4 +30,4 @@ void drawText(Image& image, int x, int y, std::string_view text, int scale, Rgba
   }
 }
 
-}  // namespace jcf::molrender
+}  // namespace jcf::render_cli

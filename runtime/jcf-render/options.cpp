@@ -5,14 +5,14 @@
 #include <cstdlib>
 #include <filesystem>
 
-namespace jcf::molrender {
+namespace jcf::render_cli {
 
-const char* const kUsage = R"(molrender - render molecules with JCF bundles, headless
+const char* const kUsage = R"(jcf-render - render molecules with JCF bundles, headless
 
 Usage:
-  molrender --bundle B --molecule FILE -o OUT.png [--size WxH] [--frames N] [--model N] [--stats]
-  molrender --sheet --bundle B1 --bundle B2 ... --molecule F1 --molecule F2 ... -o SHEET.png
-            [--size WxH] [--title TEXT]
+  jcf-render --bundle B --molecule FILE -o OUT.png [--size WxH] [--frames N] [--model N] [--stats]
+  jcf-render --sheet --bundle B1 --bundle B2 ... --molecule F1 --molecule F2 ... -o SHEET.png
+             [--size WxH] [--title TEXT]
 
   --bundle B          a bundle written by `jcfc compile`
   --molecule FILE     .xyz, .mol/.sdf (V2000), .pdb/.ent, .cif/.mmcif (PDB and mmCIF also .gz),
@@ -124,4 +124,4 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
   return true;
 }
 
-}  // namespace jcf::molrender
+}  // namespace jcf::render_cli

@@ -6,7 +6,7 @@
 
 #include "image.h"
 
-namespace jcf::molrender {
+namespace jcf::render_cli {
 
 constexpr int kGlyphWidth = 8, kGlyphHeight = 16;
 
@@ -16,4 +16,4 @@ inline int textHeight(int scale) { return kGlyphHeight * scale; }
 // Draws `text` with its top-left corner at (x, y); pixels outside the image are clipped.
 void drawText(Image& image, int x, int y, std::string_view text, int scale, Rgba color);
 
-}  // namespace jcf::molrender
+}  // namespace jcf::render_cli
