@@ -1,6 +1,7 @@
 #include "variants/program_builder.h"
 
 #include <algorithm>
+#include <functional>
 #include <regex>
 #include <set>
 
@@ -59,26 +60,30 @@ std::string constantsAsUniforms(std::string_view source) {
 spirv::SpirvResult ProgramBuilder::unspecialized(Stage stage, const std::string& path,
                                                  const spirv::Defines& defines) {
   return unspecialized_.get(std::make_tuple(static_cast<int>(stage), path, defines), [&] {
-    spirv::SpirvResult r;
-    const std::string key = unspecializedStageKey(stage, path, defines);
-    if (disk_)
-      if (auto bytes = disk_->load(key)) {
-        if (auto words = decodeWords(*bytes)) {
-          r.value = std::move(*words);
-          return r;
-        }
-        disk_->reject(key, "not a SPIR-V word list");
+    return wordsThroughDisk(unspecializedStageKey(stage, path, defines), [&] {
+      spirv::SpirvResult r;
+      if (auto source = shaders::findShaderSource(path)) {
+        r = spirv::compileToSpirv(stage, constantsAsUniforms(*source), "unspecialized/" + path,
+                                  defines);
+        if (r.ok()) r = spirv::optimize(r.value);
+      } else {
+        r.diagnostics.push_back(error(path, "no uber-shader named " + path));
       }
-    if (auto source = shaders::findShaderSource(path)) {
-      r = spirv::compileToSpirv(stage, constantsAsUniforms(*source), "unspecialized/" + path,
-                                defines);
-      if (r.ok()) r = spirv::optimize(r.value);
-    } else {
-      r.diagnostics.push_back(error(path, "no uber-shader named " + path));
-    }
-    if (disk_ && r.diagnostics.empty()) disk_->store(key, encodeWords(r.value));
-    return r;
+      return r;
+    });
   });
+}
+
+spirv::SpirvResult ProgramBuilder::wordsThroughDisk(
+    const std::string& key, const std::function<spirv::SpirvResult()>& compute) {
+  if (disk_)
+    if (auto bytes = disk_->load(key)) {
+      if (auto words = decodeWords(*bytes)) return {std::move(*words), {}};
+      disk_->reject(key, "not a SPIR-V word list");
+    }
+  spirv::SpirvResult r = compute();
+  if (disk_ && r.diagnostics.empty()) disk_->store(key, encodeWords(r.value));
+  return r;
 }
 
 spirv::Result<StagePair> ProgramBuilder::buildUnspecialized(const ProgramRequest& request) {
@@ -96,12 +101,17 @@ spirv::Result<StagePair> ProgramBuilder::buildUnspecialized(const ProgramRequest
 spirv::SpirvResult ProgramBuilder::compiled(Stage stage, const std::string& path,
                                             const spirv::Defines& defines) {
   return compiled_.get(std::make_tuple(static_cast<int>(stage), path, defines), [&] {
-    spirv::SpirvResult result;
-    if (auto source = shaders::findShaderSource(path))
-      result = spirv::compileToSpirv(stage, *source, "shader_src/" + path, defines);
-    else
-      result.diagnostics.push_back(error(path, "no uber-shader named " + path + " in shader_src/"));
-    return result;
+    // On disk too: a process that finds a program's stages there still needs their constant
+    // ids, and glslang's start-up is most of a small compile.
+    return wordsThroughDisk(compiledStageKey(stage, path, defines), [&] {
+      spirv::SpirvResult result;
+      if (auto source = shaders::findShaderSource(path))
+        result = spirv::compileToSpirv(stage, *source, "shader_src/" + path, defines);
+      else
+        result.diagnostics.push_back(
+            error(path, "no uber-shader named " + path + " in shader_src/"));
+      return result;
+    });
   });
 }
 
@@ -110,8 +120,11 @@ spirv::SpirvResult ProgramBuilder::specialized(Stage stage, const std::string& p
                                                const spirv::Words& words,
                                                const Constants& constants) {
   auto values = constantsFor(words, constants);
-  return specialized_.get(std::make_tuple(static_cast<int>(stage), path, defines, values),
-                          [&] { return spirv::specialize(words, values); });
+  return specialized_.get(std::make_tuple(static_cast<int>(stage), path, defines, values), [&] {
+    // On disk too: a build system's one jcfc per config shares stages between processes.
+    return wordsThroughDisk(specializedStageKey(stage, path, defines, values),
+                            [&] { return spirv::specialize(words, values); });
+  });
 }
 
 spirv::Result<BuiltProgram> ProgramBuilder::build(const ProgramRequest& request) {

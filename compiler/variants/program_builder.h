@@ -5,6 +5,7 @@
 // still reads, the interfaces checked against each other, then emitted as GLSL ES 3.00,
 // re-checked by glslang as ESSL 300, and reflected for the bundle.
 
+#include <functional>
 #include <map>
 #include <string>
 #include <tuple>
@@ -30,8 +31,9 @@ struct StagePair {
 
 class ProgramBuilder {
  public:
-  // With a disk cache, programs and unspecialized stages are read from it when present and
-  // stored in it once built (only results without any diagnostic). `disk` outlives the builder.
+  // With a disk cache, programs, specialized stages and unspecialized stages are read from it
+  // when present and stored in it once built (only results without any diagnostic). `disk`
+  // outlives the builder.
   explicit ProgramBuilder(cache::VariantCache* disk = nullptr) : disk_(disk) {}
 
   spirv::Result<BuiltProgram> build(const ProgramRequest& request);
@@ -54,6 +56,9 @@ class ProgramBuilder {
                                  const Constants& constants);
   spirv::SpirvResult unspecialized(spirv::Stage stage, const std::string& path,
                                    const spirv::Defines& defines);
+  // `compute`'s result, read from the disk cache under `key` when there, stored when not.
+  spirv::SpirvResult wordsThroughDisk(const std::string& key,
+                                      const std::function<spirv::SpirvResult()>& compute);
   // Every stage result is memoized by its inputs (thread-safe: one builder serves every thread
   // of a parallel compile), so programs that differ only in their names
   // (a repeated post effect, a fix trial's unchanged programs) are specialized once per builder.

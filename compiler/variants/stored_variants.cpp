@@ -68,6 +68,22 @@ std::string programKey(const std::string& vertexShader, const std::string& fragm
   return key;
 }
 
+std::string compiledStageKey(spirv::Stage stage, const std::string& path,
+                             const spirv::Defines& defines) {
+  return std::string("compiled ") + spirv::stageName(stage) + "\n" + path + "\n" +
+         definesText(defines);
+}
+
+std::string specializedStageKey(spirv::Stage stage, const std::string& path,
+                                const spirv::Defines& defines,
+                                const std::map<std::uint32_t, spirv::SpecValue>& values) {
+  std::string key = std::string("specialized ") + spirv::stageName(stage) + "\n" + path + "\n" +
+                    definesText(defines);
+  for (const auto& [id, value] : values)
+    key += "constant_id " + std::to_string(id) + "=" + specValueText(value) + "\n";
+  return key;
+}
+
 std::string unspecializedStageKey(spirv::Stage stage, const std::string& path,
                                   const spirv::Defines& defines) {
   return std::string("unspecialized ") + spirv::stageName(stage) + "\n" + path + "\n" +

@@ -5,6 +5,7 @@
 // final SPIR-V, which the budget model costs.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -20,6 +21,13 @@ namespace jcf::variants {
 // the entry file, canonical (maps and defines are ordered), floats by their bit pattern.
 std::string programKey(const std::string& vertexShader, const std::string& fragmentShader,
                        const spirv::Defines& defines, const Constants& constants);
+// One stage as glslang compiles it, before specialization.
+std::string compiledStageKey(spirv::Stage stage, const std::string& path,
+                             const spirv::Defines& defines);
+// One stage specialized with the values of the constants it declares (by constant_id).
+std::string specializedStageKey(spirv::Stage stage, const std::string& path,
+                                const spirv::Defines& defines,
+                                const std::map<std::uint32_t, spirv::SpecValue>& values);
 // An unspecialized stage of the budget report's baseline.
 std::string unspecializedStageKey(spirv::Stage stage, const std::string& path,
                                   const spirv::Defines& defines);

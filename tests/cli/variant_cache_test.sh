@@ -37,8 +37,19 @@ check "edited config compiles" "[[ $? -eq 0 ]]"
 check "the surfaces and SSAO come from the cache" "grep -q 'program atom.advert: from the cache' '$work/dof.txt' && grep -q 'program ssao.occlusion: from the cache' '$work/dof.txt'"
 check "only depth-of-field programs are rebuilt" "! grep ': compiled' '$work/dof.txt' | grep -qv 'program dof\.' && grep -q 'program dof\..*: compiled' '$work/dof.txt'"
 
-# A corrupt entry: detected by its checksum, said, rebuilt, and the output unchanged.
-for f in $(find "$cache" -type f -name '[0-9a-f]*' | head -n 3); do truncate -s -7 "$f"; done
+# A corrupt entry: detected by its checksum, said, rebuilt, and the output unchanged. A cache of
+# this config alone, so that every program entry is one the next run reads.
+cache="$work/cache_ad"
+run "$ad" -o "$work/fill.bundle" >/dev/null 2>&1
+# Three whole-program entries (their key starts at byte 16), which a warm run is sure to read.
+python3 - "$cache" <<'PY'
+import os, sys
+entries = sorted(os.path.join(d, f) for d, _, files in os.walk(sys.argv[1]) for f in files)
+programs = [e for e in entries if open(e, "rb").read(24)[16:24] == b"program\n"][:3]
+for e in programs:
+    os.truncate(e, os.path.getsize(e) - 7)
+print("truncated", len(programs), "program entries")
+PY
 run "$ad" -o "$work/repaired.bundle" >"$work/repaired.txt" 2>&1
 check "a corrupt entry does not fail the compile" "[[ $? -eq 0 ]]"
 check "a corrupt entry is reported" "grep -q 'warning: cache entry .* is corrupt' '$work/repaired.txt'"
