@@ -11,9 +11,9 @@ import { mkdirSync, readFileSync, writeFileSync, copyFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { parseArgs } from 'node:util';
 
-import { chromium } from 'playwright-core';
 import pngjs from 'pngjs';
 
+import { launchChromium } from './browser.mjs';
 import { compare } from './image_compare.mjs';
 import { serve } from './static_server.mjs';
 
@@ -84,10 +84,7 @@ function check(ok, what) {
 
 const server = await serve({ '/web/': args.web, '/generated/': join(args.root, 'generated'),
                              '/molecules/': served });
-const browser = await chromium.launch({
-  executablePath: args.chromium,
-  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-});
+const browser = await launchChromium(args.chromium);
 const rows = [];
 try {
   const page = await browser.newPage({ viewport: { width: 800, height: 700 } });

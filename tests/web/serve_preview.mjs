@@ -12,8 +12,8 @@ import { copyFileSync, mkdirSync, readFileSync, renameSync, rmSync, writeFileSyn
 import { join } from 'node:path';
 import { parseArgs } from 'node:util';
 
-import { chromium } from 'playwright-core';
 
+import { launchChromium } from './browser.mjs';
 import { compare } from './image_compare.mjs';
 
 const { values: args } = parseArgs({
@@ -67,10 +67,7 @@ const url = await new Promise((resolve, reject) => {
   server.on('exit', (code) => reject(new Error(`jcfc serve exited ${code}:\n${serverLog}`)));
 });
 
-const browser = await chromium.launch({
-  executablePath: args.chromium,
-  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-});
+const browser = await launchChromium(args.chromium);
 const logs = [];
 try {
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
