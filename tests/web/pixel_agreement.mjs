@@ -14,6 +14,7 @@ import { parseArgs } from 'node:util';
 import pngjs from 'pngjs';
 
 import { launchChromium } from './browser.mjs';
+import { check, failures, summary } from './checks.mjs';
 import { compare } from './image_compare.mjs';
 import { serve } from './static_server.mjs';
 
@@ -74,13 +75,6 @@ function jcfRender(bundle, molecule, file) {
   return readPng(file);
 }
 
-const failures = [];
-let passed = 0;
-function check(ok, what) {
-  if (ok) ++passed;
-  else failures.push(what);
-  console.log(`${ok ? 'ok' : 'FAIL'}: ${what}`);
-}
 
 const server = await serve({ '/web/': args.web, '/generated/': join(args.root, 'generated'),
                              '/molecules/': served });
@@ -177,5 +171,5 @@ for (const m of molecules) {
 writeFileSync(join(out, 'pixel_agreement.md'), md);
 writeFileSync(join(out, 'pixel_agreement.json'), JSON.stringify({ size: [W, H], maxRmse: MAX_RMSE, maxOffShare: MAX_OFF_SHARE, rows }, null, 2) + '\n');
 console.log(md);
-console.log(`${passed} passed, ${failures.length} failed`);
+console.log(summary());
 process.exit(failures.length ? 1 : 0);

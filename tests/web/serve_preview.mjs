@@ -14,6 +14,7 @@ import { parseArgs } from 'node:util';
 
 
 import { launchChromium } from './browser.mjs';
+import { check, failures, summary } from './checks.mjs';
 import { compare } from './image_compare.mjs';
 
 const { values: args } = parseArgs({
@@ -26,13 +27,6 @@ const { values: args } = parseArgs({
 const W = 512, H = 512;
 const TIMEOUT = 120000;  // generous: two shared cores, SwiftShader
 
-const failures = [];
-let passed = 0;
-function check(ok, what) {
-  if (ok) ++passed;
-  else failures.push(what);
-  console.log(`${ok ? 'ok' : 'FAIL'}: ${what}`);
-}
 
 const work = join(args.out, 'serve');
 rmSync(work, { recursive: true, force: true });
@@ -182,6 +176,6 @@ const exitCode = await new Promise((resolve) => {
   else server.on('exit', (code) => resolve(code));
 });
 check(exitCode === 0, `jcfc serve stops on SIGTERM with status 0 (${exitCode})`);
-console.log(`${passed} passed, ${failures.length} failed`);
+console.log(summary());
 if (failures.length) console.log(serverLog);
 process.exit(failures.length ? 1 : 0);
