@@ -1,6 +1,7 @@
 // jcf-render: draws real molecule files with bundles into a PNG, headless through EGL
 // (surfaceless on Mesa; the same code on a device's EGL). The pipeline reads top to bottom:
 // args -> bundles -> molecules -> scenes -> context + renderers -> frames -> image -> PNG.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -16,8 +17,10 @@
 #include "jcf/fileio/atomic_write.h"
 #include "jcf/gles/headless_context.h"
 #include "jcf/gles/program_cache.h"
+#include "jcf/render/camera.h"
 #include "jcf/render/renderer.h"
 #include "jcf/scene/molecule_scene.h"
+#include "jcf/scene/orbit.h"
 #include "options.h"
 #include "png_writer.h"
 
@@ -84,6 +87,37 @@ std::optional<render_cli::Image> renderFrames(render::Renderer& renderer,
   return image;
 }
 
+// --light: only a light the JCF marked movable has uniforms to move; a baked one is code.
+std::string moveLights(render::Renderer& renderer,
+                       const std::vector<render_cli::LightMove>& moves) {
+  for (const auto& move : moves) {
+    const bundle::RuntimeLight* light = nullptr;
+    for (const auto& l : renderer.bundle().lights)
+      if (l.slot == move.slot) light = &l;
+    if (!light)
+      return "--light " + std::to_string(move.slot) + ": the bundle has no light in slot " +
+             std::to_string(move.slot) + " (" + std::to_string(renderer.bundle().lights.size()) +
+             " lights)";
+    if (!light->movable || !renderer.setLight(move.slot, move.position, light->color))
+      return "--light " + std::to_string(move.slot) +
+             ": this light is baked into the shaders; set \"movable\": true on it in the JCF "
+             "to move it at run time";
+  }
+  return {};
+}
+
+// The scene as seen by a camera turned AZ degrees about the vertical and EL up (scene/orbit.h).
+render::Scene orbitedScene(const render::Scene& scene, const render::Renderer& renderer,
+                           float azimuthDegrees, float elevationDegrees) {
+  constexpr float kRadians = 3.14159265358979f / 180.0f;
+  const render::FrameCamera camera = render::frameScene(
+      renderer.bundle().camera, scene,
+      static_cast<float>(renderer.width()) / static_cast<float>(renderer.height()));
+  // Turning the molecule by -angle shows it from a camera turned by +angle.
+  return scene::orbited(scene, camera.view, -azimuthDegrees * kRadians,
+                        -elevationDegrees * kRadians);
+}
+
 std::unique_ptr<render::Renderer> makeRenderer(const render_cli::Labelled& bundlePath,
                                                const render_cli::Options& o,
                                                gles::ProgramBinaryCache* cache,
@@ -100,6 +134,10 @@ std::unique_ptr<render::Renderer> makeRenderer(const render_cli::Labelled& bundl
     error = bundlePath.path + ": " + error;
     return nullptr;
   }
+  if (error = moveLights(*renderer, o.lights); !error.empty()) {
+    error = bundlePath.path + ": " + error;
+    return nullptr;
+  }
   if (o.stats) {
     std::printf("%s: %zu programs built in %.2f ms", bundlePath.path.c_str(),
                 read.bundle->programs.size(), millisecondsSince(start));
@@ -110,6 +148,38 @@ std::unique_ptr<render::Renderer> makeRenderer(const render_cli::Labelled& bundl
     std::printf("\n");
   }
   return renderer;
+}
+
+// OUT.png -> OUT-007.png: frame `index`, zero-padded to at least three digits.
+std::string frameName(const std::string& output, int index, int count) {
+  const std::filesystem::path path(output);
+  const int digits = std::max<int>(3, static_cast<int>(std::to_string(count - 1).size()));
+  std::string number = std::to_string(index);
+  number.insert(0, static_cast<std::size_t>(digits) - number.size(), '0');
+  return (path.parent_path() / (path.stem().string() + "-" + number + path.extension().string()))
+      .string();
+}
+
+int fail(const std::string& error);
+
+// --turntable N: one turn about the vertical axis in N frames, each written as its own PNG.
+int writeTurntable(render::Renderer& renderer, const LoadedMolecule& molecule,
+                   const render_cli::Options& o, const std::vector<std::string>& inputs) {
+  std::string error;
+  for (int k = 0; k < o.turntable; ++k) {
+    const float azimuth =
+        o.azimuth + 360.0f * static_cast<float>(k) / static_cast<float>(o.turntable);
+    auto image = renderFrames(
+        renderer, orbitedScene(molecule.scene, renderer, azimuth, o.elevation), o, error);
+    if (!image) return fail(error);
+    const std::string name = frameName(o.output, k, o.turntable);
+    error = render_cli::writePng(name, image->width, image->height, image->rgba, inputs);
+    if (!error.empty()) return fail(error);
+  }
+  std::cout << frameName(o.output, 0, o.turntable) << " .. "
+            << frameName(o.output, o.turntable - 1, o.turntable) << ": " << o.turntable
+            << " frames of one turn, " << renderer.width() << "x" << renderer.height() << "\n";
+  return 0;
 }
 
 int fail(const std::string& error) {
@@ -162,12 +232,20 @@ int run(int argc, char** argv) {
   if (!options.programCache.empty()) cache.emplace(options.programCache);
   gles::ProgramBinaryCache* cachePointer = cache ? &*cache : nullptr;
 
+  if (options.turntable > 0) {
+    auto renderer = makeRenderer(options.bundles[0], options, cachePointer, error);
+    if (!renderer) return fail(error);
+    return writeTurntable(*renderer, molecules[0], options, inputs);
+  }
   std::vector<std::vector<render_cli::Image>> cells(molecules.size());
   for (const auto& b : options.bundles) {
     auto renderer = makeRenderer(b, options, cachePointer, error);
     if (!renderer) return fail(error);
     for (std::size_t m = 0; m < molecules.size(); ++m) {
-      auto image = renderFrames(*renderer, molecules[m].scene, options, error);
+      auto image = renderFrames(
+          *renderer,
+          orbitedScene(molecules[m].scene, *renderer, options.azimuth, options.elevation), options,
+          error);
       if (!image) return fail(error);
       cells[m].push_back(std::move(*image));
     }

@@ -1,6 +1,7 @@
 #include "options.h"
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -24,6 +25,14 @@ Usage:
   --size WxH          output size in pixels (default 800x600; with --sheet the size of one cell,
                       default 400x300)
   --frames N          render N frames (default 1); the last one is written
+  --light N=X,Y,Z     move the movable light in slot N (the JCF's lights in order, from 0) to
+                      X,Y,Z (each within +-10000): view space, in bounding radii of the
+                      molecule, as in the JCF;
+                      a light the JCF did not mark "movable" is baked in: an error (repeatable)
+  --orbit AZ,EL       turn the camera about the molecule by AZ degrees about the vertical axis,
+                      then EL degrees up (default 0,0: the JCF's camera)
+  --turntable N       N frames of one turn about the vertical axis (from the --orbit azimuth):
+                      OUT.png becomes OUT-000.png ... OUT-(N-1).png
   --stats             print the program build time, per-pass time of the last frame
                       (glFinish-bracketed wall time) and the mean frame time
   --program-cache DIR keep linked program binaries in DIR (glProgramBinary) so that the next
@@ -36,6 +45,14 @@ Exit status: 0 written, 1 error (bad bundle, molecule, driver), 2 usage error.
 )";
 
 namespace {
+
+// Finite and within +-10^4 (bounding radii, degrees): far beyond any useful value, well inside
+// what the shaders' floats normalize.
+bool finite(const std::array<float, 3>& v) {
+  for (float c : v)
+    if (!std::isfinite(c) || std::abs(c) > 1e4f) return false;
+  return true;
+}
 
 Labelled labelled(const std::string& value) {
   const auto eq = value.find('=');
@@ -94,6 +111,34 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
             "--model wants a model number 1, 2, ... (the Nth model in the file), got '" + v + "'";
         return false;
       }
+    } else if (a == "--light") {
+      if (!value(v)) return false;
+      LightMove move;
+      char rest = 0;
+      if (std::sscanf(v.c_str(), "%u=%f,%f,%f%c", &move.slot, &move.position[0], &move.position[1],
+                      &move.position[2], &rest) != 4 ||
+          !finite(move.position)) {
+        error = "--light wants SLOT=X,Y,Z, e.g. 1=-2,0,1.5, got '" + v + "'";
+        return false;
+      }
+      o.lights.push_back(move);
+    } else if (a == "--orbit") {
+      if (!value(v)) return false;
+      char rest = 0;
+      if (std::sscanf(v.c_str(), "%f,%f%c", &o.azimuth, &o.elevation, &rest) != 2 ||
+          !finite({o.azimuth, o.elevation, 0}) || std::abs(o.elevation) > 90) {
+        error =
+            "--orbit wants AZIMUTH,ELEVATION in degrees, elevation in [-90, 90], got '" + v + "'";
+        return false;
+      }
+    } else if (a == "--turntable") {
+      if (!value(v)) return false;
+      char rest = 0;
+      if (std::sscanf(v.c_str(), "%d%c", &o.turntable, &rest) != 1 || o.turntable < 1 ||
+          o.turntable > 3600) {
+        error = "--turntable wants a number of frames 1..3600, got '" + v + "'";
+        return false;
+      }
     } else if (a == "--stats") {
       o.stats = true;
     } else if (a == "--sheet") {
@@ -109,6 +154,10 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
   }
   if (!o.sheet && (o.bundles.size() > 1 || o.molecules.size() > 1)) {
     error = "several --bundle or --molecule need --sheet";
+    return false;
+  }
+  if (o.sheet && o.turntable > 0) {
+    error = "--turntable writes one molecule's frames: it does not combine with --sheet";
     return false;
   }
   if (o.sheet && !o.sizeGiven) {

@@ -4,7 +4,7 @@
 #include "jcf/molecule/molecule.hpp"
 #include "jcf/render/camera.h"
 #include "jcf/scene/molecule_scene.h"
-#include "orbit.h"
+#include "jcf/scene/orbit.h"
 
 namespace jcf::web {
 
@@ -89,7 +89,7 @@ std::string WebApp::render(int width, int height) {
   height_ = height;
   const render::FrameCamera camera = render::frameScene(
       renderer_->bundle().camera, *scene_, static_cast<float>(width) / static_cast<float>(height));
-  if (std::string error = renderer_->render(orbited(*scene_, camera.view, yaw_, pitch_));
+  if (std::string error = renderer_->render(scene::orbited(*scene_, camera.view, yaw_, pitch_));
       !error.empty())
     return error;
   pixels_ = renderer_->readOutput();

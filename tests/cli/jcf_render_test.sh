@@ -29,6 +29,30 @@ check "the old name molrender still renders, with a notice" \
   "[[ $? -eq 0 && -s '$work/old.png' ]] && grep -q 'molrender is now called jcf-render' '$work/old.txt'"
 check "the new name prints no such notice" "! grep -q 'now called' '$work/out.txt'"
 
+# Lights and camera that move (Future: light 0 baked, light 1 a movable point light).
+future="$root/generated/future.bundle"
+"$jcf_render" --bundle "$future" --molecule "$c60" -o "$work/f.png" --size 96x72 >/dev/null 2>&1
+"$jcf_render" --bundle "$future" --molecule "$c60" -o "$work/moved.png" --size 96x72 \
+  --light 1=2,0,1.5 >/dev/null 2>&1
+check "--light moves a movable light: the picture changes" \
+  "[[ $? -eq 0 && -s '$work/moved.png' ]] && ! cmp -s '$work/f.png' '$work/moved.png'"
+"$jcf_render" --bundle "$future" --molecule "$c60" -o "$work/baked.png" --size 96x72 \
+  --light 0=1,1,1 >/dev/null 2>"$work/baked.txt"
+check "--light on a baked light is an error that says how to make it movable" \
+  "[[ $? -eq 1 && ! -e '$work/baked.png' ]] && grep -q 'baked into the shaders; set \"movable\": true' '$work/baked.txt'"
+"$jcf_render" --bundle "$future" --molecule "$c60" -o "$work/o0.png" --size 96x72 --orbit 0,0 >/dev/null 2>&1
+"$jcf_render" --bundle "$future" --molecule "$c60" -o "$work/o1.png" --size 96x72 --orbit 40,20 >/dev/null 2>&1
+check "--orbit 0,0 is the JCF's camera, bit for bit" "cmp -s '$work/f.png' '$work/o0.png'"
+check "--orbit 40,20 turns the camera" "! cmp -s '$work/f.png' '$work/o1.png'"
+"$jcf_render" --bundle "$future" --molecule "$c60" -o "$work/turn.png" --size 96x72 --turntable 4 >"$work/turn.txt" 2>&1
+check "--turntable 4 writes four frames, the first the JCF's view" \
+  "[[ -s '$work/turn-003.png' && ! -e '$work/turn-004.png' ]] && cmp -s '$work/f.png' '$work/turn-000.png' \
+   && ! cmp -s '$work/turn-000.png' '$work/turn-001.png'"
+"$jcf_render" --bundle "$future" --molecule "$c60" -o "$work/x.png" --orbit 10,91 >/dev/null 2>&1
+check "--orbit beyond 90 degrees of elevation is a usage error" "[[ $? -eq 2 ]]"
+"$jcf_render" --bundle "$future" --molecule "$c60" -o "$work/x.png" --light 1=nan,0,0 >/dev/null 2>&1
+check "--light with a non-finite coordinate is a usage error" "[[ $? -eq 2 ]]"
+
 "$jcf_render" --bundle "$root/generated/education.bundle" --molecule /nonexistent.xyz -o "$work/x.png" >/dev/null 2>"$work/e1.txt"
 check "missing molecule exits 1" "[[ $? -eq 1 ]] && [[ ! -e '$work/x.png' ]]"
 head -c 100 "$root/generated/education.bundle" >"$work/bad.bundle"

@@ -109,6 +109,22 @@ TEST(Contract, EveryUniformOfThePaperBundlesHasTheMeaningOfItsName) {
   }
 }
 
+// A movable light is uniforms the runtime feeds; a baked one is constants in the code, with no
+// uniform that could move it (Future: light 0 baked with a shadow, light 1 movable).
+TEST(Contract, OnlyMovableLightsHaveUniformsToMove) {
+  auto b = compilePaperConfig("future").bundle;
+  std::set<std::uint32_t> movable, fed;
+  for (const auto& l : b.lights)
+    if (l.movable) movable.insert(l.slot);
+  for (const auto& p : b.programs)
+    for (const auto& u : p.uniforms)
+      if (u.meaning == bundle::UniformMeaning::LightPosition ||
+          u.meaning == bundle::UniformMeaning::LightColor)
+        fed.insert(u.argument);
+  EXPECT_EQ(movable, (std::set<std::uint32_t>{1}));
+  EXPECT_EQ(fed, movable);
+}
+
 TEST(Contract, TexelSizesNameTheTargetTheyMeasure) {
   auto b = compilePaperConfig("advertisement").bundle;
   const bundle::Program* apply = testing::findProgram(b, "ssao.apply");

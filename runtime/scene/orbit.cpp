@@ -1,8 +1,8 @@
-#include "orbit.h"
+#include "jcf/scene/orbit.h"
 
 #include <cmath>
 
-namespace jcf::web {
+namespace jcf::scene {
 namespace {
 
 using Vec3 = std::array<float, 3>;
@@ -55,4 +55,4 @@ render::Scene orbited(const render::Scene& scene, const render::Mat4& view, floa
   return out;
 }
 
-}  // namespace jcf::web
+}  // namespace jcf::scene
