@@ -22,12 +22,15 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::string error;
-  // Kept to the end of the process, as the runtime's docs ask (Mesa unloads on eglTerminate).
-  static auto context = jcf::gles::HeadlessContext::create(error);
-  if (!context) {
+  auto created = jcf::gles::HeadlessContext::create(error);
+  if (!created) {
     std::fprintf(stderr, "render_style: %s\n", error.c_str());
     return 1;
   }
+  // Never destroyed, as jcf-render does: eglTerminate makes Mesa unload its driver, whose
+  // remaining allocations a leak checker would then report; the OS reclaims it at exit.
+  static auto* context = new jcf::gles::HeadlessContext(std::move(*created));
+  (void)context;
   constexpr int kSize = 96;
   auto renderer = jcf::render::Renderer::create(*bundle.bundle, kSize, kSize, error);
   if (!renderer || !(error = renderer->render(jcf::scene::sceneOf(*molecule.molecule))).empty()) {
