@@ -89,7 +89,8 @@ class PostPlanner {
     plan_.programs.push_back(std::move(r));
   }
 
-  // SSAO: occlusion into an R8 buffer, then blur + multiply into the colour (paper 4.2).
+  // SSAO: occlusion into an R8 buffer, then blur + multiply into the colour of the pixels that
+  // have a surface (paper 4.2).
   void planSsao(const ShaderDef& shader, const std::string& next) {
     const auto& s = std::get<SsaoProperties>(shader.properties);
     const std::string& n = shader.name;
@@ -128,7 +129,9 @@ class PostPlanner {
                 n});
     plan_.passes.push_back(
         fullscreenPass(passPrefix() + ".apply", n + ".apply", {next},
-                       {{"uColor", color_, colorSampler()}, {"uAo", ao, colorSampler()}}));
+                       {{"uColor", color_, colorSampler()},
+                        {"uDepth", depth_, depthSampler()},
+                        {"uAo", ao, colorSampler()}}));
     if (s.blur <= 1)
       plan_.skipped.push_back("\"" + n + "\" blur " + std::to_string(s.blur) + ": no AO blur taps");
   }

@@ -1,7 +1,9 @@
 #version 310 es
 #extension GL_EXT_control_flow_attributes : require
-// SSAO apply: box blur of the AO buffer over SSAO_BLUR x SSAO_BLUR of its texels,
-// then colour * (1 - intensity * ao). Contract: shader_src/post/README.md.
+// SSAO apply: box blur of the AO buffer over SSAO_BLUR x SSAO_BLUR of its texels, then
+// colour * (1 - intensity * ao) on pixels with a surface: a background pixel keeps its colour
+// however much occlusion the blur brings from beside a silhouette. Contract:
+// shader_src/post/README.md.
 precision highp float;
 precision highp int;
 
@@ -9,6 +11,7 @@ layout(constant_id = 103) const int SSAO_BLUR = 4;            // 0 or 1: no blur
 layout(constant_id = 104) const float SSAO_INTENSITY = 1.0;
 
 uniform highp sampler2D uColor;   // RGBA8 scene colour
+uniform highp sampler2D uDepth;   // DEPTH_COMPONENT24, NEAREST, full resolution: 1 = background
 uniform highp sampler2D uAo;      // R8 AO (.r), LINEAR, CLAMP_TO_EDGE; may be half resolution
 uniform highp vec2 uAoTexelSize;  // 1 / size of the AO buffer
 
@@ -32,6 +35,8 @@ void main() {
     }
     ao = sum / float(SSAO_BLUR * SSAO_BLUR);
   }
+  // Background has nothing to occlude; the blur brings it the occlusion of the surface beside it.
+  if (texture(uDepth, vUv).r >= 1.0) ao = 0.0;
   mediump vec3 colour = texture(uColor, vUv).rgb;
   oColor = vec4(colour * clamp(1.0 - SSAO_INTENSITY * ao, 0.0, 1.0), 1.0);
 }

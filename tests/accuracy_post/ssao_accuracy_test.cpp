@@ -73,6 +73,40 @@ TEST_F(SsaoAccuracy, DefaultSamplesAreWithinTheStatedRmse) {
   EXPECT_LT(e.rmse, 0.15);
 }
 
+// The halo: the blurred AO of a surface was multiplied onto the background beside its
+// silhouette (up to 86 levels at intensity 3). Only pixels with a surface are darkened now:
+// background (no ray-traced hit, and the colour of the background without SSAO) stays exact.
+TEST_F(SsaoAccuracy, BackgroundBesideSilhouettesKeepsItsColour) {
+  render::Scene scene = latticeScene();
+  auto sharp = rendererFor(latticeConfig("", "[]", false));
+  ASSERT_NE(sharp, nullptr);
+  ASSERT_EQ(sharp->render(scene), "");
+  const std::vector<std::uint8_t> before = sharp->readOutput();
+  const auto& truth = groundTruth();
+  for (const char* variant : {R"("blur": 0)", R"("blur": 4)", R"("blur": 16, "resolution": "half")"}) {
+    auto ao = rendererFor(latticeConfig(
+        R"(, {"name": "ao", "shader": "ssaoPost", "properties": {"intensity": 3, )" +
+            std::string(variant) + "}}",
+        R"(["ao"])", false));
+    ASSERT_NE(ao, nullptr);
+    ASSERT_EQ(ao->render(scene), "");
+    const std::vector<std::uint8_t> after = ao->readOutput();
+    std::size_t background = 0, changed = 0, surfaceDarkened = 0;
+    for (std::size_t i = 0; i < truth.hit.size(); ++i) {
+      const std::uint8_t* b = &before[4 * i];
+      const std::uint8_t* a = &after[4 * i];
+      const bool isBackground = !truth.hit[i] && b[0] == 110 && b[1] == 110 && b[2] == 120;
+      const bool same = a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+      background += isBackground;
+      changed += isBackground && !same;
+      surfaceDarkened += truth.hit[i] && a[0] + a[1] + a[2] < b[0] + b[1] + b[2];
+    }
+    EXPECT_GT(background, static_cast<std::size_t>(kSize * kSize / 5)) << variant;
+    EXPECT_EQ(changed, 0u) << variant << ": background pixels darkened by SSAO";
+    EXPECT_GT(surfaceDarkened, 100u) << variant << ": the surfaces still get their occlusion";
+  }
+}
+
 TEST_F(SsaoAccuracy, MoreSamplesAreNotWorseBeyondNoise) {
   ErrorStats few = ssaoError(4, 0, "full");
   ErrorStats many = ssaoError(64, 0, "full");

@@ -129,8 +129,11 @@ TEST(Contract, TexelSizesNameTheTargetTheyMeasure) {
   auto b = compilePaperConfig("advertisement").bundle;
   const bundle::Program* apply = testing::findProgram(b, "ssao.apply");
   ASSERT_NE(apply, nullptr);
-  ASSERT_EQ(apply->uniforms.size(), 1u);
-  EXPECT_EQ(b.targets.at(apply->uniforms[0].argument).name, "ssao.ao");
+  const bundle::UniformSlot* texel = nullptr;
+  for (const auto& u : apply->uniforms)
+    if (u.meaning == bundle::UniformMeaning::TexelSize) texel = &u;
+  ASSERT_NE(texel, nullptr);
+  EXPECT_EQ(b.targets.at(texel->argument).name, "ssao.ao");
   const bundle::Program* blur = testing::findProgram(b, "dof.blur.h");
   ASSERT_NE(blur, nullptr);
   EXPECT_EQ(b.targets.at(blur->uniforms.at(0).argument).name, "dof.far.h");
