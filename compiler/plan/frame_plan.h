@@ -10,11 +10,11 @@
 #include "jcf/bundle/bundle.h"
 #include "jcf/model.h"
 #include "jcf/number_text.h"
+#include "plan/soft_shadow.h"
 #include "variants/program_request.h"
 
 namespace jcf::plan {
 
-inline constexpr std::uint32_t kShadowMapSize = 1024;
 inline constexpr const char* kOutputTarget = "output";
 inline constexpr const char* kOutputDepthTarget = "output.depth";
 

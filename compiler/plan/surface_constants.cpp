@@ -49,6 +49,10 @@ void setLights(Constants& c, const Config& config) {
     if (shadow) {
       c[lightConstant(slot, "STRENGTH")] = f(light.strength);
       c["SHADOW_TEXEL"] = 1.0f / static_cast<float>(kShadowMapSize);
+      if (light.shadow == ShadowType::Soft) {
+        c["SHADOW_SOFT_RADIUS"] = f(softShadowRadiusTexels());
+        c["SHADOW_TAPS"] = kSoftShadowTaps;
+      }
     }
   }
 }

@@ -8,10 +8,9 @@ namespace {
 
 using bundle::UniformMeaning;
 
-// Clip [-1, 1] -> texture [0, 1], depth pulled towards the light a little against acne.
-Mat4 shadowBias() {
-  return {0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, 0.5f, 0.5f, 0.5f - 0.0015f, 1};
-}
+// Clip [-1, 1] -> texture [0, 1]. No depth bias here: surface.frag offsets the lookup point
+// by slope and along the normal, which a constant here cannot do.
+Mat4 shadowBias() { return {0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, 0.5f, 0.5f, 0.5f, 1}; }
 
 template <std::size_t N>
 UniformValue valueOf(const std::array<float, N>& v) {

@@ -1,4 +1,5 @@
 #version 310 es
+#extension GL_EXT_control_flow_attributes : require
 // The surface uber-shader of every scene object: ray-cast impostor (sphere or capped
 // cylinder) + shading model (basic PBR or toon, Equation 2 of the paper) + outlines + up to
 // four light slots with optional shadow maps. Every JCF decision is a specialization constant;
@@ -73,6 +74,10 @@ layout(constant_id = 77) const float L3_B = 1.0;
 layout(constant_id = 78) const int L3_SHADOW = 0;
 layout(constant_id = 79) const float L3_STRENGTH = 1.0;
 layout(constant_id = 80) const float SHADOW_TEXEL = 1.0 / 1024.0;
+// Soft shadows: Vogel-disc PCF radius in map texels (set from the assumed light size,
+// docs/accuracy.md "Shadows") and its tap count.
+layout(constant_id = 81) const float SHADOW_SOFT_RADIUS = 6.0;
+layout(constant_id = 82) const int SHADOW_TAPS = 6;
 
 layout(location = 0) in highp vec3 vViewPos;
 layout(location = 1) in highp vec4 vPrimitiveA;  // sphere: centre, radius; cylinder: end A, radius
@@ -151,19 +156,44 @@ bool rayCylinder(highp vec3 ro, highp vec3 rd, bool farSide, out Hit hit) {
   return h >= 0.0 && (body || cap);
 }
 
+// The shadow maps span 2.1 bounding radii (runtime lightView: the sphere x 1.05), so a texel
+// covers about 2.1 uFrame.w SHADOW_TEXEL at the molecule, whatever the light type.
+highp float shadowTexelSize() { return 2.1 * uFrame.w * SHADOW_TEXEL; }
+
+// Receiver bias in view space: the lookup moves along the normal (normal offset, growing
+// with sin of the light angle) and towards the light (depth bias, growing with its tangent:
+// the slope of the surface across one filter footprint). Both in texels of the map, scaled
+// by the filter's reach, so no texel of the surface's own depth ever passes for an occluder.
+highp vec3 shadowLookupPoint(int mode, highp vec3 p, highp vec3 n, highp vec3 l) {
+  highp float texel = shadowTexelSize();
+  highp float reach = mode == 1 ? 1.0 : SHADOW_SOFT_RADIUS + 1.0;
+  highp float cosTheta = clamp(dot(n, l), 0.05, 1.0);
+  highp float sinTheta = sqrt(1.0 - cosTheta * cosTheta);
+  highp float tanTheta = sinTheta / cosTheta;
+  return p + n * (1.5 * reach * texel * sinTheta) +
+         l * (texel * (1.0 + reach * min(tanTheta, 4.0)));
+}
+
 mediump float shadowVisibility(int mode, highp sampler2DShadow map, highp mat4 toShadow,
-                               highp vec3 p) {
-  highp vec4 s = toShadow * vec4(p, 1.0);
+                               highp vec3 p, highp vec3 n, highp vec3 l) {
+  highp vec4 s = toShadow * vec4(shadowLookupPoint(mode, p, n, l), 1.0);
   highp vec3 coord = s.xyz / s.w;
-  mediump float visible;
+  mediump float visible = 0.0;
   if (mode == 1) {
-    visible = texture(map, coord);
+    visible = texture(map, coord);  // one bilinear comparison: hardware 2x2 PCF
   } else {
-    // Soft: four bilinear comparisons (each a hardware 2x2 PCF) = a 4x4 filtered footprint.
-    visible = 0.25 * (texture(map, coord + vec3(-SHADOW_TEXEL, -SHADOW_TEXEL, 0.0)) +
-                      texture(map, coord + vec3(SHADOW_TEXEL, -SHADOW_TEXEL, 0.0)) +
-                      texture(map, coord + vec3(-SHADOW_TEXEL, SHADOW_TEXEL, 0.0)) +
-                      texture(map, coord + vec3(SHADOW_TEXEL, SHADOW_TEXEL, 0.0)));
+    // A fixed Vogel (golden-angle) disc of SHADOW_TAPS bilinear comparisons: even density over
+    // the disc with no per-pixel noise; positions fold to constants once the loop unrolls.
+    // A literal bound (at most 16 taps) keeps the unspecialized shader's cost bounded.
+    [[unroll]] for (int i = 0; i < 16; ++i) {
+      if (i < SHADOW_TAPS) {
+        highp float r = sqrt((float(i) + 0.5) / float(SHADOW_TAPS)) * SHADOW_SOFT_RADIUS;
+        highp float a = 2.39996323 * float(i);
+        highp vec2 o = r * SHADOW_TEXEL * vec2(cos(a), sin(a));
+        visible += texture(map, coord + vec3(o, 0.0));
+      }
+    }
+    visible *= 1.0 / float(SHADOW_TAPS);
   }
   return visible;
 }
@@ -227,7 +257,8 @@ mediump vec3 lightSlot(int source, int type, highp vec3 baked, mediump vec3 bake
   highp vec3 l = type == 1 ? (source == 1 ? where : normalize(where))
                           : normalize(uFrame.xyz + where * uFrame.w - p);
   lit = shade(albedo, n, v, l) * color;
-  if (shadowMode != 0) lit *= 1.0 - strength * (1.0 - shadowVisibility(shadowMode, map, toShadow, p));
+  if (shadowMode != 0)
+    lit *= 1.0 - strength * (1.0 - shadowVisibility(shadowMode, map, toShadow, p, n, l));
   return lit;
 }
 
