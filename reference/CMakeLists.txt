@@ -7,8 +7,8 @@ target_include_directories(jcf_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(jcf_reference PUBLIC jcf_render jcf_bundle glm::glm)
 jcf_project_warnings(jcf_reference)
 
-# The surface shading of surface.frag, for a scene hit.
-target_sources(jcf_reference PRIVATE surface_shading.cpp)
+# The surface shading of surface.frag, for a scene hit, with ray-traced shadows.
+target_sources(jcf_reference PRIVATE surface_shading.cpp shadow_rays.cpp)
 
 # The analytic outlines of spheres in the image.
 target_sources(jcf_reference PRIVATE sphere_outline.cpp)
@@ -16,6 +16,8 @@ target_sources(jcf_reference PRIVATE sphere_outline.cpp)
 # Shading parameters taken from a JCF (links the compiler's front end and embedded shaders).
 add_library(jcf_reference_jcf STATIC shading_from_config.cpp)
 target_link_libraries(jcf_reference_jcf PUBLIC jcf_reference jcf_model jcf_shaders)
+# plan/soft_shadow.h: the light size the soft filter assumes (header-only).
+target_include_directories(jcf_reference_jcf PRIVATE ${PROJECT_SOURCE_DIR}/compiler)
 jcf_project_warnings(jcf_reference_jcf)
 
 # Post-effect references (docs/accuracy-post.md): ray-traced ambient occlusion, the thin lens

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "plan/soft_shadow.h"
 #include "shaders/embedded_shaders.h"
 
 namespace jcf::reference {
@@ -54,9 +55,14 @@ ShadingFromConfig shadingFromConfig(const Config& config, std::string_view objec
   }
   p.ambient = uberShaderAmbient(out.error);
   for (const Light& light : config.lights) {
-    if (light.shadow != ShadowType::None) out.error = "the shading reference has no shadow maps";
+    // The light the soft filter stands for (plan/soft_shadow.h), traced as an area light;
+    // strength 0 casts nothing (plan::castsShadow).
+    ShadowParams shadow;
+    if (light.shadow != ShadowType::None && light.strength > 0)
+      shadow = {light.shadow == ShadowType::Soft ? ShadowMode::Soft : ShadowMode::Hard,
+                light.strength, plan::kSoftLightAngularRadius};
     p.lights.push_back({light.type == LightType::Directional, toVec(light.position),
-                        linear(light.color) * light.intensity});
+                        linear(light.color) * light.intensity, shadow});
   }
   return out;
 }

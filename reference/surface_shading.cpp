@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace jcf::reference {
@@ -60,7 +61,7 @@ glm::dvec3 decodeSrgb(const Srgb& c) {
 }
 
 ShadedSample shadeHit(const ShadingParams& p, const Hit& hit, const glm::dvec3& viewDir,
-                      const PixelCamera& camera) {
+                      const PixelCamera& camera, const RayTracer* shadowCaster) {
   ShadedSample s;
   s.hit = true;
   const glm::dvec3& n = hit.normal;
@@ -72,17 +73,26 @@ ShadedSample shadeHit(const ShadingParams& p, const Hit& hit, const glm::dvec3& 
                          (static_cast<std::uint64_t>(hit.index) << 1);
   region = region * 1000003u + (hit.color[0] * 65536u + hit.color[1] * 256u + hit.color[2]);
   for (const LightParams& light : p.lights) {
-    glm::dvec3 l = light.directional
-                       ? glm::normalize(light.position)
-                       : glm::normalize(camera.frameCentre() +
-                                        light.position * camera.frameRadius() - hit.position);
+    glm::dvec3 toLight =
+        light.directional
+            ? light.position
+            : camera.frameCentre() + light.position * camera.frameRadius() - hit.position;
+    glm::dvec3 l = glm::normalize(toLight);
+    glm::dvec3 lit;
     if (p.toon) {
       Band band = toonBand(p, glm::dot(n, l));
-      color += albedo * band.shade * light.color;
+      lit = albedo * band.shade * light.color;
       region = region * 31u + static_cast<std::uint64_t>(band.floorValue + 1);
     } else {
-      color += basicBrdf(p, albedo, n, viewDir, l) * light.color;
+      lit = basicBrdf(p, albedo, n, viewDir, l) * light.color;
     }
+    if (shadowCaster && light.shadow.mode != ShadowMode::None) {
+      double distance =
+          light.directional ? std::numeric_limits<double>::infinity() : glm::length(toLight);
+      double visible = lightVisibility(*shadowCaster, hit.position, n, l, distance, light.shadow);
+      lit *= 1 - light.shadow.strength * (1 - visible);
+    }
+    color += lit;
   }
   if (p.toon && p.outlineBias > 0 && s.nDotV < p.outlineBias) {
     color = p.outlineColor;
@@ -105,7 +115,7 @@ ShadedSample SurfaceReference::sample(double x, double y) const {
     return s;
   }
   const ShadingParams& p = hit->kind == PrimitiveKind::Sphere ? atom : connector;
-  return shadeHit(p, *hit, -ray.direction, *camera);
+  return shadeHit(p, *hit, -ray.direction, *camera, tracer);
 }
 
 bool SurfaceReference::uniformAround(double x, double y, double reach) const {

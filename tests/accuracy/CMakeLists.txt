@@ -4,6 +4,8 @@ add_executable(accuracy_tests
   gpu_frame.cpp
   shading_comparison.cpp
   shading_test.cpp
+  shadow_comparison.cpp
+  shadow_test.cpp
   outline_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/gles/gles_environment.cpp)
 target_link_libraries(accuracy_tests PRIVATE jcf_reference_jcf jcf_pipeline jcf_render jcf_gles

@@ -3,7 +3,8 @@
 // basic (metallic/smoothness GGX) or toon (Equation 2 with the base clamped at 0, `steps`
 // bands normalized by (scale + bias)^exponent, the n.v outline), ambient, up to four lights in
 // view space, the gamma-2 colour conversions (sRGB byte b -> (b/255)^2 in, sqrt out) and the
-// 8-bit quantization of the RGBA8 target. No shadow maps: lights here cast none.
+// 8-bit quantization of the RGBA8 target. Shadows are ray-traced (shadow_rays.h), not mapped:
+// the reference is what a shadow map approximates.
 
 #include <array>
 #include <cstdint>
@@ -13,6 +14,7 @@
 
 #include "jcf/reference/pixel_camera.h"
 #include "jcf/reference/ray_tracer.h"
+#include "jcf/reference/shadow_rays.h"
 
 namespace jcf::reference {
 
@@ -20,6 +22,7 @@ struct LightParams {
   bool directional = true;
   glm::dvec3 position{0, 0, 1};  // view space, bounding radii; directional: where it comes from
   glm::dvec3 color{1.0};         // linear, times intensity
+  ShadowParams shadow;           // light x (1 - strength (1 - visibility)), as surface.frag
 };
 
 struct ShadingParams {
@@ -50,9 +53,10 @@ std::array<std::uint8_t, 3> encodeDisplay(const glm::dvec3& linear);
 // The shaders' sRGB -> linear: (byte / 255)^2.
 glm::dvec3 decodeSrgb(const Srgb& c);
 
-// Shading of one surface point; `viewDir` points from the surface towards the eye.
+// Shading of one surface point; `viewDir` points from the surface towards the eye. Shadows
+// are traced against `shadowCaster` (the same scene); without one no light casts any.
 ShadedSample shadeHit(const ShadingParams& params, const Hit& hit, const glm::dvec3& viewDir,
-                      const PixelCamera& camera);
+                      const PixelCamera& camera, const RayTracer* shadowCaster = nullptr);
 
 struct SurfaceReference {
   const RayTracer* tracer;

@@ -1,0 +1,112 @@
+// Shadow maps against ray-traced shadows (docs/accuracy.md "Shadows"): a lone sphere's lit side
+// is untouched by its own shadow map (no acne), and hard and soft shadows over a small scene
+// come within a stated RMSE of shadow rays to a point / directional light and over the area
+// light the soft filter stands for.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "gpu_frame.h"
+#include "shadow_comparison.h"
+#include "with_context.h"
+
+namespace jcf::accuracy {
+namespace {
+
+constexpr const char* kToon = R"("shader": "toon", "properties": {"steps": 4})";
+constexpr const char* kBasic = R"("shader": "basic", "properties": {"smoothness": 0.5})";
+
+std::string light(const char* type, const char* position, const char* shadow) {
+  return std::string(R"([{"type": ")") + type + R"(", "position": )" + position +
+         R"(, "shadow": ")" + shadow + R"("}])";
+}
+
+render::Scene loneSphere() {
+  render::Scene s;
+  s.atoms.push_back({0.0f, 0.0f, 0.0f, 1.5f, {200, 200, 200, 255}});
+  s.radius = 1.5f;
+  return s;
+}
+
+struct AcneCase {
+  const char* name;
+  const char* shader;
+  const char* type;
+  const char* position;
+  const char* shadow;
+};
+
+const AcneCase kAcneCases[] = {
+    {"ToonDirectionalHard", kToon, "directional", "[-1, 1, 2]", "hard"},
+    {"ToonDirectionalSoft", kToon, "directional", "[-1, 1, 2]", "soft"},
+    {"ToonPointHard", kToon, "point", "[2, 1, 1.5]", "hard"},
+    {"BasicPointSoft", kBasic, "point", "[2, 1, 1.5]", "soft"},
+    {"ToonGrazingHard", kToon, "directional", "[1, 0, 0.3]", "hard"},
+};
+
+class NoAcne : public gles::test::WithGlesContext<::testing::TestWithParam<AcneCase>> {};
+
+// The lit side (n.l > 0) of one sphere: its shadow map may not darken any pixel of it.
+TEST_P(NoAcne, LitSideMatchesTheUnshadowedRender) {
+  const AcneCase& c = GetParam();
+  render::Scene scene = loneSphere();
+  GpuFrame lit =
+      renderJcf(oneShaderJcf(c.shader, light(c.type, c.position, "none"), false), scene, 128, 128);
+  GpuFrame shadowed = renderJcf(oneShaderJcf(c.shader, light(c.type, c.position, c.shadow), false),
+                                scene, 128, 128);
+  ASSERT_EQ(lit.error, "");
+  ASSERT_EQ(shadowed.error, "");
+  LitDifference d = litDifference(shadowed, lit, scene, 0, 0.0);
+  std::printf("%s: %d lit pixels, %d differ, max %d/255\n", c.name, d.pixels, d.differing,
+              d.maxError);
+  EXPECT_GT(d.pixels, 3000);
+  EXPECT_EQ(d.maxError, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Lights, NoAcne, ::testing::ValuesIn(kAcneCases),
+                         [](const auto& p) { return std::string(p.param.name); });
+
+struct RmseCase {
+  const char* name;
+  const char* shader;
+  const char* type;
+  const char* position;
+  const char* shadow;
+  double bound;  // RMSE in 1/255 steps: the measured value with margin (docs/accuracy.md)
+  bool closerThanNoShadow;  // whether the map must beat leaving the shadow out altogether
+};
+
+const RmseCase kRmseCases[] = {
+    {"DirectionalHard", kBasic, "directional", "[1, 1.5, 2]", "hard", 0.8, true},
+    {"DirectionalSoft", kBasic, "directional", "[1, 1.5, 2]", "soft", 0.7, true},
+    // Off-centre spheres under a point light's perspective map miss part of their self-shadow
+    // (docs/accuracy.md "Shadows", open): pinned where it is, so that it cannot get worse.
+    {"PointHard", kToon, "point", "[2, 1, 2]", "hard", 5.5, true},
+    {"PointSoft", kToon, "point", "[2, 1, 2]", "soft", 7.5, false},
+};
+
+class ShadowRmse : public gles::test::WithGlesContext<::testing::TestWithParam<RmseCase>> {};
+
+TEST_P(ShadowRmse, WithinTheBoundOfRayTracedShadows) {
+  const RmseCase& c = GetParam();
+  render::Scene scene = smallScene(true);
+  GpuFrame frame = renderJcf(oneShaderJcf(c.shader, light(c.type, c.position, c.shadow), false),
+                             scene, 192, 160);
+  ASSERT_EQ(frame.error, "");
+  std::string error;
+  ShadowComparison r = compareShadows(frame, scene, error);
+  ASSERT_EQ(error, "");
+  RecordProperty("rmse", std::to_string(r.rmse));
+  std::printf("%s: rmse %.3f/255 (against no shadows %.3f/255), max %d/255\n", c.name, r.rmse,
+              r.rmseUnshadowed, r.maxError);
+  EXPECT_LT(r.rmse, c.bound);
+  if (c.closerThanNoShadow) {
+    EXPECT_LT(r.rmse, r.rmseUnshadowed) << "the shadows must be there";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Lights, ShadowRmse, ::testing::ValuesIn(kRmseCases),
+                         [](const auto& p) { return std::string(p.param.name); });
+
+}  // namespace
+}  // namespace jcf::accuracy
