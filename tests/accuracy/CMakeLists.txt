@@ -2,6 +2,7 @@
 add_executable(accuracy_tests
   ray_tracer_test.cpp
   gpu_frame.cpp
+  frame_reference.cpp
   shading_comparison.cpp
   shading_test.cpp
   shadow_comparison.cpp

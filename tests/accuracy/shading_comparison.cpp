@@ -3,23 +3,16 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "jcf/reference/shading_from_config.h"
+#include "frame_reference.h"
 
 namespace jcf::accuracy {
 
 ShadingComparison compareShading(const GpuFrame& frame, const render::Scene& scene,
                                  std::string& error) {
   ShadingComparison c;
-  auto camera =
-      reference::PixelCamera::frame(frame.bundle.camera, scene, frame.width, frame.height);
-  auto tracer = reference::RayTracer::inViewSpace(scene, camera.camera().view);
-  auto atom = reference::shadingFromConfig(frame.config, "atom");
-  auto connector = reference::shadingFromConfig(frame.config, "connector");
-  error = !atom.error.empty() ? atom.error : connector.error;
-  if (!error.empty()) return c;
-  const auto& bg = frame.bundle.camera.background;
-  reference::SurfaceReference ref{&tracer, &camera, atom.params, connector.params,
-                                  glm::dvec3(bg[0], bg[1], bg[2])};
+  auto frameRef = referenceOf(frame, scene, error);
+  if (!frameRef) return c;
+  const reference::SurfaceReference& ref = frameRef->surfaces;
   for (int y = 0; y < frame.height; ++y)
     for (int x = 0; x < frame.width; ++x) {
       ++c.pixels;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "jcf/reference/shading_from_config.h"
+#include "frame_reference.h"
 
 namespace jcf::accuracy {
 namespace {
@@ -25,16 +25,9 @@ int channelError(const std::array<int, 3>& gpu, const std::array<std::uint8_t, 3
 ShadowComparison compareShadows(const GpuFrame& frame, const render::Scene& scene,
                                 std::string& error) {
   ShadowComparison c;
-  auto camera =
-      reference::PixelCamera::frame(frame.bundle.camera, scene, frame.width, frame.height);
-  auto tracer = reference::RayTracer::inViewSpace(scene, camera.camera().view);
-  auto atom = reference::shadingFromConfig(frame.config, "atom");
-  auto connector = reference::shadingFromConfig(frame.config, "connector");
-  error = !atom.error.empty() ? atom.error : connector.error;
-  if (!error.empty()) return c;
-  const auto& bg = frame.bundle.camera.background;
-  glm::dvec3 background(bg[0], bg[1], bg[2]);
-  reference::SurfaceReference shadowed{&tracer, &camera, atom.params, connector.params, background};
+  auto ref = referenceOf(frame, scene, error);
+  if (!ref) return c;
+  const reference::SurfaceReference& shadowed = ref->surfaces;
   reference::SurfaceReference unshadowed = shadowed;
   for (auto* p : {&unshadowed.atom, &unshadowed.connector})
     for (auto& light : p->lights) light.shadow.mode = reference::ShadowMode::None;
