@@ -127,11 +127,10 @@ class PostPlanner {
                 {{"uAoTexelSize", UniformMeaning::TexelSize, ao, 0}},
                 "ssao apply, blur " + std::to_string(s.blur) + "x" + std::to_string(s.blur),
                 n});
-    plan_.passes.push_back(
-        fullscreenPass(passPrefix() + ".apply", n + ".apply", {next},
-                       {{"uColor", color_, colorSampler()},
-                        {"uDepth", depth_, depthSampler()},
-                        {"uAo", ao, colorSampler()}}));
+    plan_.passes.push_back(fullscreenPass(passPrefix() + ".apply", n + ".apply", {next},
+                                          {{"uColor", color_, colorSampler()},
+                                           {"uDepth", depth_, depthSampler()},
+                                           {"uAo", ao, colorSampler()}}));
     if (s.blur <= 1)
       plan_.skipped.push_back("\"" + n + "\" blur " + std::to_string(s.blur) + ": no AO blur taps");
   }

@@ -83,11 +83,12 @@ TEST_F(SsaoAccuracy, BackgroundBesideSilhouettesKeepsItsColour) {
   ASSERT_EQ(sharp->render(scene), "");
   const std::vector<std::uint8_t> before = sharp->readOutput();
   const auto& truth = groundTruth();
-  for (const char* variant : {R"("blur": 0)", R"("blur": 4)", R"("blur": 16, "resolution": "half")"}) {
-    auto ao = rendererFor(latticeConfig(
-        R"(, {"name": "ao", "shader": "ssaoPost", "properties": {"intensity": 3, )" +
-            std::string(variant) + "}}",
-        R"(["ao"])", false));
+  for (const char* variant :
+       {R"("blur": 0)", R"("blur": 4)", R"("blur": 16, "resolution": "half")"}) {
+    auto ao = rendererFor(
+        latticeConfig(R"(, {"name": "ao", "shader": "ssaoPost", "properties": {"intensity": 3, )" +
+                          std::string(variant) + "}}",
+                      R"(["ao"])", false));
     ASSERT_NE(ao, nullptr);
     ASSERT_EQ(ao->render(scene), "");
     const std::vector<std::uint8_t> after = ao->readOutput();
