@@ -56,14 +56,15 @@ t10x10=$(cold "$work"/repeated/*.json)
 read -r d10x10 _ < <(distinct "$work/out")
 
 # A build system's way: one process per config, all sharing one cache, one after another.
+one_process_each() {
+  mkdir -p "$work/out"
+  for c in "$@"; do
+    "$jcfc" compile "$c" -o "$work/out/$(basename "$c" .json).bundle" --cache-dir "$work/cache" \
+      -j "$jobs" --quiet >/dev/null 2>&1 || true
+  done
+}
 rm -rf "$work/cache" "$work/out"
-mkdir -p "$work/out"
-s=$(date +%s.%N)
-for c in "${all[@]:0:100}"; do
-  "$jcfc" compile "$c" -o "$work/out/$(basename "$c" .json).bundle" --cache-dir "$work/cache" \
-    -j "$jobs" --quiet >/dev/null 2>&1 || true
-done
-perprocess=$(awk -v a="$s" -v b="$(date +%s.%N)" 'BEGIN {printf "%.2f", b - a}')
+perprocess=$(seconds one_process_each "${all[@]:0:100}")
 rm -rf "$work/cache" "$work/out"
 j1=$(seconds "$jcfc" compile "${all[@]:0:100}" -o "$work/out" --cache-dir "$work/cache" -j 1 --quiet)
 jN=$t100

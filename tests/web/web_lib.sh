@@ -18,9 +18,5 @@ web_test_setup() {
   fi
   command -v npm >/dev/null || { echo "$name: npm not found; run scripts/install-deps" >&2; exit 1; }
   "$root/scripts/build-web"
-  local lock="$root/tests/web/package-lock.json"
-  local installed="$root/tests/web/node_modules/.package-lock.json"
-  if [[ ! -f $installed || $lock -nt $installed ]]; then
-    (cd "$root/tests/web" && npm ci --no-audit --no-fund --loglevel=error)
-  fi
+  "$root/tests/web/npm_install.sh"
 }

@@ -84,7 +84,7 @@ std::string completeAtomSite(gemmi::cif::Loop& loop) {
 ReadResult readMmcif(std::string_view text, const std::string& file, const ReadOptions& options) {
   SelectedAtoms selected;
   bool smallMolecule = false;
-  try {
+  auto failed = guardGemmi(file, [&]() -> std::optional<ReadResult> {
     gemmi::cif::Document doc = gemmi::cif::read_memory(text.data(), text.size(), file.c_str());
     if (doc.blocks.empty()) {
       return fail(file, 1, "no data_ block; an mmCIF file starts with data_NAME");
@@ -123,11 +123,9 @@ ReadResult readMmcif(std::string_view text, const std::string& file, const ReadO
         return result;
       }
     }
-  } catch (const std::exception& e) {
-    return gemmiFailure(file, e.what());
-  } catch (...) {
-    return gemmiFailure(file, nullptr);
-  }
+    return std::nullopt;
+  });
+  if (failed) return std::move(*failed);
   if (selected.atoms.empty()) {
     ReadResult result;
     result.error =

@@ -279,7 +279,7 @@ ReadResult readPdb(std::string_view text, const std::string& file, const ReadOpt
     forGemmi = fixed;
   }
   SelectedAtoms selected;
-  try {
+  auto failed = guardGemmi(file, [&]() -> std::optional<ReadResult> {
     const gemmi::Structure structure =
         gemmi::read_pdb_from_memory(forGemmi.data(), forGemmi.size(), file);
     if (std::string e = selectAtoms(structure, options, selected); !e.empty()) {
@@ -287,11 +287,9 @@ ReadResult readPdb(std::string_view text, const std::string& file, const ReadOpt
       result.error = file + ": " + e;
       return result;
     }
-  } catch (const std::exception& e) {
-    return gemmiFailure(file, e.what());
-  } catch (...) {
-    return gemmiFailure(file, nullptr);
-  }
+    return std::nullopt;
+  });
+  if (failed) return std::move(*failed);
   if (selected.atoms.empty()) {
     ReadResult result;
     result.error = file + ": model " + std::to_string(options.model) +

@@ -1,7 +1,9 @@
 // Internal: gemmi's structure model -> our atoms, shared by the PDB and mmCIF readers.
 #pragma once
 
+#include <exception>
 #include <gemmi/model.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,5 +26,18 @@ std::string selectAtoms(const gemmi::Structure& structure, const ReadOptions& op
 
 // A gemmi exception as our error: "file:line: what" where gemmi names the line.
 ReadResult gemmiFailure(const std::string& file, const char* what);
+
+// Runs `read` (gemmi code: nullopt when it succeeded, else the failure to return) with gemmi's
+// exceptions turned into our errors, so that neither reader repeats the handlers.
+template <class Read>
+std::optional<ReadResult> guardGemmi(const std::string& file, Read&& read) {
+  try {
+    return read();
+  } catch (const std::exception& e) {
+    return gemmiFailure(file, e.what());
+  } catch (...) {
+    return gemmiFailure(file, nullptr);
+  }
+}
 
 }  // namespace jcf::molecule::detail
