@@ -44,7 +44,8 @@ Cells cellsOf(const ProgramRow& row, const budget::Throughput& t) {
     c.pipes = fixed(pipeCycles(p.fma, t.fma), 2) + "/" + fixed(pipeCycles(p.cvt, t.cvt), 2) + "/" +
               fixed(pipeCycles(p.sfu, t.sfu), 2) + "/" +
               fixed(pipeCycles(p.texture, t.texture), 2) + "/" +
-              fixed(pipeCycles(p.loadStore, t.loadStore), 2);
+              fixed(pipeCycles(p.loadStore, t.loadStore), 2) + "/" +
+              fixed(pipeCycles(p.varying, t.varying), 2);
   } else {
     c.pipes = "unbounded";
   }
@@ -75,7 +76,7 @@ Cells cellsOf(const ProgramRow& row, const budget::Throughput& t) {
 const char* kHeader[] = {"program",
                          "passes",
                          "frag cyc",
-                         "FMA/CVT/SFU/TEX/LS",
+                         "FMA/CVT/SFU/TEX/LS/V",
                          "short-long",
                          "vert cyc",
                          "uniforms v/f",

@@ -26,6 +26,7 @@ PipeCounts& PipeCounts::operator+=(const PipeCounts& o) {
   sfu += o.sfu;
   texture += o.texture;
   loadStore += o.loadStore;
+  varying += o.varying;
   return *this;
 }
 
@@ -36,6 +37,7 @@ PipeCounts PipeCounts::operator*(double f) const {
   r.sfu *= f;
   r.texture *= f;
   r.loadStore *= f;
+  r.varying *= f;
   return r;
 }
 
@@ -51,7 +53,8 @@ std::vector<PipeCycles> pipeCycles(const PipeCounts& c, const Throughput& t) {
           {"cvt", c.cvt / t.cvt},
           {"sfu", c.sfu / t.sfu},
           {"texture", c.texture / t.texture},
-          {"load/store", c.loadStore / t.loadStore}};
+          {"load/store", c.loadStore / t.loadStore},
+          {"varying", c.varying / t.varying}};
 }
 
 }  // namespace
@@ -75,9 +78,9 @@ std::string boundPipe(const PipeCounts& c, const Throughput& t) {
 
 namespace {
 
-PipeCounts fmaOps(double n) { return PipeCounts{n, 0, 0, 0, 0}; }
-PipeCounts cvtOps(double n) { return PipeCounts{0, n, 0, 0, 0}; }
-PipeCounts sfuFma(double s, double f) { return PipeCounts{f, 0, s, 0, 0}; }
+PipeCounts fmaOps(double n) { return PipeCounts{.fma = n}; }
+PipeCounts cvtOps(double n) { return PipeCounts{.cvt = n}; }
+PipeCounts sfuFma(double s, double f) { return PipeCounts{.fma = f, .sfu = s}; }
 
 class Analyzer {
  public:
@@ -229,7 +232,7 @@ class Analyzer {
       case spv::OpImageGather:
       case spv::OpImageDrefGather:
         sc.textureSamples++;
-        return PipeCounts{0, 0, 0, 1, 0};
+        return PipeCounts{.texture = 1};
       case spv::OpLoad: {
         if (isOpaque(in.type)) return {};
         const std::uint32_t sclass = storageOf(in.operand(3));
@@ -356,7 +359,7 @@ class Analyzer {
       case GLSLstd450Frexp:
       case GLSLstd450FrexpStruct:
       case GLSLstd450Ldexp:
-        return PipeCounts{n, n, 0, 0, 0};
+        return PipeCounts{.fma = n, .cvt = n};
       default:
         return fmaOps(n);
     }
@@ -365,6 +368,14 @@ class Analyzer {
   const Module& m_;
   Stage stage_;
 };
+
+// Combines two counts pipe by pipe (min or max): each pipe's extreme path is its own.
+template <typename Pick>
+PipeCounts perPipe(const PipeCounts& a, const PipeCounts& b, Pick pick) {
+  return PipeCounts{pick(a.fma, b.fma),         pick(a.cvt, b.cvt),
+                    pick(a.sfu, b.sfu),         pick(a.texture, b.texture),
+                    pick(a.loadStore, b.loadStore), pick(a.varying, b.varying)};
+}
 
 bool isArithmetic(const PipeCounts& c) { return c.fma + c.cvt + c.sfu > 0; }
 
@@ -634,9 +645,7 @@ StageCost analyzeStage(const std::vector<std::uint32_t>& words, Stage stage,
           exit = best[i];
           exitSet = true;
         } else {
-          exit = PipeCounts{pick(exit.fma, best[i].fma), pick(exit.cvt, best[i].cvt),
-                            pick(exit.sfu, best[i].sfu), pick(exit.texture, best[i].texture),
-                            pick(exit.loadStore, best[i].loadStore)};
+          exit = perPipe(exit, best[i], pick);
         }
       }
       for (std::size_t s : info[i].succ) {
@@ -646,9 +655,7 @@ StageCost analyzeStage(const std::vector<std::uint32_t>& words, Stage stage,
           best[s] = cand;
           reached[s] = true;
         } else {
-          best[s] = PipeCounts{pick(best[s].fma, cand.fma), pick(best[s].cvt, cand.cvt),
-                               pick(best[s].sfu, cand.sfu), pick(best[s].texture, cand.texture),
-                               pick(best[s].loadStore, cand.loadStore)};
+          best[s] = perPipe(best[s], cand, pick);
         }
       }
     }

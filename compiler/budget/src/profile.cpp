@@ -58,12 +58,20 @@ ProfileResult parseProfile(std::string_view text, const std::string& name) {
   else
     errors.push_back("missing string 'gpuClass'");
 
+  if (root.contains("gpu")) {
+    if (root.at("gpu").is_string() && !root.at("gpu").get<std::string>().empty())
+      p.gpu = root.at("gpu").get<std::string>();
+    else
+      errors.push_back("'gpu' must be a non-empty string such as \"Mali-G57\"");
+  }
+
   const json& t = section(root, "throughput", errors);
   number(t, "throughput", "fma", p.throughput.fma, errors);
   number(t, "throughput", "cvt", p.throughput.cvt, errors);
   number(t, "throughput", "sfu", p.throughput.sfu, errors);
   number(t, "throughput", "texture", p.throughput.texture, errors);
   number(t, "throughput", "loadStore", p.throughput.loadStore, errors);
+  number(t, "throughput", "varying", p.throughput.varying, errors, /*required=*/false);
 
   const json& s = section(root, "stage", errors);
   number(s, "stage", "fragmentCycles", p.stage.fragmentCycles, errors);
@@ -90,6 +98,7 @@ ProfileResult parseProfile(std::string_view text, const std::string& name) {
   }
   static const char* known[] = {"name",
                                 "gpuClass",
+                                "gpu",
                                 "description",
                                 "throughput",
                                 "stage",

@@ -21,7 +21,8 @@ struct PipeCounts {
   double cvt = 0;        // conversions and bitcasts
   double sfu = 0;        // special functions: exp2, log2, rsq, sqrt, sin, cos, rcp
   double texture = 0;    // OpImageSample*, OpImageFetch, OpImageGather
-  double loadStore = 0;  // vector loads of varyings / attributes and uniforms
+  double loadStore = 0;  // memory loads and stores the hardware cannot preload
+  double varying = 0;    // interpolated varying channels, 16-bit units (fp32 counts 2)
 
   PipeCounts& operator+=(const PipeCounts& o);
   PipeCounts operator*(double f) const;
@@ -30,7 +31,7 @@ struct PipeCounts {
 
 // Per-pipe throughput (operations per cycle); from a Profile.
 struct Throughput {
-  double fma = 64, cvt = 64, sfu = 16, texture = 4, loadStore = 1;
+  double fma = 64, cvt = 64, sfu = 16, texture = 4, loadStore = 1, varying = 16;
 };
 
 // max over pipes of count / throughput; `boundPipe` names the maximum.

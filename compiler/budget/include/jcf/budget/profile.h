@@ -31,6 +31,9 @@ struct FrameLimits {
 struct Profile {
   std::string name;
   std::string gpuClass;
+  // The GPU the profile stands for, as Mesa's bifrost_compiler --gpu names it ("Mali-G57");
+  // empty for a profile that stands for no one GPU. --backend mesa-valhall compiles for it.
+  std::string gpu;
   Throughput throughput;
   StageLimits stage;
   FrameLimits frame;
