@@ -27,15 +27,17 @@ void main() { o = texture(a, uv) + texture(b, uv * 2.0); })");
   EXPECT_EQ(c.shortestPath.texture, 2.0);
 }
 
-TEST(BudgetCost, PowIsTwoSfuAndOneFma) {
+TEST(BudgetCost, PowIsLog2ThenExp2AsValhallLowersThem) {
   const StageCost c = fragmentCost(R"(
 uniform float x;
 uniform float y;
 out vec4 o;
 void main() { o = vec4(pow(x, y)); })");
+  // log2: FREXPE, S32_TO_F32, FADD_LSCALE, FLOGD, FMA; exp2: FMA_RSCALE, F32_TO_S32, FEXP.
   EXPECT_EQ(c.total.sfu, 2.0);
-  EXPECT_EQ(c.total.fma, 1.0);
-  EXPECT_EQ(c.total.cvt, 0.0);
+  EXPECT_EQ(c.total.fma, 3.0);
+  EXPECT_EQ(c.total.cvt, 3.0);
+  EXPECT_EQ(c.total.loadStore, 0.0);  // uniforms are preloaded (Mali's push space)
   EXPECT_EQ(c.uniformLoads, 2u);
   EXPECT_EQ(c.resources.uniformVectors, 2u);
 }
@@ -47,6 +49,16 @@ out vec4 o;
 void main() { o = vec4(normalize(v), 1.0); })");
   EXPECT_EQ(c.total.sfu, 1.0);
   EXPECT_EQ(c.total.fma, 6.0);  // dot: 3, multiply: 3
+}
+
+TEST(BudgetCost, OnlyTheRowsReadOfAMatrixProductCost) {
+  const StageCost c = fragmentCost(R"(
+uniform mat4 m;
+in vec4 p;
+out vec4 o;
+void main() { vec4 q = m * p; o = vec4(q.z / q.w); })");
+  EXPECT_EQ(c.total.fma, 9.0);  // rows z and w: 2 x 4, and the divide's multiply
+  EXPECT_EQ(c.total.sfu, 1.0);  // the divide's reciprocal
 }
 
 TEST(BudgetCost, Vec3AddCountsThreeOps) {
@@ -151,7 +163,30 @@ void main() { o = a * b + c; })");
   EXPECT_EQ(c.resources.varyingVectors, 3u);
   EXPECT_EQ(c.varyingLoads, 3u);
   EXPECT_EQ(c.varyingComponents, 12u);
-  EXPECT_EQ(c.total.loadStore, 3.0);
+  EXPECT_EQ(c.total.loadStore, 0.0);
+  EXPECT_EQ(c.total.varying, 24.0);  // 12 fp32 channels, two 16-bit units each
+  EXPECT_EQ(c.total.fma, 4.0);       // a * b + c fuses
+}
+
+TEST(BudgetCost, MediumpVaryingsInterpolateAtHalfTheCost) {
+  const StageCost c = fragmentCost(R"(
+in mediump vec4 a;
+out mediump vec4 o;
+void main() { o = a; })");
+  EXPECT_EQ(c.total.varying, 4.0);
+}
+
+TEST(BudgetCost, WorkOnConstantsAndUnreadValuesIsFree) {
+  const StageCost c = fragmentCost(R"(
+uniform vec3 n;
+out vec4 o;
+void main() {
+  vec3 l = normalize(vec3(1.0, 2.0, 3.0));  // folded
+  vec3 unused = n * 3.0;
+  o = vec4(dot(n, l));
+})");
+  EXPECT_EQ(c.total.sfu, 0.0);
+  EXPECT_EQ(c.total.fma, 3.0);  // the dot
 }
 
 TEST(BudgetCost, MediumpShareZeroForHighpAndPositiveForMediump) {

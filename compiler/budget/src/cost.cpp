@@ -4,14 +4,11 @@
 #include <cctype>
 #include <cmath>
 #include <functional>
+#include <glslang/SPIRV/spirv.hpp>
 #include <limits>
 
+#include "instruction_cost.h"
 #include "module.h"
-
-#define SPV_ENABLE_UTILITY_CODE
-#include <glslang/SPIRV/GLSL.std.450.h>
-
-#include <glslang/SPIRV/spirv.hpp>
 
 namespace jcf::budget {
 
@@ -78,303 +75,15 @@ std::string boundPipe(const PipeCounts& c, const Throughput& t) {
 
 namespace {
 
-PipeCounts fmaOps(double n) { return PipeCounts{.fma = n}; }
-PipeCounts cvtOps(double n) { return PipeCounts{.cvt = n}; }
-PipeCounts sfuFma(double s, double f) { return PipeCounts{.fma = f, .sfu = s}; }
-
-class Analyzer {
- public:
-  Analyzer(const Module& m, Stage stage) : m_(m), stage_(stage) {}
-
-  std::uint32_t comps(std::uint32_t type) const { return detail::components(m_, type); }
-  std::uint32_t compsOfId(std::uint32_t id) const {
-    auto it = m_.typeOf.find(id);
-    return it == m_.typeOf.end() ? 1 : comps(it->second);
-  }
-  const Type* type(std::uint32_t id) const {
-    auto it = m_.types.find(id);
-    return it == m_.types.end() ? nullptr : &it->second;
-  }
-  // Storage class of a pointer value (variable or access chain), 0 if unknown.
-  std::uint32_t storageOf(std::uint32_t pointerId) const {
-    auto t = m_.typeOf.find(pointerId);
-    if (t == m_.typeOf.end()) return 0;
-    const Type* pt = type(t->second);
-    return pt != nullptr && pt->kind == TypeKind::Pointer ? pt->storage : 0;
-  }
-  std::uint32_t rootVariable(std::uint32_t pointerId) const {
-    for (int guard = 0; guard < 64; ++guard) {
-      auto d = m_.def.find(pointerId);
-      if (d == m_.def.end()) return 0;
-      const Insn& in = *d->second;
-      if (in.op == spv::OpVariable) return in.id;
-      if (in.op == spv::OpAccessChain || in.op == spv::OpInBoundsAccessChain ||
-          in.op == spv::OpPtrAccessChain || in.op == spv::OpCopyObject)
-        pointerId = in.operand(3);
-      else
-        return 0;
-    }
-    return 0;
-  }
-  bool isOpaque(std::uint32_t typeId) const {
-    const Type* t = type(typeId);
-    while (t != nullptr && t->kind == TypeKind::Array) t = type(t->elem);
-    return t != nullptr && (t->kind == TypeKind::Image || t->kind == TypeKind::SampledImage ||
-                            t->kind == TypeKind::Sampler);
-  }
-
-  // Cost of one instruction; |callees| resolves OpFunctionCall.
-  PipeCounts cost(const Insn& in, StageCost& sc,
-                  const std::function<PipeCounts(std::uint32_t)>& callee) {
-    const double n = in.type != 0 ? comps(in.type) : 1;
-    switch (in.op) {
-      // FMA pipe: float and integer arithmetic, logic, compares, selects.
-      case spv::OpFAdd:
-      case spv::OpFSub:
-      case spv::OpFMul:
-      case spv::OpFNegate:
-      case spv::OpIAdd:
-      case spv::OpISub:
-      case spv::OpIMul:
-      case spv::OpSNegate:
-      case spv::OpFOrdEqual:
-      case spv::OpFUnordEqual:
-      case spv::OpFOrdNotEqual:
-      case spv::OpFUnordNotEqual:
-      case spv::OpFOrdLessThan:
-      case spv::OpFUnordLessThan:
-      case spv::OpFOrdGreaterThan:
-      case spv::OpFUnordGreaterThan:
-      case spv::OpFOrdLessThanEqual:
-      case spv::OpFUnordLessThanEqual:
-      case spv::OpFOrdGreaterThanEqual:
-      case spv::OpFUnordGreaterThanEqual:
-      case spv::OpIEqual:
-      case spv::OpINotEqual:
-      case spv::OpSLessThan:
-      case spv::OpULessThan:
-      case spv::OpSGreaterThan:
-      case spv::OpUGreaterThan:
-      case spv::OpSLessThanEqual:
-      case spv::OpULessThanEqual:
-      case spv::OpSGreaterThanEqual:
-      case spv::OpUGreaterThanEqual:
-      case spv::OpLogicalAnd:
-      case spv::OpLogicalOr:
-      case spv::OpLogicalNot:
-      case spv::OpLogicalEqual:
-      case spv::OpLogicalNotEqual:
-      case spv::OpSelect:
-      case spv::OpBitwiseAnd:
-      case spv::OpBitwiseOr:
-      case spv::OpBitwiseXor:
-      case spv::OpNot:
-      case spv::OpShiftLeftLogical:
-      case spv::OpShiftRightLogical:
-      case spv::OpShiftRightArithmetic:
-      case spv::OpIsNan:
-      case spv::OpIsInf:
-      case spv::OpVectorTimesScalar:
-      case spv::OpMatrixTimesScalar:
-      case spv::OpDPdx:
-      case spv::OpDPdy:
-      case spv::OpFwidth:
-        return fmaOps(n);
-      case spv::OpAny:
-      case spv::OpAll:
-        return fmaOps(compsOfId(in.operand(3)));
-      case spv::OpDot:
-        return fmaOps(compsOfId(in.operand(3)));  // n: one mul + (n-1) fma
-      case spv::OpMatrixTimesVector:              // rows*cols = components of the matrix
-        return fmaOps(compsOfId(in.operand(3)));
-      case spv::OpVectorTimesMatrix:
-        return fmaOps(compsOfId(in.operand(4)));
-      case spv::OpMatrixTimesMatrix: {
-        // (r x k) * (k x c): r*c results, k fma each.
-        const Type* b = type(m_.typeOf.count(in.operand(4)) ? m_.typeOf.at(in.operand(4)) : 0);
-        const double k = b != nullptr ? comps(b->elem) : 4;
-        return fmaOps(n * k);
-      }
-      case spv::OpOuterProduct:
-        return fmaOps(n);
-      case spv::OpFDiv:
-        return sfuFma(n, n);  // rcp + mul
-      case spv::OpSDiv:
-      case spv::OpUDiv:
-      case spv::OpSMod:
-      case spv::OpUMod:
-      case spv::OpSRem:
-        return sfuFma(n, 4 * n);  // no integer divider: float rcp + fix-up
-      case spv::OpFMod:
-      case spv::OpFRem:
-        return sfuFma(n, 3 * n);  // x - y * floor(x / y)
-      // CVT pipe.
-      case spv::OpConvertFToU:
-      case spv::OpConvertFToS:
-      case spv::OpConvertSToF:
-      case spv::OpConvertUToF:
-      case spv::OpUConvert:
-      case spv::OpSConvert:
-      case spv::OpFConvert:
-      case spv::OpQuantizeToF16:
-      case spv::OpBitcast:
-        return cvtOps(n);
-      // Texture pipe.
-      case spv::OpImageSampleImplicitLod:
-      case spv::OpImageSampleExplicitLod:
-      case spv::OpImageSampleDrefImplicitLod:
-      case spv::OpImageSampleDrefExplicitLod:
-      case spv::OpImageSampleProjImplicitLod:
-      case spv::OpImageSampleProjExplicitLod:
-      case spv::OpImageSampleProjDrefImplicitLod:
-      case spv::OpImageSampleProjDrefExplicitLod:
-      case spv::OpImageFetch:
-      case spv::OpImageGather:
-      case spv::OpImageDrefGather:
-        sc.textureSamples++;
-        return PipeCounts{.texture = 1};
-      case spv::OpLoad: {
-        if (isOpaque(in.type)) return {};
-        const std::uint32_t sclass = storageOf(in.operand(3));
-        if (sclass == spv::StorageClassInput) {
-          sc.varyingLoads++;
-          sc.varyingComponents += comps(in.type);
-          return PipeCounts{0, 0, 0, 0, 1};
-        }
-        if (sclass == spv::StorageClassUniform || sclass == spv::StorageClassUniformConstant) {
-          sc.uniformLoads++;
-          return PipeCounts{0, 0, 0, 0, 1};
-        }
-        return {};
-      }
-      case spv::OpFunctionCall:
-        sc.functionCalls++;
-        return callee(in.operand(3));
-      case spv::OpExtInst:
-        if (m_.glslExtSets.count(in.operand(3)) != 0) return extInst(in, n);
-        return {};
-      default:
-        return {};
-    }
-  }
-
-  PipeCounts extInst(const Insn& in, double n) {
-    const std::uint32_t arg0 = in.operand(5);
-    const double a = compsOfId(arg0);  // components of the first argument
-    switch (in.operand(4)) {
-      case GLSLstd450Round:
-      case GLSLstd450RoundEven:
-      case GLSLstd450Trunc:
-      case GLSLstd450FAbs:
-      case GLSLstd450SAbs:
-      case GLSLstd450FSign:
-      case GLSLstd450SSign:
-      case GLSLstd450Floor:
-      case GLSLstd450Ceil:
-      case GLSLstd450Fract:
-      case GLSLstd450Radians:
-      case GLSLstd450Degrees:
-      case GLSLstd450FMin:
-      case GLSLstd450UMin:
-      case GLSLstd450SMin:
-      case GLSLstd450FMax:
-      case GLSLstd450UMax:
-      case GLSLstd450SMax:
-      case GLSLstd450NMin:
-      case GLSLstd450NMax:
-      case GLSLstd450Step:
-      case GLSLstd450Fma:
-      case GLSLstd450FindILsb:
-      case GLSLstd450FindSMsb:
-      case GLSLstd450FindUMsb:
-        return fmaOps(n);
-      case GLSLstd450FClamp:
-      case GLSLstd450UClamp:
-      case GLSLstd450SClamp:
-      case GLSLstd450NClamp:
-      case GLSLstd450FMix:
-        return fmaOps(2 * n);  // max+min; sub+fma
-      case GLSLstd450SmoothStep:
-        // t = clamp((x - e0) / (e1 - e0), 0, 1); t * t * (3 - 2 t)
-        return sfuFma(n, 8 * n);
-      case GLSLstd450Modf:
-      case GLSLstd450ModfStruct:
-        return fmaOps(2 * a);
-      case GLSLstd450Exp2:
-      case GLSLstd450Log2:
-      case GLSLstd450Sqrt:
-      case GLSLstd450InverseSqrt:
-      case GLSLstd450Sin:
-      case GLSLstd450Cos:
-        return sfuFma(n, 0);
-      case GLSLstd450Exp:
-      case GLSLstd450Log:
-        return sfuFma(n, n);  // exp2(x * log2(e)), log2(x) * ln(2)
-      case GLSLstd450Pow:
-        return sfuFma(2 * n, n);  // exp2(y * log2(x))
-      case GLSLstd450Tan:
-        return sfuFma(3 * n, n);  // sin, cos, rcp, mul
-      case GLSLstd450Asin:
-      case GLSLstd450Acos:
-      case GLSLstd450Atan:
-        return sfuFma(n, 6 * n);  // polynomial + sqrt/rcp
-      case GLSLstd450Atan2:
-        return sfuFma(n, 8 * n);
-      case GLSLstd450Sinh:
-      case GLSLstd450Cosh:
-      case GLSLstd450Tanh:
-      case GLSLstd450Asinh:
-      case GLSLstd450Acosh:
-      case GLSLstd450Atanh:
-        return sfuFma(2 * n, 3 * n);
-      case GLSLstd450Length:
-        return sfuFma(1, a);  // dot + sqrt
-      case GLSLstd450Distance:
-        return sfuFma(1, 2 * a);  // sub + dot + sqrt
-      case GLSLstd450Normalize:
-        return sfuFma(1, 2 * a);  // dot + rsq + mul
-      case GLSLstd450Cross:
-        return fmaOps(6);
-      case GLSLstd450FaceForward:
-        return fmaOps(2 * a + 1);  // dot + compare + select(negate)
-      case GLSLstd450Reflect:
-        return fmaOps(2 * a + 1);  // dot, 2*d, fma per component
-      case GLSLstd450Refract:
-        return sfuFma(1, 3 * a + 6);  // dot, k = 1 - eta^2 (1 - d^2), sqrt, 2 fma/comp
-      case GLSLstd450Determinant:
-        return fmaOps(a >= 4 ? 40 : (a >= 3 ? 12 : 3));
-      case GLSLstd450MatrixInverse:
-        return sfuFma(1, a >= 4 ? 100 : (a >= 3 ? 30 : 6));
-      case GLSLstd450PackHalf2x16:
-      case GLSLstd450UnpackHalf2x16:
-      case GLSLstd450PackUnorm2x16:
-      case GLSLstd450PackSnorm2x16:
-      case GLSLstd450UnpackUnorm2x16:
-      case GLSLstd450UnpackSnorm2x16:
-      case GLSLstd450PackUnorm4x8:
-      case GLSLstd450PackSnorm4x8:
-      case GLSLstd450UnpackUnorm4x8:
-      case GLSLstd450UnpackSnorm4x8:
-        return cvtOps(std::max(n, a));
-      case GLSLstd450Frexp:
-      case GLSLstd450FrexpStruct:
-      case GLSLstd450Ldexp:
-        return PipeCounts{.fma = n, .cvt = n};
-      default:
-        return fmaOps(n);
-    }
-  }
-
-  const Module& m_;
-  Stage stage_;
-};
-
 // Combines two counts pipe by pipe (min or max): each pipe's extreme path is its own.
 template <typename Pick>
 PipeCounts perPipe(const PipeCounts& a, const PipeCounts& b, Pick pick) {
-  return PipeCounts{pick(a.fma, b.fma),         pick(a.cvt, b.cvt),
-                    pick(a.sfu, b.sfu),         pick(a.texture, b.texture),
-                    pick(a.loadStore, b.loadStore), pick(a.varying, b.varying)};
+  return PipeCounts{pick(a.fma, b.fma),
+                    pick(a.cvt, b.cvt),
+                    pick(a.sfu, b.sfu),
+                    pick(a.texture, b.texture),
+                    pick(a.loadStore, b.loadStore),
+                    pick(a.varying, b.varying)};
 }
 
 bool isArithmetic(const PipeCounts& c) { return c.fma + c.cvt + c.sfu > 0; }
@@ -534,7 +243,7 @@ StageCost analyzeStage(const std::vector<std::uint32_t>& words, Stage stage,
     sc.longestPath = PipeCounts{};
     return sc;
   }
-  Analyzer an(m, stage);
+  detail::InstructionCosts an(m, stage);
 
   // Total cost of a function body (used for calls; conservative: every block once).
   std::map<std::uint32_t, PipeCounts> calleeTotals;

@@ -96,14 +96,8 @@ ProfileResult parseProfile(std::string_view text, const std::string& name) {
     else
       errors.push_back("'precisionWarningsAreErrors' must be true or false");
   }
-  static const char* known[] = {"name",
-                                "gpuClass",
-                                "gpu",
-                                "description",
-                                "throughput",
-                                "stage",
-                                "frame",
-                                "precisionWarningsAreErrors",
+  static const char* known[] = {"name",       "gpuClass", "gpu",   "description",
+                                "throughput", "stage",    "frame", "precisionWarningsAreErrors",
                                 "sources"};
   for (const auto& [key, value] : root.items()) {
     bool ok = false;
