@@ -58,7 +58,10 @@ ToolLocation locateBifrostCompiler(const std::string& explicitPath) {
     return where.found();
   };
   if (!explicitPath.empty()) {
-    tryPath(explicitPath);
+    // Absolute: the tool runs in a temporary directory, where a relative path means nothing.
+    std::error_code ec;
+    fs::path absolute = fs::absolute(explicitPath, ec);
+    tryPath(ec ? explicitPath : absolute.lexically_normal().string());
     return where;
   }
   if (std::string dir = env("JCF_MESA_DIR"); !dir.empty() && tryPath(dir + "/bin/" + kTool))
