@@ -21,6 +21,7 @@ Usage:
   jcfc check [--json] [--summary] [--warnings-as-errors] FILE...
   jcfc compile CONFIG -o OUT.bundle [--profile NAME|FILE] [--report FILE.json|FILE.md]... [-j N]
                [--cache-dir DIR | --no-cache] [--cache-size MB] [--verbose]
+               [--backend mesa-valhall[=PATH]] [--backend-timeout S]
   jcfc compile CONFIG... -o DIR [options as above]
   jcfc inspect [--json] [--source PROGRAM] BUNDLE
   jcfc serve CONFIG... [--molecule FILE]... [--port P] [--profile NAME|FILE] [--web-root DIR]
@@ -62,6 +63,16 @@ Commands:
             --no-cache             neither read nor write the variant cache
             --cache-size MB        evict least recently used entries beyond MB (default 512)
             --verbose              say which programs came from the cache, and its totals
+            --backend mesa-valhall[=PATH]
+                                   also compile every program with Mesa's Mali compiler
+                                   (bifrost_compiler, scripts/build-mesa-compilers) for the
+                                   GPU the profile names ("gpu": "Mali-G57") and show its
+                                   cycles beside the model's; the verdicts stay the model's.
+                                   The tool: PATH, else $JCF_MESA_DIR/bin, then jcf-mesa/bin
+                                   in $XDG_CACHE_HOME and ~/.cache, then $PATH.
+                                   A missing or failing tool is a warning: "model only"
+            --backend-timeout S    give up on bifrost_compiler after S seconds per program
+                                   (default 60)
   inspect   Print what a bundle holds: targets, passes, programs (like Filament's matinfo).
             --json                 the same as JSON (passes, programs with both stages'
                                    source, targets, camera, lights; see docs/bundle.md)
@@ -167,6 +178,37 @@ ArgsResult parseArgs(const std::vector<std::string>& argv) {
           args.compile.profile = argv[++i];
         else
           args.compile.reports.push_back(argv[++i]);
+      } else if (a == "--backend" || a.rfind("--backend=", 0) == 0) {
+        std::string value = a.size() > 9 ? a.substr(10) : std::string();
+        if (a == "--backend") {
+          if (i + 1 == argv.size()) {
+            result.error = "--backend needs a value (mesa-valhall or mesa-valhall=PATH)";
+            return result;
+          }
+          value = argv[++i];
+        }
+        const std::string name = value.substr(0, value.find('='));
+        if (name != "mesa-valhall") {
+          result.error = "--backend takes mesa-valhall or mesa-valhall=PATH, got '" + value + "'";
+          return result;
+        }
+        args.compile.backend = name;
+        args.compile.backendTool = value.find('=') == std::string::npos
+                                       ? std::string()
+                                       : value.substr(value.find('=') + 1);
+        if (value.find('=') != std::string::npos && args.compile.backendTool.empty()) {
+          result.error = "--backend mesa-valhall=PATH needs a PATH after '='";
+          return result;
+        }
+      } else if (a == "--backend-timeout") {
+        const std::string value = i + 1 < argv.size() ? argv[++i] : std::string();
+        if (value.empty() || value.size() > 4 ||
+            value.find_first_not_of("0123456789") != std::string::npos || std::stoi(value) < 1 ||
+            std::stoi(value) > 3600) {
+          result.error = "--backend-timeout takes seconds from 1 to 3600, got '" + value + "'";
+          return result;
+        }
+        args.compile.backendTimeoutSeconds = std::stoi(value);
       } else if (a == "--quiet") {
         args.compile.quiet = true;
       } else if (a == "--verbose") {

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <span>
 
+#include "cli/backend_setup.h"
 #include "cli/compile_jobs.h"
 #include "cli/compile_setup.h"
 #include "cli/compile_step.h"
@@ -101,6 +102,9 @@ int compileOne(const CompileJob& job, const Session& session, std::ostream& out,
   if (!session.options.quiet) printPlan(job, *step.compiled, bytes.size(), out);
   if (session.options.verbose) printOrigins(*step.compiled, out);
   out << report::renderText(budgetReport);
+  for (const auto& failure : report::backendFailures(budgetReport))
+    err << job.config << ": warning: --backend " << budgetReport.backend.backend << ": "
+        << "bifrost_compiler failed on " << failure << "; no Mesa figures for it\n";
   if (!writeReports(job, budgetReport, inputs, err)) return 1;
   if (!budgetReport.pass()) {
     for (const auto& m : budgetReport.overMessages) err << job.config << ": error: " << m << "\n";
@@ -149,7 +153,10 @@ int runCompile(const CompileOptions& options, std::ostream& out, std::ostream& e
   // One builder for every config: its memo and the disk cache serve them all.
   variants::ProgramBuilder builder(cache.get());
   report::CostMemo costs;
-  const CompileContext context{profile.profile(), builder, costs, threadCount(options.jobs)};
+  // One backend for every config: a program they share goes through Mesa once.
+  const BackendSession backend = setUpBackend(options, profile.profile(), err);
+  const CompileContext context{profile.profile(), builder, costs, threadCount(options.jobs),
+                               &backend.choice};
   const Session session{options, profileFile, context};
   int status = 0;
   for (const CompileJob& job : planned.jobs)

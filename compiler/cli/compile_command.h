@@ -29,6 +29,10 @@ struct CompileOptions {
   std::string cacheDir;  // --cache-dir; "" = the default (XDG cache directory)
   bool noCache = false;  // --no-cache
   std::uint64_t cacheMaxMegabytes = 512;
+  // --backend mesa-valhall[=PATH]: Mesa's figures beside the model's (docs/budget.md).
+  std::string backend;             // "" or "mesa-valhall"
+  std::string backendTool;         // PATH, "" = look in the usual places
+  int backendTimeoutSeconds = 60;  // --backend-timeout, per program
 };
 
 // Runs the pipeline; returns the exit status (0 written, 1 error or over budget, 2 usage).

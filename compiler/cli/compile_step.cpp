@@ -26,6 +26,8 @@ CompileStep compileFile(const std::string& path, const CompileContext& context) 
   if (!step.compiled->ok()) return step;
   step.report = report::buildReport(*step.config, name, *step.compiled, context.profile,
                                     context.builder, context.costs, context.jobs);
+  if (context.backend)
+    report::addBackendFigures(*step.report, *step.compiled, *context.backend, context.jobs);
   step.bundleBytes = bundle::writeBundle(step.compiled->bundle);
   return step;
 }

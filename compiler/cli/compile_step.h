@@ -12,6 +12,7 @@
 #include "jcf/model.h"
 #include "pipeline/compile_config.h"
 #include "report/budget_report.h"
+#include "report/mesa_figures.h"
 #include "variants/program_builder.h"
 
 namespace jcf::cli {
@@ -24,6 +25,7 @@ struct CompileContext {
   variants::ProgramBuilder& builder;
   report::CostMemo& costs;
   int jobs = 1;
+  const report::BackendChoice* backend = nullptr;  // null: model only, no --backend given
 };
 
 struct CompileStep {

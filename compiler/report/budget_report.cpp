@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "backend/source_digest.h"
 #include "jcf/budget/cost.h"
 #include "pipeline/parallel.h"
 #include "plan/frame_plan.h"
@@ -78,6 +79,9 @@ ProgramRow rowOf(const pipeline::CompiledProgram& p, const pipeline::CompileOutp
   for (const auto& pass : compiled.bundle.passes)
     if (compiled.bundle.programs.at(pass.program).name == p.name) row.passes.push_back(pass.name);
   row.cost = cost;
+  for (const auto& bp : compiled.bundle.programs)
+    if (bp.name == p.name)
+      row.sourceDigest = backend::sourceDigest(bp.vertexSource, bp.fragmentSource);
   row.verdict = budget::checkProgram(row.cost, profile);
   if (row.cost.fragment.longestPath) row.arithmetic = row.cost.fragment.longestPath->arithmetic();
   if (const auto* request = requestFor(compiled, p.name)) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "backend/mesa_backend.h"
 #include "jcf/budget/cost.h"
 #include "jcf/budget/profile.h"
 #include "jcf/budget/verdict.h"
@@ -28,6 +29,18 @@ struct ProgramRow {
   // saving without the load/store pipe, whose weight makes every uniform load expensive.
   double arithmetic = 0;
   std::optional<double> unspecializedArithmetic;
+  std::string sourceDigest;  // backend::sourceDigest of its ESSL: the key of measured tables
+  // Mesa's statistics of the same ESSL (or why there are none); unset when Mesa was not run.
+  std::optional<backend::MesaProgramResult> mesa;
+};
+
+// Whether a real compiler's figures stand beside the model's, and which; the verdicts are the
+// model's either way.
+struct BackendSummary {
+  std::string backend;             // "mesa-valhall" when Mesa ran, else ""
+  std::string tool, version, gpu;  // the bifrost_compiler used, its Mesa version, --gpu
+  std::string modelOnly = "no --backend given";  // why not, when backend is ""
+  bool used() const { return !backend.empty(); }
 };
 
 struct BudgetReport {
@@ -38,6 +51,7 @@ struct BudgetReport {
   budget::FrameCost frame;
   budget::Verdict frameVerdict;
   std::vector<std::string> overMessages;  // one per OVER line, with the JCF fix
+  BackendSummary backend;
   bool pass() const;
 };
 

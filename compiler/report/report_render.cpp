@@ -3,6 +3,7 @@
 
 #include "plan/frame_plan.h"
 #include "report/budget_report.h"
+#include "report/mesa_figures.h"
 
 namespace jcf::report {
 namespace {
@@ -93,6 +94,44 @@ std::vector<std::string> asVector(const Cells& c) {
           c.varyings, c.samplers, c.mediump,  c.unspecialized, c.saving, c.arithmetic, c.verdict};
 }
 
+// Mesa's columns, only when Mesa ran: fragment cycles, its bound pipe, vertex cycles (the
+// position + varying variants of index-driven vertex shading, or the one vertex shader).
+const char* kMesaHeader[] = {"Mesa frag cyc", "Mesa bound", "Mesa vert cyc"};
+
+std::vector<std::string> mesaCells(const ProgramRow& row) {
+  if (!row.mesa) return {"-", "-", "-"};
+  if (!row.mesa->ok()) return {"failed", "-", "-"};
+  const backend::ShaderDbStage* fs = row.mesa->fragment();
+  std::string vertex;
+  for (const auto* v : row.mesa->vertex())
+    vertex += (vertex.empty() ? "" : "+") + fixed(v->cycles, 2);
+  return {fixed(fs->cycles, 2), fs->boundPipe(), vertex};
+}
+
+std::vector<std::string> header(const BudgetReport& r) {
+  std::vector<std::string> h(std::begin(kHeader), std::end(kHeader));
+  if (r.backend.used()) h.insert(h.end(), std::begin(kMesaHeader), std::end(kMesaHeader));
+  return h;
+}
+
+std::vector<std::string> cellsOfRow(const BudgetReport& r, const ProgramRow& row) {
+  std::vector<std::string> cells = asVector(cellsOf(row, r.throughput));
+  if (r.backend.used()) {
+    std::vector<std::string> mesa = mesaCells(row);
+    cells.insert(cells.end(), mesa.begin(), mesa.end());
+  }
+  return cells;
+}
+
+// Which real compiler's figures stand beside the model's, or why none do.
+std::string backendLine(const BudgetReport& r) {
+  const BackendSummary& b = r.backend;
+  if (!b.used()) return "Mesa figures: none, model only: " + b.modelOnly;
+  return "Mesa figures: " + b.tool + " (Mesa " +
+         (b.version == "unknown" ? "version unknown" : b.version) + ") for " + b.gpu +
+         "; Mesa counts every instruction once, the model's verdict uses the longest path";
+}
+
 std::string frameLine(const BudgetReport& r, const budget::Profile* = nullptr) {
   std::string out = "frame: " + fixed(r.frame.cyclesPerPixel) + " cycles/pixel, " +
                     fixed(r.frame.samplesPerPixel) + " texture samples/pixel over " +
@@ -106,9 +145,9 @@ std::string frameLine(const BudgetReport& r, const budget::Profile* = nullptr) {
 }  // namespace
 
 std::string renderText(const BudgetReport& r) {
-  std::vector<std::vector<std::string>> rows{{std::begin(kHeader), std::end(kHeader)}};
+  std::vector<std::vector<std::string>> rows{header(r)};
   std::vector<std::size_t> widths(rows[0].size());
-  for (const auto& p : r.programs) rows.push_back(asVector(cellsOf(p, r.throughput)));
+  for (const auto& p : r.programs) rows.push_back(cellsOfRow(r, p));
   for (const auto& row : rows)
     for (std::size_t i = 0; i < row.size(); ++i) widths[i] = std::max(widths[i], row[i].size());
   std::string out = "budget of " + r.config + " against profile " + r.profile +
@@ -121,6 +160,8 @@ std::string renderText(const BudgetReport& r) {
     }
     out += "\n";
   }
+  out += "  " + backendLine(r) + "\n";
+  for (const auto& f : backendFailures(r)) out += "  Mesa failed on " + f + "\n";
   out += "  " + frameLine(r) + "\n";
   for (const auto& m : r.overMessages) out += "  OVER " + m + "\n";
   out += std::string("  ") + (r.pass() ? "PASS" : "OVER BUDGET") + "\n";
@@ -133,15 +174,20 @@ std::string renderMarkdown(const BudgetReport& r) {
       "Cycles per fragment on the longest path (Valhall-class weights, `docs/budget.md`); "
       "*unspecialized* is the same uber-shader with every specialization constant as a "
       "uniform.\n\n|";
-  for (const char* h : kHeader) out += std::string(" ") + h + " |";
+  const std::vector<std::string> columns = header(r);
+  for (const auto& h : columns) out += " " + h + " |";
   out += "\n|";
-  for (std::size_t i = 0; i < std::size(kHeader); ++i) out += "---|";
+  for (std::size_t i = 0; i < columns.size(); ++i) out += "---|";
   out += "\n";
   for (const auto& p : r.programs) {
     out += "|";
-    for (const auto& cell : asVector(cellsOf(p, r.throughput))) out += " " + cell + " |";
+    for (const auto& cell : cellsOfRow(r, p)) out += " " + cell + " |";
     out += "\n";
   }
+  out += "\n" + backendLine(r) + "\n";
+  const std::vector<std::string> failures = backendFailures(r);
+  if (!failures.empty()) out += "\n";
+  for (const auto& f : failures) out += "- Mesa failed on " + f + "\n";
   out += "\n**" + frameLine(r) + "**\n\n";
   out +=
       "| pass | program | fragments/pixel | cycles/pixel | samples/pixel "
@@ -154,6 +200,73 @@ std::string renderMarkdown(const BudgetReport& r) {
   out += std::string("\nVerdict: **") + (r.pass() ? "PASS" : "OVER BUDGET") + "**\n";
   return out;
 }
+
+namespace {
+
+// Per-pipe cycles (count / throughput) of one path, with the bound the model takes from them.
+ojson pipesJson(const budget::PipeCounts& c, const budget::Throughput& t) {
+  return {{"fma", pipeCycles(c.fma, t.fma)},
+          {"cvt", pipeCycles(c.cvt, t.cvt)},
+          {"sfu", pipeCycles(c.sfu, t.sfu)},
+          {"texture", pipeCycles(c.texture, t.texture)},
+          {"loadStore", pipeCycles(c.loadStore, t.loadStore)},
+          {"varying", pipeCycles(c.varying, t.varying)},
+          {"cycles", budget::cycles(c, t)},
+          {"bound", budget::boundPipe(c, t)}};
+}
+
+ojson modelStageJson(const budget::StageCost& s, const budget::Throughput& t) {
+  return {{"total", pipesJson(s.total, t)},
+          {"longestPath", s.longestPath ? pipesJson(*s.longestPath, t) : ojson(nullptr)}};
+}
+
+ojson mesaStageJson(const backend::ShaderDbStage& s) {
+  const bool valhall = s.format == backend::ShaderDbFormat::Valhall;
+  ojson j = {{"stage", s.stage},
+             {"format", valhall ? "valhall" : "bifrost"},
+             {"instructions", s.instructions}};
+  if (!valhall) {
+    j["tuples"] = s.tuples;
+    j["clauses"] = s.clauses;
+  }
+  j["cycles"] = s.cycles;
+  j["bound"] = s.boundPipe();
+  if (valhall) {
+    j["fma"] = s.fma;
+    j["cvt"] = s.cvt;
+    j["sfu"] = s.sfu;
+  } else {
+    j["arith"] = s.arith;
+  }
+  j["texture"] = s.texture;
+  j["loadStore"] = s.loadStore;
+  j["varying"] = s.varying;
+  j["quadwords"] = s.quadwords;
+  j["threads"] = s.threads;
+  if (s.preloads) j["preloads"] = *s.preloads;
+  j["loops"] = s.loops;
+  j["spills"] = s.spills;
+  j["fills"] = s.fills;
+  return j;
+}
+
+ojson mesaJson(const backend::MesaProgramResult& m) {
+  if (!m.ok()) return {{"error", m.error}};
+  ojson j = ojson::object();
+  for (const auto& s : m.stages) j[s.shortStage()] = mesaStageJson(s);
+  return j;
+}
+
+ojson backendJson(const BackendSummary& b) {
+  if (!b.used()) return {{"used", false}, {"modelOnly", b.modelOnly}};
+  return {{"used", true},
+          {"name", b.backend},
+          {"tool", b.tool},
+          {"mesaVersion", b.version},
+          {"gpu", b.gpu}};
+}
+
+}  // namespace
 
 ojson renderJson(const BudgetReport& r) {
   ojson programs = ojson::array();
@@ -168,28 +281,34 @@ ojson renderJson(const BudgetReport& r) {
     auto cycles = [&r](const budget::StageCost& s) {
       return s.longestPath ? ojson(budget::cycles(*s.longestPath, r.throughput)) : ojson(nullptr);
     };
-    programs.push_back(
-        {{"program", p.program},
-         {"passes", p.passes},
-         {"fragmentCycles", cycles(p.cost.fragment)},
-         {"fragmentShortestCycles", budget::cycles(p.cost.fragment.shortestPath, r.throughput)},
-         {"vertexCycles", cycles(p.cost.vertex)},
-         {"textureSamples", p.cost.fragment.textureSamples},
-         {"branches", p.cost.fragment.branches},
-         {"loops", p.cost.fragment.loops},
-         {"uniformVectors",
-          {p.cost.vertex.resources.uniformVectors, p.cost.fragment.resources.uniformVectors}},
-         {"varyingVectors", p.cost.fragment.resources.varyingVectors},
-         {"samplers", p.cost.fragment.resources.samplers},
-         {"mediumpShare", p.cost.fragment.mediumpShare()},
-         {"arithmeticOps", p.arithmetic},
-         {"unspecializedArithmeticOps",
-          p.unspecializedArithmetic ? ojson(*p.unspecializedArithmetic) : ojson(nullptr)},
-         {"unspecializedFragmentCycles",
-          p.unspecializedFragmentCycles ? ojson(*p.unspecializedFragmentCycles) : ojson(nullptr)},
-         {"precisionWarnings", p.cost.fragment.precisionWarnings},
-         {"limits", lines},
-         {"verdict", p.verdict.pass() ? "PASS" : "OVER"}});
+    ojson program = {
+        {"program", p.program},
+        {"passes", p.passes},
+        {"sourceDigest", p.sourceDigest},
+        {"fragmentCycles", cycles(p.cost.fragment)},
+        {"fragmentShortestCycles", budget::cycles(p.cost.fragment.shortestPath, r.throughput)},
+        {"vertexCycles", cycles(p.cost.vertex)},
+        {"textureSamples", p.cost.fragment.textureSamples},
+        {"branches", p.cost.fragment.branches},
+        {"loops", p.cost.fragment.loops},
+        {"uniformVectors",
+         {p.cost.vertex.resources.uniformVectors, p.cost.fragment.resources.uniformVectors}},
+        {"varyingVectors", p.cost.fragment.resources.varyingVectors},
+        {"samplers", p.cost.fragment.resources.samplers},
+        {"mediumpShare", p.cost.fragment.mediumpShare()},
+        {"arithmeticOps", p.arithmetic},
+        {"unspecializedArithmeticOps",
+         p.unspecializedArithmetic ? ojson(*p.unspecializedArithmetic) : ojson(nullptr)},
+        {"unspecializedFragmentCycles",
+         p.unspecializedFragmentCycles ? ojson(*p.unspecializedFragmentCycles) : ojson(nullptr)},
+        {"precisionWarnings", p.cost.fragment.precisionWarnings},
+        {"limits", lines},
+        {"verdict", p.verdict.pass() ? "PASS" : "OVER"},
+        {"model",
+         {{"vertex", modelStageJson(p.cost.vertex, r.throughput)},
+          {"fragment", modelStageJson(p.cost.fragment, r.throughput)}}}};
+    if (p.mesa) program["mesa"] = mesaJson(*p.mesa);
+    programs.push_back(program);
   }
   ojson passes = ojson::array();
   for (const auto& row : r.frame.rows)
@@ -204,6 +323,7 @@ ojson renderJson(const BudgetReport& r) {
         {{"limit", l.limit}, {"value", l.value}, {"maximum", l.maximum}, {"pass", l.pass()}});
   return {{"config", r.config},
           {"profile", r.profile},
+          {"backend", backendJson(r.backend)},
           {"programs", programs},
           {"frame",
            {{"cyclesPerPixel", r.frame.cyclesPerPixel},
