@@ -34,6 +34,15 @@ set_tests_properties(jcfc_serve_security PROPERTIES TIMEOUT 300)
 add_test(NAME jcfc_budget_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_budget_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
 
+# --backend mesa-valhall with stand-in tools (every machine) and with Mesa's real
+# bifrost_compiler (skipped where scripts/build-mesa-compilers has not built it).
+add_test(NAME jcfc_backend
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_backend_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(jcfc_backend PROPERTIES TIMEOUT 300)
+add_test(NAME jcfc_mesa_real
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_mesa_real_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(jcfc_mesa_real PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 add_test(NAME jcf_render_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcf_render_test.sh $<TARGET_FILE:jcf-render> ${PROJECT_SOURCE_DIR})
 
