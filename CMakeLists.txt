@@ -49,6 +49,7 @@ find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
 add_subdirectory(reference)
+add_subdirectory(tools/crosscheck)
 
 option(JCF_BUILD_BENCH "Build the benchmarks" ON)
 if(JCF_BUILD_BENCH AND NOT JCF_SANITIZE)

@@ -37,3 +37,12 @@ add_executable(cli_peer_bench cli_peer_bench.cpp)
 target_link_libraries(cli_peer_bench PRIVATE jcf_pipeline jcf_model nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_peer_bench PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 jcf_project_warnings(cli_peer_bench)
+
+# The budget model against Mesa's Mali compilers (bench/mesa_crosscheck.sh): writes
+# bench/results/mesa_crosscheck.{json,md} and the calibration table of tests/budget/data.
+add_executable(mesa_crosscheck mesa/mesa_crosscheck.cpp mesa/ir3_statistics.cpp)
+target_link_libraries(mesa_crosscheck PRIVATE jcf_crosscheck jcf_backend jcf_budget
+                                              nlohmann_json::nlohmann_json Threads::Threads)
+target_include_directories(mesa_crosscheck PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mesa)
+target_compile_definitions(mesa_crosscheck PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+jcf_project_warnings(mesa_crosscheck)

@@ -171,7 +171,7 @@ std::string renderText(const BudgetReport& r) {
 std::string renderMarkdown(const BudgetReport& r) {
   std::string out = "# Budget: " + r.config + " on profile `" + r.profile + "`\n\n";
   out +=
-      "Cycles per fragment on the longest path (Valhall-class weights, `docs/budget.md`); "
+      "Cycles per fragment on the longest path (the profile's per-pipe weights, `docs/budget.md`); "
       "*unspecialized* is the same uber-shader with every specialization constant as a "
       "uniform.\n\n|";
   const std::vector<std::string> columns = header(r);

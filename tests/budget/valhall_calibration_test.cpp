@@ -9,121 +9,57 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <map>
-#include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "crosscheck_programs.h"
 #include "jcf/budget/crosscheck.h"
-#include "jcf/bundle/checksum.h"
-#include "jcf/validate.h"
-#include "pipeline/compile_config.h"
+#include "jcf/budget/profile.h"
 
 namespace jcf::budget {
 namespace {
 
-using nlohmann::json;
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string sourceDigest(const std::string& vertex, const std::string& fragment) {
-  const std::string both = vertex + '\0' + fragment;
-  const auto d = bundle::sha256(
-      {reinterpret_cast<const std::uint8_t*>(both.data()), static_cast<std::size_t>(both.size())});
-  static const char* hex = "0123456789abcdef";
-  std::string s;
-  for (std::uint8_t b : d) {
-    s += hex[b >> 4];
-    s += hex[b & 15];
-  }
-  return s;
-}
-
-StageCycles figuresOf(const json& j) {
-  return StageCycles{j.at("fma").get<double>(),     j.at("cvt").get<double>(),
-                     j.at("sfu").get<double>(),     j.at("varying").get<double>(),
-                     j.at("texture").get<double>(), j.at("loadStore").get<double>()};
-}
-
-struct MesaProgram {
-  std::string label;
-  StageCycles fragment, vertex;  // vertex: the position and varying shaders summed
-};
-
-std::map<std::string, MesaProgram> loadMesaTable() {
-  const json table =
-      json::parse(readText(std::string(JCF_SOURCE_DIR) + "/tests/budget/data/mesa_valhall.json"));
-  std::map<std::string, MesaProgram> byDigest;
-  for (const json& p : table.at("programs")) {
-    MesaProgram m;
-    m.label = p.at("config").get<std::string>() + " " + p.at("program").get<std::string>();
-    m.fragment = figuresOf(p.at("fragment"));
-    const StageCycles pos = figuresOf(p.at("position")), var = figuresOf(p.at("varying"));
-    m.vertex = StageCycles{pos.fma + var.fma,         pos.cvt + var.cvt,
-                           pos.sfu + var.sfu,         pos.varying + var.varying,
-                           pos.texture + var.texture, pos.loadStore + var.loadStore};
-    byDigest[p.at("digest").get<std::string>()] = m;
-  }
-  return byDigest;
-}
-
-// (name, JCF text) of the paper configs and the committed random ones.
-std::vector<std::pair<std::string, std::string>> crossCheckConfigs() {
-  std::vector<std::pair<std::string, std::string>> configs;
-  for (const char* name : {"advertisement", "education", "future", "scientific"})
-    configs.emplace_back(std::string(name) + ".json",
-                         readText(std::string(JCF_SOURCE_DIR) + "/configs/" + name + ".json"));
-  const json random = json::parse(
-      readText(std::string(JCF_SOURCE_DIR) + "/tests/budget/data/crosscheck_configs.json"));
-  for (const json& c : random.at("configs"))
-    configs.emplace_back(c.at("name").get<std::string>(), c.at("config").dump());
-  return configs;
-}
-
 struct Pairs {
-  std::vector<ProgramPair> fragment, vertex;
+  std::vector<ProgramPair> fragment, vertex;              // Mali-G78 at Valhall's peaks
+  std::vector<ProgramPair> lowEndFragment, lowEndVertex;  // Mali-G52 at the low-end profile's
   std::vector<std::string> unmatched;
 };
 
+Throughput lowEndThroughput() {
+  const auto p = loadProfile(std::string(JCF_SOURCE_DIR) + "/configs/budgets/low-end.json");
+  EXPECT_TRUE(p.ok());
+  return p.ok() ? p.profile().throughput : Throughput{};
+}
+
 Pairs pairUp() {
-  const auto mesa = loadMesaTable();
+  const std::string source = JCF_SOURCE_DIR;
+  const auto mesa = crosscheck::readMesaTable(source + "/tests/budget/data/mesa_valhall.json");
+  auto configs = crosscheck::paperConfigs(source);
+  for (auto& c : crosscheck::committedRandomConfigs(source)) configs.push_back(std::move(c));
+  std::vector<std::string> errors;
+  const auto programs = crosscheck::distinctPrograms(configs, errors);
+  EXPECT_TRUE(errors.empty()) << errors.front();
   Pairs pairs;
-  std::map<std::string, bool> seen;
-  variants::ProgramBuilder builder;
-  for (const auto& [name, text] : crossCheckConfigs()) {
-    LoadResult loaded = loadConfigText(text, name);
-    EXPECT_TRUE(loaded.config.has_value()) << name;
-    if (!loaded.config) continue;
-    const auto out = pipeline::compileConfig(*loaded.config, text, name, builder, 2);
-    EXPECT_TRUE(out.ok()) << name;
-    for (const auto& p : out.programs) {
-      const auto bp = std::find_if(out.bundle.programs.begin(), out.bundle.programs.end(),
-                                   [&](const auto& b) { return b.name == p.name; });
-      if (bp == out.bundle.programs.end()) continue;
-      const std::string digest = sourceDigest(bp->vertexSource, bp->fragmentSource);
-      if (seen[digest]) continue;
-      seen[digest] = true;
-      const auto m = mesa.find(digest);
-      if (m == mesa.end()) {
-        pairs.unmatched.push_back(name + " " + p.name);
-        continue;
-      }
-      const ProgramCost cost = analyzeProgram(p.name, p.vertexSpirv, p.fragmentSpirv);
-      const Throughput valhall;  // Mali-G78's per-cycle peaks, as Mesa's statistics use
-      pairs.fragment.push_back(
-          {m->second.label, modelCycles(cost.fragment.total, valhall), m->second.fragment});
-      pairs.vertex.push_back(
-          {m->second.label, modelCycles(cost.vertex.total, valhall), m->second.vertex});
+  const Throughput lowEnd = lowEndThroughput();
+  for (const auto& p : programs) {
+    const auto m = mesa.find(p.digest);
+    if (m == mesa.end()) {
+      pairs.unmatched.push_back(p.config + " " + p.name);
+      continue;
+    }
+    const crosscheck::MesaRow& mesaRow = m->second;
+    pairs.fragment.push_back(
+        {mesaRow.label, crosscheck::modelFragment(p), mesaRow.valhall.fragment});
+    pairs.vertex.push_back({mesaRow.label, crosscheck::modelVertex(p), mesaRow.valhall.vertex()});
+    if (mesaRow.bifrost) {
+      pairs.lowEndFragment.push_back(
+          {mesaRow.label, crosscheck::modelFragment(p, lowEnd), mesaRow.bifrost->fragment});
+      pairs.lowEndVertex.push_back(
+          {mesaRow.label, crosscheck::modelVertex(p, lowEnd), mesaRow.bifrost->vertex()});
     }
   }
   return pairs;
 }
 
-// JCF_CALIBRATION_DUMP=FILE writes every pair, pipe by pipe, for a look at the residuals.
+// JCF_CALIBRATION_DUMP=FILE writes every fragment pair, pipe by pipe, for a look at residuals.
 void dump(const std::vector<ProgramPair>& pairs) {
   const char* path = std::getenv("JCF_CALIBRATION_DUMP");
   if (path == nullptr) return;
@@ -175,6 +111,18 @@ TEST(ValhallCalibration, ModelFollowsMesaOnEveryCrossCheckProgram) {
   EXPECT_GE(vertex.spearman, 0.95);
   EXPECT_LE(vertex.boundMeanAbsolutePercent, 20.0);
   EXPECT_GE(vertex.boundPipeAgreement, 90.0);
+
+  // The low-end profile stands for Mali-G52, a Bifrost GPU: one arithmetic pipe, its
+  // throughput fitted by bench/mesa_crosscheck.sh. Same programs, so the same test.
+  ASSERT_EQ(pairs.lowEndFragment.size(), pairs.fragment.size());
+  const Agreement lowEnd = compare(pairs.lowEndFragment);
+  const Agreement lowEndVertex = compare(pairs.lowEndVertex);
+  print("Mali-G52 fragment, low-end profile", lowEnd, pairs.lowEndFragment);
+  print("Mali-G52 vertex, low-end profile", lowEndVertex, pairs.lowEndVertex);
+  EXPECT_GE(lowEnd.spearman, 0.95);
+  EXPECT_LE(lowEnd.boundMeanAbsolutePercent, 20.0);
+  EXPECT_GE(lowEnd.boundPipeAgreement, 90.0);
+  EXPECT_LE(lowEndVertex.boundMeanAbsolutePercent, 20.0);
 }
 
 TEST(ValhallCalibration, SpearmanOfKnownRanks) {

@@ -46,6 +46,11 @@ struct PipeCycles {
 };
 
 std::vector<PipeCycles> pipeCycles(const PipeCounts& c, const Throughput& t) {
+  if (t.sharedArithmetic)
+    return {{"fma", c.fma / t.fma + c.cvt / t.cvt + c.sfu / t.sfu},
+            {"texture", c.texture / t.texture},
+            {"load/store", c.loadStore / t.loadStore},
+            {"varying", c.varying / t.varying}};
   return {{"fma", c.fma / t.fma},
           {"cvt", c.cvt / t.cvt},
           {"sfu", c.sfu / t.sfu},

@@ -35,6 +35,11 @@ std::vector<std::string> StageCycles::boundPipes(double tolerance) const {
 }
 
 StageCycles modelCycles(const PipeCounts& c, const Throughput& t) {
+  if (t.sharedArithmetic)
+    return StageCycles{.fma = c.fma / t.fma + c.cvt / t.cvt + c.sfu / t.sfu,
+                       .varying = c.varying / t.varying,
+                       .texture = c.texture / t.texture,
+                       .loadStore = c.loadStore / t.loadStore};
   return StageCycles{c.fma / t.fma,         c.cvt / t.cvt,         c.sfu / t.sfu,
                      c.varying / t.varying, c.texture / t.texture, c.loadStore / t.loadStore};
 }

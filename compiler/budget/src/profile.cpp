@@ -72,6 +72,12 @@ ProfileResult parseProfile(std::string_view text, const std::string& name) {
   number(t, "throughput", "texture", p.throughput.texture, errors);
   number(t, "throughput", "loadStore", p.throughput.loadStore, errors);
   number(t, "throughput", "varying", p.throughput.varying, errors, /*required=*/false);
+  if (t.contains("sharedArithmetic")) {
+    if (t.at("sharedArithmetic").is_boolean())
+      p.throughput.sharedArithmetic = t.at("sharedArithmetic").get<bool>();
+    else
+      errors.push_back("'throughput.sharedArithmetic' must be true or false");
+  }
 
   const json& s = section(root, "stage", errors);
   number(s, "stage", "fragmentCycles", p.stage.fragmentCycles, errors);

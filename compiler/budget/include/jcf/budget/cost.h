@@ -32,6 +32,9 @@ struct PipeCounts {
 // Per-pipe throughput (operations per cycle); from a Profile.
 struct Throughput {
   double fma = 64, cvt = 64, sfu = 16, texture = 4, loadStore = 1, varying = 16;
+  // Bifrost issues FMA, CVT and SFU work into one arithmetic pipe (tuples): their cycles add
+  // up, and the sum is reported as the "fma" (arithmetic) pipe.
+  bool sharedArithmetic = false;
 };
 
 // max over pipes of count / throughput; `boundPipe` names the maximum.
