@@ -42,6 +42,11 @@ set_tests_properties(jcfc_backend PROPERTIES TIMEOUT 300)
 add_test(NAME jcfc_mesa_real
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_mesa_real_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
 set_tests_properties(jcfc_mesa_real PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+if(TARGET mesa_crosscheck)
+  add_test(NAME mesa_crosscheck_bench
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesa_crosscheck_bench_test.sh $<TARGET_FILE:mesa_crosscheck>)
+  set_tests_properties(mesa_crosscheck_bench PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
 
 add_test(NAME jcf_render_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcf_render_test.sh $<TARGET_FILE:jcf-render> ${PROJECT_SOURCE_DIR})

@@ -33,6 +33,7 @@ using jcf::crosscheck::Program;
 using nlohmann::ordered_json;
 
 struct Options {
+  bool paperOnly = false;  // the four paper configs only (the test of the bench itself)
   std::string tool, ir3, fresh, results = std::string(JCF_SOURCE_DIR) + "/bench/results", table;
 };
 
@@ -305,28 +306,29 @@ void writeMarkdown(const std::string& path, const Run& run, const std::string& m
 
 int main(int argc, char** argv) {
   Options o;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i], v = argv[i + 1];
-    if (a == "--tool")
-      o.tool = v;
-    else if (a == "--ir3")
-      o.ir3 = v;
-    else if (a == "--fresh")
-      o.fresh = v;
-    else if (a == "--results")
-      o.results = v;
-    else if (a == "--write-table")
-      o.table = v;
-    else {
-      std::fprintf(stderr, "mesa_crosscheck: unknown option %s\n", a.c_str());
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--paper-only") {
+      o.paperOnly = true;
+      continue;
+    }
+    std::string* value = a == "--tool"          ? &o.tool
+                         : a == "--ir3"         ? &o.ir3
+                         : a == "--fresh"       ? &o.fresh
+                         : a == "--results"     ? &o.results
+                         : a == "--write-table" ? &o.table
+                                                : nullptr;
+    if (value == nullptr || i + 1 >= argc) {
+      std::fprintf(stderr, "mesa_crosscheck: unknown option or missing value: %s\n", a.c_str());
       return 2;
     }
+    *value = argv[++i];
   }
   if (o.tool.empty()) {
     std::fprintf(
         stderr,
         "usage: mesa_crosscheck --tool BIFROST_COMPILER [--ir3 IR3_COMPILER] [--fresh DIR] "
-        "[--results DIR] [--write-table FILE]\n");
+        "[--results DIR] [--write-table FILE] [--paper-only]\n");
     return 2;
   }
   const std::string source = JCF_SOURCE_DIR;
@@ -336,7 +338,9 @@ int main(int argc, char** argv) {
   run.points << "# set\tgpu\tprogram\tmodel_fragment\tmesa_fragment\tmodel_vertex\tmesa_vertex\n";
   std::vector<std::string> errors;
   auto committed = jcf::crosscheck::paperConfigs(source);
-  for (auto& c : jcf::crosscheck::committedRandomConfigs(source)) committed.push_back(std::move(c));
+  if (!o.paperOnly)
+    for (auto& c : jcf::crosscheck::committedRandomConfigs(source))
+      committed.push_back(std::move(c));
   crossCheck("committed", jcf::crosscheck::distinctPrograms(committed, errors), o, run);
   if (!o.fresh.empty())
     crossCheck(
