@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "jcf/budget/cost.h"
+#include "jcf/budget/crosscheck.h"
 #include "jcf/validate.h"
 #include "mesa_nir.h"
 #include "pipeline/compile_config.h"
@@ -35,8 +36,8 @@ impl main {
 }
 
 TEST(BudgetMesa, SpearmanOfKnownRanks) {
-  EXPECT_DOUBLE_EQ(testing::spearman({1, 2, 3, 4}, {10, 20, 30, 40}), 1.0);
-  EXPECT_DOUBLE_EQ(testing::spearman({1, 2, 3, 4}, {4, 3, 2, 1}), -1.0);
+  EXPECT_DOUBLE_EQ(spearman({1, 2, 3, 4}, {10, 20, 30, 40}), 1.0);
+  EXPECT_DOUBLE_EQ(spearman({1, 2, 3, 4}, {4, 3, 2, 1}), -1.0);
 }
 
 TEST(BudgetMesa, NirCountsAgreeWithOurs) {
@@ -79,7 +80,7 @@ TEST(BudgetMesa, NirCountsAgreeWithOurs) {
       EXPECT_EQ(static_cast<double>(c.textureSamples), nir.texture) << name << "/" << p.name;
     }
   }
-  const double rho = testing::spearman(ours, mesa);
+  const double rho = spearman(ours, mesa);
   std::printf("Spearman rank correlation (arithmetic, %d programs): %.3f; texture mismatches: %d\n",
               programs, rho, textureMismatches);
   EXPECT_GE(rho, 0.8);

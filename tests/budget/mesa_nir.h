@@ -38,6 +38,5 @@ class MesaContext {
 // Parses the last "shader: MESA_SHADER_FRAGMENT" NIR block of a MESA_GLSL=dump capture.
 NirCounts parseFragmentNir(const std::string& dump);
 
-double spearman(const std::vector<double>& a, const std::vector<double>& b);
 
 }  // namespace jcf::budget::testing
