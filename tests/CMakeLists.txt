@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(jcf_tests
   jcf/json_document_test.cpp
   jcf/validate_test.cpp
+  jcf/invisible_effects_test.cpp
   jcf/golden_test.cpp)
 target_link_libraries(jcf_tests PRIVATE jcf_model GTest::gtest_main)
 target_compile_definitions(jcf_tests PRIVATE

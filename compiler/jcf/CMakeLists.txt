@@ -6,6 +6,7 @@ add_library(jcf_model STATIC
   model.cpp
   suggest.cpp
   validate.cpp
+  invisible_effects.cpp
   summary.cpp
   diagnostics_json.cpp)
 target_include_directories(jcf_model PUBLIC ${PROJECT_SOURCE_DIR}/compiler)

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "jcf/fileio/read_file.h"
+#include "jcf/invisible_effects.h"
 #include "jcf/number_text.h"
 #include "jcf/suggest.h"
 
@@ -124,6 +125,8 @@ class ConfigReader {
       readMapping(*mapping, "/mapping", config);
     if (!unresolvedReference_) warnUnused(config);
     if (diags_.hasErrors()) return std::nullopt;
+    // Needs the whole valid config: whether an effect shows can depend on other settings.
+    warnInvisibleEffects(config, doc_, file_, diags_);
     return config;
   }
 
@@ -507,11 +510,6 @@ class ConfigReader {
     bool hasBias = readNumber(v, p, "bias", closed(-100, 100), t.bias);
     bool hasExponent = readNumber(v, p, "exponent", Range{0, 64, true, false}, t.exponent);
     readInt(v, p, "steps", 1, 256, t.steps);
-    if (t.steps == 1)
-      warning(child(p, "steps"),
-              "steps 1 quantizes the light to a single band that only a surface facing the light "
-              "exactly reaches: everything else gets no light, only the ambient term",
-              "use 2 or more bands (the paper's comic look uses 3 or 4)");
     readColor(v, p, "color", t.color);
     readNumber(v, p, "outline_bias", Range{0, 1, false, true}, t.outline_bias);
     readNumber(v, p, "hull_size", closed(0, 1), t.hull_size, "(fraction of the object radius)");
