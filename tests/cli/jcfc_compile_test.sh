@@ -15,6 +15,33 @@ check "invalid config exits 1" "[[ $? -eq 1 ]]"
 check "invalid config writes no bundle" "[[ ! -e '$work/bad.bundle' ]]"
 check "invalid config shows diagnostics" "grep -q 'out_of_range.json:6:32: error' '$work/err.txt'"
 
+# A setting that makes an effect invisible (issue 13): a warning in check (text and --json) and
+# in compile's output; the config stays valid and compiles; --warnings-as-errors fails it.
+cat >"$work/dark.json" <<'JCF'
+{"mapping": {"atom": "s"},
+ "shaders": [{"name": "s", "shader": "toon", "properties": {"steps": 3}}],
+ "lights": [{"type": "directional", "position": [1, 1, 1], "intensity": 0}]}
+JCF
+dark_warning='dark.json:3:73: warning: /lights/0/intensity: intensity 0: this light lights nothing'
+"$jcfc" check "$work/dark.json" >"$work/dark.txt" 2>&1
+check "an invisible effect is only a warning" "[[ $? -eq 0 ]]"
+check "check names it with line:column and pointer" "grep -qF '$dark_warning' '$work/dark.txt'"
+check "check gives its fix" "grep -qF 'dark.json:3:73: note: use intensity 1' '$work/dark.txt'"
+"$jcfc" check --warnings-as-errors "$work/dark.json" >/dev/null 2>&1
+check "--warnings-as-errors fails on it" "[[ $? -eq 1 ]]"
+"$jcfc" check --json "$work/dark.json" >"$work/dark.json.out"
+python3 - "$work/dark.json.out" <<'PY' && echo "ok: check --json has it" || fail=1
+import json, sys
+f = json.load(open(sys.argv[1]))["files"][0]
+assert f["valid"], f
+[d] = f["diagnostics"]
+assert (d["severity"], d["line"], d["column"], d["pointer"]) == ("warning", 3, 73, "/lights/0/intensity"), d
+assert d["message"].startswith("intensity 0: this light lights nothing") and d["fix"], d
+PY
+"$jcfc" compile "$work/dark.json" -o "$work/dark.bundle" >"$work/dark.out" 2>&1
+check "it compiles" "[[ $? -eq 0 && -s '$work/dark.bundle' ]]"
+check "compile prints it" "grep -qF '$dark_warning' '$work/dark.out'"
+
 "$jcfc" compile "$root/configs/future.json" >/dev/null 2>&1
 check "compile without -o is a usage error" "[[ $? -eq 2 ]]"
 
