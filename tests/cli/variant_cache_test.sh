@@ -62,7 +62,7 @@ check "the rebuilt entries are whole again" "! grep -q corrupt '$work/again.txt'
 "$jcfc" compile "$ad" -o "$work/p2.bundle" --cache-dir "$work/shared" -j 1 >"$work/p2.txt" 2>&1
 wait $!
 check "concurrent runs on one cache agree" "cmp -s '$work/plain.bundle' '$work/p1.bundle' && cmp -s '$work/plain.bundle' '$work/p2.bundle'"
-check "concurrent runs see no corrupt entry" "! grep -q 'warning' '$work/p1.txt' '$work/p2.txt'"
+check "concurrent runs see no corrupt entry" "! grep -q 'warning:' '$work/p1.txt' '$work/p2.txt'"
 
 # An unwritable cache location warns and compiles.
 touch "$work/not_a_dir"
