@@ -52,6 +52,7 @@ void setLights(Constants& c, const Config& config) {
       if (light.shadow == ShadowType::Soft) {
         c["SHADOW_SOFT_RADIUS"] = f(softShadowRadiusTexels());
         c["SHADOW_TAPS"] = kSoftShadowTaps;
+        c["SHADOW_SOFT_SIN"] = f(std::sin(kSoftLightAngularRadius));
       }
     }
   }

@@ -78,6 +78,8 @@ layout(constant_id = 80) const float SHADOW_TEXEL = 1.0 / 1024.0;
 // docs/accuracy.md "Shadows") and its tap count.
 layout(constant_id = 81) const float SHADOW_SOFT_RADIUS = 6.0;
 layout(constant_id = 82) const int SHADOW_TAPS = 6;
+// sin of the angular radius of the light a soft shadow stands for (self-shadow penumbra).
+layout(constant_id = 83) const float SHADOW_SOFT_SIN = 0.05;
 
 layout(location = 0) in highp vec3 vViewPos;
 layout(location = 1) in highp vec4 vPrimitiveA;  // sphere: centre, radius; cylinder: end A, radius
@@ -174,6 +176,16 @@ highp vec3 shadowLookupPoint(int mode, highp vec3 p, highp vec3 n, highp vec3 l)
          l * (texel * (1.0 + reach * min(tanTheta, 4.0)));
 }
 
+// Spheres and cylinders are convex: a ray leaving the surface below its tangent plane meets
+// the primitive itself. So where n.l < 0 the primitive shadows itself, exactly, whatever the
+// map's bias lets through near the terminator; for a soft light, the share of its disc
+// (angular radius asin SHADOW_SOFT_SIN) above the tangent plane: a circular segment.
+mediump float selfVisibility(int mode, highp float nDotL) {
+  if (mode == 1) return nDotL > 0.0 ? 1.0 : 0.0;
+  highp float t = clamp(nDotL / SHADOW_SOFT_SIN, -1.0, 1.0);
+  return 0.5 + (t * sqrt(1.0 - t * t) + asin(t)) / 3.14159265;
+}
+
 mediump float shadowVisibility(int mode, highp sampler2DShadow map, highp mat4 toShadow,
                                highp vec3 p, highp vec3 n, highp vec3 l) {
   highp vec4 s = toShadow * vec4(shadowLookupPoint(mode, p, n, l), 1.0);
@@ -195,7 +207,7 @@ mediump float shadowVisibility(int mode, highp sampler2DShadow map, highp mat4 t
     }
     visible *= 1.0 / float(SHADOW_TAPS);
   }
-  return visible;
+  return min(visible, selfVisibility(mode, dot(n, l)));
 }
 
 // Any one light's brightness is capped here: x light colour (<= 100) x 4 lights stays inside

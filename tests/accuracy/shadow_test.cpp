@@ -4,9 +4,11 @@
 // light the soft filter stands for.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "gpu_frame.h"
+#include "plan/soft_shadow.h"
 #include "shadow_comparison.h"
 #include "with_context.h"
 
@@ -46,7 +48,10 @@ const AcneCase kAcneCases[] = {
 
 class NoAcne : public gles::test::WithGlesContext<::testing::TestWithParam<AcneCase>> {};
 
-// The lit side (n.l > 0) of one sphere: its shadow map may not darken any pixel of it.
+// The lit side of one sphere: its shadow map may not darken any pixel of it. The lit side is
+// n.l > 0 for a hard shadow; a soft one stands for a light disc, part of which sets behind the
+// tangent plane for n.l below the sine of its angular radius (the self-shadow penumbra, also in
+// the reference), so its lit side starts there.
 TEST_P(NoAcne, LitSideMatchesTheUnshadowedRender) {
   const AcneCase& c = GetParam();
   render::Scene scene = loneSphere();
@@ -56,7 +61,9 @@ TEST_P(NoAcne, LitSideMatchesTheUnshadowedRender) {
                                 scene, 128, 128);
   ASSERT_EQ(lit.error, "");
   ASSERT_EQ(shadowed.error, "");
-  LitDifference d = litDifference(shadowed, lit, scene, 0, 0.0);
+  const double litFrom =
+      std::string(c.shadow) == "soft" ? std::sin(plan::kSoftLightAngularRadius) : 0.0;
+  LitDifference d = litDifference(shadowed, lit, scene, 0, litFrom);
   std::printf("%s: %d lit pixels, %d differ, max %d/255\n", c.name, d.pixels, d.differing,
               d.maxError);
   EXPECT_GT(d.pixels, 3000);
@@ -79,10 +86,10 @@ struct RmseCase {
 const RmseCase kRmseCases[] = {
     {"DirectionalHard", kBasic, "directional", "[1, 1.5, 2]", "hard", 0.8, true},
     {"DirectionalSoft", kBasic, "directional", "[1, 1.5, 2]", "soft", 0.7, true},
-    // Off-centre spheres under a point light's perspective map miss part of their self-shadow
-    // (docs/accuracy.md "Shadows", open): pinned where it is, so that it cannot get worse.
-    {"PointHard", kToon, "point", "[2, 1, 2]", "hard", 5.5, true},
-    {"PointSoft", kToon, "point", "[2, 1, 2]", "soft", 7.5, false},
+    // Toon lights the back (n.l < 0): the self-shadow there is the primitive's own, exact
+    // (convexity), not the map's, whose bias lets a band behind the terminator through.
+    {"PointHard", kToon, "point", "[2, 1, 2]", "hard", 0.9, true},
+    {"PointSoft", kToon, "point", "[2, 1, 2]", "soft", 1.1, true},
 };
 
 class ShadowRmse : public gles::test::WithGlesContext<::testing::TestWithParam<RmseCase>> {};
