@@ -2,6 +2,7 @@
 // value shapes. Messages name the element by index and name.
 #include "jcf/bundle/validate.h"
 
+#include <cmath>
 #include <concepts>
 #include <cstdint>
 #include <set>
@@ -85,6 +86,15 @@ const RuntimeLight* lightInSlot(const Bundle& b, std::int64_t slot) {
     if (slot >= 0 && l.slot == slot) return &l;
   }
   return nullptr;
+}
+
+// The runtime grows its framing by hullReach: a negative or non-finite one would frame nothing.
+std::string validateCamera(const Bundle& b) {
+  const float reach = b.camera.hullReach;
+  if (!std::isfinite(reach) || reach < 0.0f) {
+    return "camera.hullReach " + std::to_string(reach) + " must be finite and at least 0";
+  }
+  return {};
 }
 
 std::string validateLights(const Bundle& b) {
@@ -250,7 +260,8 @@ std::string validateBundle(const Bundle& b) {
   EnumCheck enums;
   visitSections(enums, b);
   if (!enums.error.empty()) return enums.error;
-  for (auto check : {validateLights, validateTargets, validatePrograms, validatePasses}) {
+  for (auto check :
+       {validateCamera, validateLights, validateTargets, validatePrograms, validatePasses}) {
     if (std::string e = check(b); !e.empty()) return e;
   }
   return {};

@@ -66,6 +66,7 @@ TEST(BundleCodec, FullBundleIsFullyPopulated) {
   EXPECT_NE(b.camera.background, d.camera.background);
   EXPECT_NE(b.camera.direction, d.camera.direction);
   EXPECT_NE(b.camera.up, d.camera.up);
+  EXPECT_NE(b.camera.hullReach, d.camera.hullReach);
   EXPECT_GE(b.passes.size(), 3u);
   EXPECT_GE(b.programs.size(), 3u);
   EXPECT_GE(b.targets.size(), 3u);
@@ -82,6 +83,8 @@ TEST(BundleCodec, FirstDifferenceFindsEachKindOfChange) {
   };
   EXPECT_EQ(differs([](Bundle& b) { b.camera.up[2] = 0.25f; }).value_or(""),
             "camera.up[2]: 0.200000003 (0x3E4CCCCD) vs 0.25 (0x3E800000)");
+  EXPECT_EQ(differs([](Bundle& b) { b.camera.hullReach = 1.0f; }).value_or(""),
+            "camera.hullReach: 0.63639611 (0x3F22EADB) vs 1 (0x3F800000)");
   EXPECT_EQ(differs([](Bundle& b) { b.programs[2].values[1].data[3] = 7; }).value_or(""),
             "programs[2].values[1].data[3]: 0 (0x00000000) vs 7 (0x40E00000)");
   EXPECT_EQ(differs([](Bundle& b) { b.passes[4].inputs.clear(); }).value_or(""),
@@ -116,12 +119,12 @@ TEST(BundleCodec, DeterministicBytes) {
 }
 
 TEST(BundleCodec, GoldenHeader) {
-  // magic | version 2 | header size 72 | 7 sections | flags 0 | version length 8 | "jcfc 1.0"
+  // magic | version 3 | header size 72 | 7 sections | flags 0 | version length 8 | "jcfc 1.0"
   // | first 28 bytes of SHA-256("abc").
   std::vector<std::uint8_t> bytes = writeBundle(smallBundle());
   EXPECT_EQ(jcf::bundle::testing::hex(bytes, 64),
             "4a4346424e444c00"
-            "02000000"
+            "03000000"
             "48000000"
             "07000000"
             "00000000"
@@ -166,6 +169,19 @@ TEST(BundleCodec, GoldenTargetsAndPasses) {
             "000101"                    // clearDepth, depthTest, depthWrite
             "01000000"                  // cull back
             "ffffffff");                // lightSlot -1
+}
+
+TEST(BundleCodec, GoldenCamera) {
+  Bundle b = smallBundle();
+  b.camera.hullReach = 1.5f;
+  EXPECT_EQ(sectionHex(writeBundle(b), "CAMR"),
+            "00"                        // perspective
+            "000000000000000000000000"  // background 0, 0, 0
+            "00002042"                  // fovDegrees 40
+            "cdcc8c3f"                  // margin 1.1
+            "0000000000000000000080bf"  // direction 0, 0, -1
+            "000000000000803f00000000"  // up 0, 1, 0
+            "0000c03f");                // hullReach 1.5
 }
 
 TEST(BundleCodec, SectionsAreAlignedAndPaddingIsZero) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -74,25 +75,30 @@ TEST(BundleCorruption, OlderVersionIsRefusedWithTheFix) {
   Bytes old = writeBundle(smallBundle());
   storeU32(old, format::kHeaderFormatVersion, 1);
   EXPECT_EQ(errorOf(old),
-            "bundle format version 1 (written by jcfc 1.0) is older than this runtime's version 2: "
+            "bundle format version 1 (written by jcfc 1.0) is older than this runtime's version 3: "
+            "recompile the JCF with jcfc " JCF_VERSION);
+  // Version 2 had no camera.hullReach: refused the same way, never read with a guessed 0.
+  storeU32(old, format::kHeaderFormatVersion, 2);
+  EXPECT_EQ(errorOf(old),
+            "bundle format version 2 (written by jcfc 1.0) is older than this runtime's version 3: "
             "recompile the JCF with jcfc " JCF_VERSION);
 }
 
 TEST(BundleCorruption, NewerVersionIsRefusedWithTheFix) {
   Bytes newer = writeBundle(smallBundle());
-  storeU32(newer, format::kHeaderFormatVersion, 3);
+  storeU32(newer, format::kHeaderFormatVersion, 4);
   EXPECT_EQ(errorOf(newer),
-            "bundle format version 3 (written by jcfc 1.0) is newer than this runtime's version 2: "
-            "update the runtime or compile with a jcfc that writes version 2");
+            "bundle format version 4 (written by jcfc 1.0) is newer than this runtime's version 3: "
+            "update the runtime or compile with a jcfc that writes version 3");
 }
 
 TEST(BundleCorruption, RefusedVersionShowsOnlyPrintableCompilerText) {
   Bytes bad = writeBundle(smallBundle());
-  storeU32(bad, format::kHeaderFormatVersion, 3);
+  storeU32(bad, format::kHeaderFormatVersion, 4);
   bad[format::kHeaderVersionText + 2] = 0x07;  // a control byte in "jcfc 1.0"
-  EXPECT_EQ(errorOf(bad).substr(0, 34), "bundle format version 3 is newer t");
+  EXPECT_EQ(errorOf(bad).substr(0, 34), "bundle format version 4 is newer t");
   storeU32(bad, format::kHeaderVersionLength, 0xFFFFFFFFu);  // and a length past the file
-  EXPECT_EQ(errorOf(bad).substr(0, 34), "bundle format version 3 is newer t");
+  EXPECT_EQ(errorOf(bad).substr(0, 34), "bundle format version 4 is newer t");
 }
 
 TEST(BundleCorruption, NonzeroFlags) {
@@ -341,6 +347,18 @@ TEST(BundleValidation, EnumValuesInMemory) {
   b.programs[0].uniforms[0].meaning = static_cast<UniformMeaning>(0);
   EXPECT_NE(validateBundle(b).find("programs[0].uniforms[0].meaning: UniformMeaning value 0"),
             std::string::npos);
+}
+
+TEST(BundleValidation, HullReachIsFiniteAndNotNegative) {
+  Bundle b = smallBundle();
+  b.camera.hullReach = -0.5f;
+  EXPECT_ERROR(writeBundle(b), "camera.hullReach -0.500000 must be finite and at least 0");
+  b.camera.hullReach = std::numeric_limits<float>::infinity();
+  EXPECT_ERROR(writeBundle(b), "camera.hullReach inf must be finite and at least 0");
+  b.camera.hullReach = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_ERROR(writeBundle(b), "must be finite and at least 0");
+  b.camera.hullReach = 0.0f;
+  EXPECT_EQ(validateBundle(b), "");
 }
 
 TEST(BundleValidation, ValuesLightsAndShadowPasses) {

@@ -95,7 +95,7 @@ TEST(BundleFields, MinimumSizesFollowFromTheLists) {
   EXPECT_EQ(minEncodedSize<PassInput>(), 4u + 4 + 3 * 4);
   EXPECT_EQ(minEncodedSize<Pass>(), 4u + 4 + 4 + 4 + 4 + 4 + 4 + 3 * 1 + 4 + 4);
   EXPECT_EQ(minEncodedSize<RuntimeLight>(), 4u + 4 + 12 + 12 + 1 + 1 + 4);
-  EXPECT_EQ(minEncodedSize<CameraData>(), 1u + 12 + 4 + 4 + 12 + 12);
+  EXPECT_EQ(minEncodedSize<CameraData>(), 1u + 12 + 4 + 4 + 12 + 12 + 4);
 }
 
 struct TagCollector {

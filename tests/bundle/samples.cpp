@@ -27,6 +27,7 @@ Bundle fullBundle() {
   b.camera.margin = 1.25f;
   b.camera.direction = {0.3f, -0.2f, -0.9f};
   b.camera.up = {0.0f, 0.8f, 0.2f};
+  b.camera.hullReach = 0.6363961f;  // toon hull_size 0.45 on connectors: 0.45 * sqrt(2)
 
   b.lights.push_back(
       {0, LightKind::Directional, {0.5f, 1.0f, 0.25f}, {2.0f, 1.9f, 1.8f}, false, true, 0.75f});

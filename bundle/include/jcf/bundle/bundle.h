@@ -16,7 +16,7 @@
 namespace jcf::bundle {
 
 inline constexpr std::array<char, 8> kMagic{'J', 'C', 'F', 'B', 'N', 'D', 'L', '\0'};
-inline constexpr std::uint32_t kFormatVersion = 2;
+inline constexpr std::uint32_t kFormatVersion = 3;
 
 // An index field that refers to nothing (a pass without a depth attachment).
 inline constexpr std::uint32_t kNoIndex = 0xFFFFFFFFu;
@@ -189,6 +189,10 @@ struct CameraData {
   float margin = 1.1f;
   std::array<float, 3> direction{0, 0, -1};
   std::array<float, 3> up{0, 1, 0};
+  // How far any pass draws outside an object's own surface (sphere or capped cylinder), as a
+  // multiple of that object's radius: inverted hulls grow beyond the atoms, and the runtime
+  // frames and clips the atoms' bounds grown by this much. 0 = nothing is drawn outside.
+  float hullReach = 0.0f;
 };
 
 struct Bundle {

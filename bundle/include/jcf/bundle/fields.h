@@ -198,6 +198,7 @@ requires(sizeof...(S) > 0 && (Self<S, CameraData> && ...)) constexpr void visitF
   v("margin", c.margin...);
   v("direction", c.direction...);
   v("up", c.up...);
+  v("hullReach", c.hullReach...);
 }
 
 template <class V, class... S>
