@@ -58,7 +58,11 @@ int runInspect(const InspectOptions& options, std::ostream& out, std::ostream& e
   }
   out << printable(options.bundle) << ": " << printable(b.compilerVersion) << ", from "
       << printable(b.sourceName) << " (sha256 " << hexPrefix(b.sourceHash) << "...)\n";
-  out << "camera: " << (b.camera.orthographic ? "orthographic" : "perspective") << "\n";
+  out << "camera: " << (b.camera.orthographic ? "orthographic" : "perspective");
+  // What the runtime adds to the atoms' bounds when it frames and clips (docs/runtime.md).
+  if (b.camera.hullReach > 0)
+    out << ", framed with hulls reaching " << b.camera.hullReach << " x object radius outside";
+  out << "\n";
   out << "targets:\n";
   for (const auto& t : b.targets) {
     out << "  " << printable(t.name) << " " << bundle::spelling(t.format) << " "

@@ -79,6 +79,9 @@ class Assembler {
   AssembledBundle run(std::map<std::string, variants::BuiltProgram> built) {
     bundle::Bundle& b = out_.bundle;
     b.camera = cameraData(config_.camera);
+    // The runtime frames the atoms grown by the farthest any remaining pass draws outside them.
+    for (const auto& pass : plan_.passes)
+      b.camera.hullReach = std::max(b.camera.hullReach, pass.outsideReach);
     b.lights = runtimeLights(config_, plan_);
     for (const auto& t : plan_.targets) {
       targetIndex_[t.name] = static_cast<std::uint32_t>(b.targets.size());

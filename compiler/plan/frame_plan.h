@@ -50,6 +50,9 @@ struct PlanPass {
   bool depthWrite = true;
   bundle::CullMode cull = bundle::CullMode::Back;
   std::int32_t lightSlot = -1;
+  // How far the pass draws outside its objects' own surfaces, as a multiple of each object's
+  // radius (hull_reach.h); the bundle's camera.hullReach is the largest over the final passes.
+  float outsideReach = 0.0f;
 };
 
 struct FramePlan {

@@ -2,6 +2,7 @@
 #include <charconv>
 
 #include "plan/frame_plan.h"
+#include "plan/hull_reach.h"
 #include "plan/post_effects.h"
 #include "plan/surface_constants.h"
 
@@ -208,6 +209,7 @@ class Planner {
     // Front faces culled, back faces drawn (the paper's hull method); sphere impostor quads
     // face the camera, so for atoms the "back face" is chosen in the fragment shader instead.
     pass.cull = object == "connector" ? CullMode::Front : CullMode::None;
+    pass.outsideReach = hullReach(pass.object, toon.hull_size);
     plan_.passes.push_back(pass);
   }
 

@@ -42,6 +42,16 @@ check "inspect --source prints both stages" "[[ \$(grep -c '#version 300 es' '$w
 "$jcfc" inspect --source nosuch "$work/ad.bundle" >/dev/null 2>&1
 check "inspect --source unknown program exits 1" "[[ $? -eq 1 ]]"
 
+# The hull's reach: Education's toon hull_size 0.45, on connectors 0.45 * sqrt(2); none without hulls.
+"$jcfc" compile "$root/configs/education.json" -o "$work/ed.bundle" >/dev/null 2>&1
+"$jcfc" inspect "$work/ed.bundle" >"$work/ed.txt"
+check "inspect shows the hull reach" \
+  "grep -q '^camera: perspective, framed with hulls reaching 0.636396 x object radius outside$' '$work/ed.txt'"
+"$jcfc" inspect --json "$work/ed.bundle" | grep -q '"hullReach": 0.636396'
+check "inspect --json has camera.hullReach" "[[ $? -eq 0 ]]"
+"$jcfc" inspect "$work/ad.bundle" >"$work/ad.txt"
+check "a bundle without hulls shows no reach" "grep -q '^camera: perspective$' '$work/ad.txt'"
+
 head -c 200 "$work/ad.bundle" >"$work/truncated.bundle"
 "$jcfc" inspect "$work/truncated.bundle" >/dev/null 2>"$work/trunc.txt"
 check "truncated bundle exits 1" "[[ $? -eq 1 ]]"

@@ -3,6 +3,7 @@
 // uniform carries its meaning, and checkExecutable refuses what a device could not run.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -245,6 +246,29 @@ TEST_F(Executable, AMeaningMustFitTheType) {
 TEST_F(Executable, TheOutputMustBeWritten) {
   b_.passes.pop_back();
   expectRefused("no pass writes the output");
+}
+
+// The bundle says how far hull passes draw outside the objects, so the runtime frames and clips
+// around the grown hulls without reading a shader property: the largest over the hull passes,
+// atoms hull_size x radius, connectors sqrt(2) hull_size x radius (their caps grow too).
+TEST(Contract, CameraSaysHowFarHullsReachOutsideTheObjects) {
+  auto reachOf = [](const std::string& config) {
+    return compileText(config).bundle.camera.hullReach;
+  };
+  auto toon = [](const std::string& name, double hull) {
+    return R"({"name": ")" + name + R"(", "shader": "toon", "properties": {"hull_size": )" +
+           std::to_string(hull) + "}}";
+  };
+  auto twoShaders = [&](double atomHull, double connectorHull) {
+    return R"({"camera": {}, "mapping": {"atom": "a", "connector": "c", "post_effects": []},
+               "shaders": [)" +
+           toon("a", atomHull) + ", " + toon("c", connectorHull) +
+           R"(], "lights": [{"type": "directional", "position": [1, 1, 1]}]})";
+  };
+  EXPECT_EQ(reachOf(twoShaders(1.0, 0.5)), 1.0f);
+  EXPECT_FLOAT_EQ(reachOf(twoShaders(0.25, 1.0)), std::sqrt(2.0f));
+  EXPECT_EQ(reachOf(twoShaders(0.0, 0.0)), 0.0f);  // no hull pass
+  EXPECT_EQ(reachOf(singleShaderConfig(R"("shader": "basic")")), 0.0f);
 }
 
 }  // namespace
