@@ -59,22 +59,36 @@ Mat4 orthographic(float halfWidth, float halfHeight, float n, float f) {
   return m;
 }
 
+float drawnRadius(const Scene& scene, float hullReach) {
+  if (hullReach <= 0) return scene.radius;
+  // The scene's radius bounds the objects' own surfaces; a pass reaching hullReach times an
+  // object's radius outside it adds at most that much for the largest object.
+  float largest = 0;
+  for (const AtomInstance& a : scene.atoms) largest = std::max(largest, a.radius);
+  for (const ConnectorInstance& c : scene.connectors) largest = std::max(largest, c.radius);
+  return scene.radius + hullReach * largest;
+}
+
 FrameCamera frameScene(const bundle::CameraData& camera, const Scene& scene, float aspect) {
   FrameCamera out;
+  // r: the atoms, which lights and shadow maps are placed around; drawn: all that is drawn,
+  // hulls included, which the view and the depth range must hold.
   float r = std::max(scene.radius, 1e-4f);
-  float framed = r * camera.margin;
+  float drawn = std::max(drawnRadius(scene, camera.hullReach), r);
+  float framed = drawn * camera.margin;
   float tanHalf = std::tan(camera.fovDegrees * 3.14159265f / 360.0f);
   // The sphere must fit the narrower side of the image.
   float tanNarrow = aspect < 1 ? tanHalf * aspect : tanHalf;
-  float distance = camera.orthographic ? 3 * r : framed / std::sin(std::atan(tanNarrow));
+  float distance = camera.orthographic ? 3 * drawn : framed / std::sin(std::atan(tanNarrow));
   Vec3 centre{scene.centerX, scene.centerY, scene.centerZ};
   Vec3 dir = normalized(camera.direction);
   Vec3 eye{centre[0] - dir[0] * distance, centre[1] - dir[1] * distance,
            centre[2] - dir[2] * distance};
   out.view = lookAt(eye, centre, camera.up);
-  // Tight around the sphere, with a little slack so the outermost atoms are not clipped.
-  out.nearPlane = std::max(distance - 1.05f * r, distance * 1e-3f);
-  out.farPlane = distance + 1.05f * r;
+  // Tight around the drawn sphere, with a little slack so the outermost surfaces are not
+  // clipped.
+  out.nearPlane = std::max(distance - 1.05f * drawn, distance * 1e-3f);
+  out.farPlane = distance + 1.05f * drawn;
   if (camera.orthographic) {
     float halfH = aspect < 1 ? framed / aspect : framed;
     float halfW = halfH * aspect;

@@ -1,6 +1,6 @@
 #pragma once
-// The camera provider: frames the scene's bounding sphere for the JCF camera (both
-// projections), with near and far planes tight around it.
+// The camera provider: frames the scene's bounding sphere, grown by the bundle's hullReach, for
+// the JCF camera (both projections), with near and far planes tight around it.
 
 #include <array>
 
@@ -20,6 +20,11 @@ struct FrameCamera {
   std::array<float, 4> frame{};  // molecule centre in view space, bounding radius
 };
 
+// The radius of a sphere about the scene's centre that holds everything drawn: the scene's own
+// bounding radius plus hullReach (camera.hullReach) times its largest atom or connector radius.
+float drawnRadius(const Scene& scene, float hullReach);
+
+// frame[3] stays the scene's own radius (lights and shadow maps are placed in its units).
 FrameCamera frameScene(const bundle::CameraData& camera, const Scene& scene, float aspect);
 
 Mat4 multiply(const Mat4& a, const Mat4& b);
