@@ -133,6 +133,18 @@ TEST(SourceDigest, IsTheSha256OfBothStagesWithANulBetween) {
             "59b271ae1bbcb1d31d41929817f4b16fb439eb4f31520b5ad1d5ce98920a7138");
 }
 
+TEST(SourceDigest, SpirvCrossTemporariesAreNumberedByAppearance) {
+  const std::string a = "float _12 = x; mediump float mp_copy_12 = _12; y = _40 * _12;";
+  const std::string b = "float _7 = x; mediump float mp_copy_7 = _7; y = _9 * _7;";
+  EXPECT_EQ(sourceDigest("v", a), sourceDigest("v", b));
+  // Another order of the same ids is other code, and names are not ids.
+  EXPECT_NE(sourceDigest("v", a), sourceDigest("v", "float _12 = x; y = _12 * _40;"));
+  EXPECT_NE(sourceDigest("v", "x_12 = 1;"), sourceDigest("v", "x_13 = 1;"));
+  EXPECT_NE(sourceDigest("v", "uLight0Position;"), sourceDigest("v", "uLight1Position;"));
+  // The two stages are numbered each on its own.
+  EXPECT_EQ(sourceDigest("_5 = 1;", "_5 = 2;"), sourceDigest("_8 = 1;", "_9 = 2;"));
+}
+
 TEST_F(MesaBackendTest, FindsTheToolWhereItIsLookedFor) {
   EXPECT_FALSE(locateBifrostCompiler((dir_ / "missing").string()).found());
   EXPECT_EQ(locateBifrostCompiler((dir_ / "missing").string()).looked,
