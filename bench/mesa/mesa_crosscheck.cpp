@@ -54,17 +54,24 @@ StageCycles vertexOf(const MesaProgramResult& r) {
   return v;
 }
 
-// Every program through |backend| on all hardware threads, results in program order.
-std::vector<MesaProgramResult> compileAll(MesaBackend& backend, const std::vector<Program>& ps) {
-  std::vector<MesaProgramResult> results(ps.size());
+// Runs |work(i)| for every i < n on all hardware threads.
+template <typename Work>
+void parallelFor(std::size_t n, Work work) {
   std::atomic<std::size_t> next{0};
   std::vector<std::thread> workers;
   for (unsigned t = 0; t < std::max(1u, std::thread::hardware_concurrency()); ++t)
     workers.emplace_back([&] {
-      for (std::size_t i = next++; i < ps.size(); i = next++)
-        results[i] = backend.compile(ps[i].vertexEssl, ps[i].fragmentEssl);
+      for (std::size_t i = next++; i < n; i = next++) work(i);
     });
   for (auto& w : workers) w.join();
+}
+
+// Every program through |backend|, results in program order.
+std::vector<MesaProgramResult> compileAll(MesaBackend& backend, const std::vector<Program>& ps) {
+  std::vector<MesaProgramResult> results(ps.size());
+  parallelFor(ps.size(), [&](std::size_t i) {
+    results[i] = backend.compile(ps[i].vertexEssl, ps[i].fragmentEssl);
+  });
   return results;
 }
 
@@ -125,15 +132,10 @@ struct Run {
 void crossCheckAdreno(const std::string& set, const std::vector<Program>& programs,
                       const Options& o, Run& run) {
   std::vector<jcf::bench::Ir3Fragment> results(programs.size());
-  std::atomic<std::size_t> next{0};
-  std::vector<std::thread> workers;
-  for (unsigned t = 0; t < std::max(1u, std::thread::hardware_concurrency()); ++t)
-    workers.emplace_back([&] {
-      for (std::size_t i = next++; i < programs.size(); i = next++)
-        results[i] =
-            jcf::bench::compileWithIr3(o.ir3, programs[i].vertexEssl, programs[i].fragmentEssl);
-    });
-  for (auto& w : workers) w.join();
+  parallelFor(programs.size(), [&](std::size_t i) {
+    results[i] =
+        jcf::bench::compileWithIr3(o.ir3, programs[i].vertexEssl, programs[i].fragmentEssl);
+  });
   AdrenoResult r{set, 0, 0, 0, 0, 0, {}};
   std::vector<double> modelOps, modelAlu, ir3Instructions, ir3Alu;
   double ratio = 0;

@@ -45,8 +45,8 @@ void appendNormalized(std::string_view essl, std::map<std::string, std::size_t>&
     std::string replaced(token);
     if (!id.empty()) {
       auto [it, added] = ranks.emplace(std::string(id), ranks.size());
-      replaced = std::string(token.substr(0, token.size() - id.size())) + "t" +
-                 std::to_string(it->second);
+      replaced =
+          std::string(token.substr(0, token.size() - id.size())) + "t" + std::to_string(it->second);
     }
     out.insert(out.end(), replaced.begin(), replaced.end());
     i = end;

@@ -38,5 +38,4 @@ class MesaContext {
 // Parses the last "shader: MESA_SHADER_FRAGMENT" NIR block of a MESA_GLSL=dump capture.
 NirCounts parseFragmentNir(const std::string& dump);
 
-
 }  // namespace jcf::budget::testing

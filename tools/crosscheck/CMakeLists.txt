@@ -2,6 +2,6 @@
 # bench/mesa_crosscheck and the calibration test (docs/budget.md).
 add_library(jcf_crosscheck STATIC crosscheck_programs.cpp)
 target_include_directories(jcf_crosscheck PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(jcf_crosscheck PUBLIC jcf_budget PRIVATE jcf_pipeline jcf_backend
+target_link_libraries(jcf_crosscheck PUBLIC jcf_budget PRIVATE jcf_pipeline jcf_backend jcf_fileio
                                                             nlohmann_json::nlohmann_json)
 jcf_project_warnings(jcf_crosscheck)

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
+#include <stdexcept>
 
 #include "backend/source_digest.h"
+#include "jcf/fileio/read_file.h"
 #include "jcf/validate.h"
 #include "pipeline/compile_config.h"
 
@@ -17,11 +17,12 @@ namespace {
 
 using nlohmann::json;
 
+// The cross-check's inputs are committed files: one that cannot be read is a broken checkout.
 std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::string text;
+  if (std::string e = fileio::readFileLimited(path, 64u << 20, text); !e.empty())
+    throw std::runtime_error(path + ": " + e);
+  return text;
 }
 
 budget::StageCycles figuresOf(const json& j) {

@@ -61,6 +61,12 @@ std::uint32_t lastIdOperand(const Insn& in) {
   return in.count;
 }
 
+// The scalar constants of a constant: a composite's components, else the constant itself.
+std::vector<std::uint32_t> constantParts(const Insn& constant) {
+  if (constant.op != spv::OpConstantComposite) return {constant.id};
+  return std::vector<std::uint32_t>(constant.w + 3, constant.w + constant.count);
+}
+
 bool isFmaUnit(std::uint32_t op) {
   return op == spv::OpFAdd || op == spv::OpFSub || op == spv::OpFMul ||
          op == spv::OpVectorTimesScalar || op == spv::OpDot;
@@ -234,11 +240,7 @@ double InstructionCosts::nontrivialComponents(const Insn& in, double n,
   for (std::uint32_t i : {3u, 4u}) {
     auto d = m_.def.find(in.operand(i));
     if (d == m_.def.end() || !isConstant(d->first)) continue;
-    std::vector<std::uint32_t> parts;
-    if (d->second->op == spv::OpConstantComposite)
-      for (std::uint32_t k = 3; k < d->second->count; ++k) parts.push_back(d->second->w[k]);
-    else
-      parts.push_back(d->first);
+    const std::vector<std::uint32_t> parts = constantParts(*d->second);
     double left = 0;
     for (std::uint32_t part : parts) {
       const auto f = floatConstant(part);
@@ -259,11 +261,7 @@ PipeCounts InstructionCosts::constantMoves(const Insn& in) {
   for (std::uint32_t i = firstIdOperand(in); i < std::min(in.count, lastIdOperand(in)); ++i) {
     auto d = m_.def.find(in.w[i]);
     if (d == m_.def.end() || !isConstant(d->first)) continue;
-    std::vector<std::uint32_t> parts;
-    if (d->second->op == spv::OpConstantComposite)
-      for (std::uint32_t k = 3; k < d->second->count; ++k) parts.push_back(d->second->w[k]);
-    else if (d->second->op == spv::OpConstant)
-      parts.push_back(d->first);
+    const std::vector<std::uint32_t> parts = constantParts(*d->second);
     for (std::uint32_t part : parts) {
       const auto f = floatConstant(part);
       if (!f || inImmediateTable(*f)) continue;
