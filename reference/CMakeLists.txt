@@ -23,6 +23,7 @@ jcf_project_warnings(jcf_reference_jcf)
 # Post-effect references (docs/accuracy-post.md): ray-traced ambient occlusion, the thin lens
 # the five-layer DoF implies and its accumulation-buffer render, error figures, GPU read-back.
 add_library(jcf_reference_post STATIC ambient_occlusion.cpp depth_of_field.cpp
-                                      accumulation_buffer.cpp image_error.cpp post_readback.cpp)
+                                      accumulation_buffer.cpp image_error.cpp post_readback.cpp
+                                      supersampled.cpp)
 target_link_libraries(jcf_reference_post PUBLIC jcf_reference)
 jcf_project_warnings(jcf_reference_post)

@@ -49,6 +49,10 @@ class Checker {
     for (std::size_t i = 0; i < b_.passes.size(); ++i) {
       const Pass& pass = b_.passes[i];
       std::string where = "pass " + n(i) + " " + q(pass.name);
+      if (pass.kind == PassKind::Resolve) {
+        if (std::string e = checkResolves(pass); !e.empty()) return where + ": " + e;
+        continue;
+      }
       if (pass.program >= b_.programs.size())
         return where + ": names program " + n(pass.program) + ", the bundle has " +
                n(b_.programs.size());
@@ -71,6 +75,36 @@ class Checker {
       return "the output must be RGBA8";
     if (t.role == TargetRole::NoiseData && t.format != TargetFormat::Rgba8)
       return "uploaded noise must be RGBA8";
+    if (t.samples > kEs3MaxSamples)
+      return n(t.samples) + " samples, ES 3.0 guarantees " + n(kEs3MaxSamples);
+    if (t.samples > 1 && (t.role != TargetRole::Rendered || t.format == TargetFormat::Rgba16F))
+      return "only rendered RGBA8, R8 and depth targets can be multisampled in core ES 3.0";
+    return {};
+  }
+
+  // glBlitFramebuffer from a multisampled renderbuffer: ES 3.0 wants equal formats and sizes
+  // and a single-sample destination; depth resolves with NEAREST (what the runtime uses).
+  std::string checkResolves(const Pass& pass) {
+    if (pass.program != kNoIndex || !pass.colorTargets.empty() || pass.depthTarget != kNoIndex ||
+        !pass.inputs.empty() || pass.resolves.empty() || pass.alphaToCoverage)
+      return "a resolve pass has only resolves: no program, attachments, inputs or coverage";
+    for (std::size_t k = 0; k < pass.resolves.size(); ++k) {
+      const Resolve& r = pass.resolves[k];
+      std::string where = "resolve " + n(k) + ": ";
+      if (r.source >= b_.targets.size() || r.destination >= b_.targets.size())
+        return where + "names a target that does not exist";
+      const Target& from = b_.targets[r.source];
+      const Target& to = b_.targets[r.destination];
+      where += q(from.name) + " -> " + q(to.name) + ": ";
+      if (from.samples < 2) return where + "the source is not multisampled";
+      if (to.samples != 1) return where + "the destination must have one sample";
+      if (to.role == TargetRole::NoiseData) return where + "resolves into uploaded data";
+      if (from.format != to.format) return where + "formats differ";
+      if (!sameSize(from, to)) return where + "sizes differ";
+      if (r.opaque && isDepth(to.format)) return where + "a depth target has no alpha";
+      if (!written_.count(r.source)) return where + "resolves a target no pass has drawn";
+    }
+    for (const Resolve& r : pass.resolves) written_.insert(r.destination);
     return {};
   }
 
@@ -129,6 +163,9 @@ class Checker {
         return "draws into RGBA16F " + q(t.name) + ", not renderable in core ES 3.0";
       if (first && !sameSize(*first, t))
         return "attachments " + q(first->name) + " and " + q(t.name) + " differ in size";
+      if (first && first->samples != t.samples)
+        return "attachments " + q(first->name) + " and " + q(t.name) +
+               " differ in samples per pixel (the framebuffer would be incomplete)";
       if (!first) first = &t;
       return {};
     };
@@ -137,6 +174,8 @@ class Checker {
     if (pass.depthTarget != kNoIndex)
       if (std::string e = attach(pass.depthTarget, true); !e.empty()) return e;
     if (!first) return "writes no target";
+    if (pass.alphaToCoverage && first->samples < 2)
+      return "alpha to coverage needs multisampled attachments";
     return {};
   }
 
@@ -197,6 +236,7 @@ class Checker {
       where += q(s.name) + " <- " + q(t.name) + ": ";
       if (!fed.insert(in.sampler).second) return where + "the sampler is fed twice";
       if (t.role == TargetRole::Output) return where + "the output cannot be sampled";
+      if (t.samples > 1) return where + "a multisampled target cannot be sampled: resolve it";
       if (!written_.count(in.target)) return where + "read before any pass writes it";
       bool attached = pass.depthTarget == in.target;
       for (const ColorAttachment& a : pass.colorTargets)

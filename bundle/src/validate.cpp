@@ -2,6 +2,7 @@
 // value shapes. Messages name the element by index and name.
 #include "jcf/bundle/validate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <concepts>
 #include <cstdint>
@@ -117,6 +118,9 @@ std::string validateTargets(const Bundle& b) {
     if (!names.insert(t.name).second) return where + ": duplicate target name";
     if (t.sizeDivisor == 0) return where + ": sizeDivisor must be at least 1";
     if (t.fixedSize > 16384) return where + ": fixedSize over 16384";
+    if (t.samples == 0 || t.samples > 16) return where + ": samples must be 1..16";
+    if (t.samples > 1 && t.role != TargetRole::Rendered)
+      return where + ": only rendered targets can be multisampled";
     if (t.role == TargetRole::Output) {
       ++outputs;
       if (outputs > 1) return where + ": a second target with role output (one is allowed)";
@@ -201,9 +205,27 @@ std::string validatePrograms(const Bundle& b) {
   return {};
 }
 
+// A Resolve pass draws nothing: no program, attachments or inputs, only its resolves.
+std::string validateResolvePass(const Bundle& b, const Pass& p, const std::string& where) {
+  if (p.program != kNoIndex)
+    return where + ": a resolve pass runs no program (" + n(kNoIndex) + ")";
+  if (!p.colorTargets.empty() || p.depthTarget != kNoIndex || !p.inputs.empty())
+    return where + ": a resolve pass has no attachments or inputs, only resolves";
+  if (p.resolves.empty()) return where + ": a resolve pass with nothing to resolve";
+  for (std::size_t k = 0; k < p.resolves.size(); ++k) {
+    const Resolve& r = p.resolves[k];
+    if (r.source >= b.targets.size() || r.destination >= b.targets.size())
+      return where + ": resolve " + n(k) + " names target " + n(std::max(r.source, r.destination)) +
+             ", the bundle has " + n(b.targets.size());
+  }
+  return {};
+}
+
 std::string validatePass(const Bundle& b, std::size_t i) {
   const Pass& p = b.passes[i];
   const std::string where = "pass " + n(i) + " " + q(p.name);
+  if (p.kind == PassKind::Resolve) return validateResolvePass(b, p, where);
+  if (!p.resolves.empty()) return where + ": only a resolve pass has resolves";
   if (p.program >= b.programs.size()) {
     return where + ": names program " + n(p.program) + ", the bundle has " + n(b.programs.size());
   }

@@ -84,6 +84,10 @@ ojson toJson(const bundle::Bundle& b) {
     ojson& j = out["passes"][i];
     nameIndex(j, "program", p.program, b.programs);
     nameIndex(j, "depthTarget", p.depthTarget, b.targets);
+    for (std::size_t k = 0; k < p.resolves.size(); ++k) {
+      nameIndex(j["resolves"][k], "source", p.resolves[k].source, b.targets);
+      nameIndex(j["resolves"][k], "destination", p.resolves[k].destination, b.targets);
+    }
     for (std::size_t k = 0; k < p.colorTargets.size(); ++k) {
       nameIndex(j["colorTargets"][k], "target", p.colorTargets[k].target, b.targets);
     }

@@ -64,8 +64,13 @@ void printPlan(const CompileJob& job, const pipeline::CompileOutput& compiled, s
   const bundle::Bundle& b = compiled.bundle;
   out << job.config << " -> " << job.output << " (" << bytes << " bytes): " << b.passes.size()
       << " passes, " << b.programs.size() << " programs, " << b.targets.size() << " targets\n";
-  for (const auto& pass : b.passes)
-    out << "  pass " << pass.name << ": " << b.programs.at(pass.program).name << "\n";
+  for (const auto& pass : b.passes) {
+    out << "  pass " << pass.name << ": ";
+    if (pass.kind == bundle::PassKind::Resolve)
+      out << pass.resolves.size() << " multisample resolve(s)\n";
+    else
+      out << b.programs.at(pass.program).name << "\n";
+  }
   for (const auto& program : compiled.programs)
     for (const auto& alias : program.aliases)
       out << "  identical variants: " << alias << " is stored as " << program.name << "\n";

@@ -6,6 +6,7 @@
 #include "jcf/fileio/read_file.h"
 #include "jcf/json_document.h"
 #include "jcf/validate.h"
+#include "report/msaa_choice.h"
 
 namespace jcf::cli {
 
@@ -21,8 +22,12 @@ CompileStep compileFile(const std::string& path, const CompileContext& context) 
   if (!loaded.config) return step;
   step.config = std::move(loaded.config);
   const std::string name = std::filesystem::path(path).filename().string();
-  step.compiled =
-      pipeline::compileConfig(*step.config, step.text, name, context.builder, context.jobs);
+  // A camera without "msaa" takes the profile's default, as far as the frame budget allows.
+  report::MsaaChoice msaa = report::compileWithDefaultMsaa(
+      *step.config, step.text, name, context.profile, context.builder, context.costs, context.jobs);
+  step.config->camera.msaa = msaa.samples;
+  step.compiled = std::move(msaa.compiled);
+  if (!msaa.note.empty()) step.compiled->plan.skipped.push_back(msaa.note);
   if (!step.compiled->ok()) return step;
   step.report = report::buildReport(*step.config, name, *step.compiled, context.profile,
                                     context.builder, context.costs, context.jobs);

@@ -72,10 +72,19 @@ int runInspect(const InspectOptions& options, std::ostream& out, std::ostream& e
     } else if (t.sizeDivisor != 1) {
       out << " 1/" << t.sizeDivisor;
     }
+    if (t.samples > 1) out << " " << t.samples << "x multisampled";
     out << "\n";
   }
   out << "passes:\n";
   for (const auto& p : b.passes) {
+    if (p.kind == bundle::PassKind::Resolve) {
+      out << "  " << printable(p.name) << " [resolve]";
+      for (const auto& r : p.resolves)
+        out << " " << printable(b.targets[r.source].name) << " -> "
+            << printable(b.targets[r.destination].name) << (r.opaque ? " (opaque)" : "");
+      out << "\n";
+      continue;
+    }
     const bundle::Program& program = b.programs[p.program];  // validated on reading
     out << "  " << printable(p.name) << " [" << bundle::spelling(p.kind) << " "
         << bundle::spelling(p.object) << "] " << printable(program.name) << " ->";
@@ -94,6 +103,7 @@ int runInspect(const InspectOptions& options, std::ostream& out, std::ostream& e
       }
     }
     if (p.lightSlot >= 0) out << " from light " << p.lightSlot;
+    if (p.alphaToCoverage) out << " alpha-to-coverage";
     out << "\n";
   }
   out << "programs:\n";

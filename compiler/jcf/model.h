@@ -32,6 +32,9 @@ struct Camera {
   double margin = 1.1;             // bounding sphere -> view: 1 touches the edges, more adds room
   Vec3 direction{0.0, 0.0, -1.0};  // direction the camera looks in, world space
   Vec3 up{0.0, 1.0, 0.0};
+  // Multisample anti-aliasing, samples per pixel (1, 2, 4); 0 = unset: the budget profile's
+  // default (resolveMsaa in plan/).
+  int msaa = 0;
 };
 
 enum class ShaderKind { Basic, Toon, SsaoPost, DofPost };

@@ -74,6 +74,7 @@ ojson toJson(const Config& config) {
                    {"margin", c.margin},
                    {"direction", vec(c.direction)},
                    {"up", vec(c.up)}};
+  if (c.msaa > 0) out["camera"]["msaa"] = c.msaa;
   ojson mapping = ojson::object();
   for (const auto& m : config.mapping.objects) mapping[m.object] = m.shader;
   mapping["post_effects"] = config.mapping.post_effects;
@@ -102,7 +103,9 @@ std::string summarize(const Config& config) {
   const Camera& c = config.camera;
   std::string out = "  camera: " + std::string(c.orthographic ? "orthographic" : "perspective");
   if (!c.orthographic) out += ", fov " + num(c.fov) + " deg";
-  out += ", margin " + num(c.margin) + ", background " + rgbText(c.bgcolor) + "\n";
+  out += ", margin " + num(c.margin) + ", background " + rgbText(c.bgcolor);
+  if (c.msaa > 0) out += ", msaa " + std::to_string(c.msaa) + "x";
+  out += "\n";
   for (const auto& m : config.mapping.objects)
     out += "  " + m.object + " -> " + m.shader + ": " +
            describeShader(*config.findShader(m.shader)) + "\n";

@@ -385,9 +385,23 @@ class ConfigReader {
   static bool isZero(const Vec3& v) { return v.x == 0 && v.y == 0 && v.z == 0; }
 
   // ---- sections --------------------------------------------------------------------------
+  // Samples per pixel: 1 (off), 2 or 4. ES 3.0 guarantees GL_MAX_SAMPLES >= 4 for the
+  // formats the scene targets use, so 4 runs everywhere; more would need a device query.
+  void readMsaa(const json& v, const std::string& p, Camera& camera) {
+    int samples = 0;
+    if (!readInt(v, p, "msaa", 1, 4, samples)) return;
+    if (samples == 3) {
+      error(child(p, "msaa"), "3 samples per pixel is not a multisample count GPUs offer",
+            "use 2 or 4 (or 1 for no anti-aliasing)");
+      return;
+    }
+    camera.msaa = samples;
+  }
+
   void readCamera(const json& v, const std::string& p, Camera& camera) {
     if (!expectObject(v, p, "\"camera\"")) return;
-    checkKeys(v, p, toStrings({"orthographic", "bgcolor", "fov", "margin", "direction", "up"}),
+    checkKeys(v, p,
+              toStrings({"orthographic", "bgcolor", "fov", "margin", "direction", "up", "msaa"}),
               "the camera");
     readBool(v, p, "orthographic", camera.orthographic);
     readColor(v, p, "bgcolor", camera.bgcolor);
@@ -396,6 +410,7 @@ class ConfigReader {
       warning(child(p, "fov"), "fov has no effect with an orthographic camera",
               "remove it, or set \"orthographic\": false");
     readNumber(v, p, "margin", closed(1, 10), camera.margin);
+    readMsaa(v, p, camera);
     bool hasDirection = readVec3(v, p, "direction", camera.direction);
     if (hasDirection && isZero(camera.direction))
       error(child(p, "direction"), "the view direction is the zero vector",

@@ -85,7 +85,7 @@ class Assembler {
     b.lights = runtimeLights(config_, plan_);
     for (const auto& t : plan_.targets) {
       targetIndex_[t.name] = static_cast<std::uint32_t>(b.targets.size());
-      b.targets.push_back({t.name, t.format, t.role, t.sizeDivisor, t.fixedSize});
+      b.targets.push_back({t.name, t.format, t.role, t.sizeDivisor, t.fixedSize, t.samples});
       if (t.role == bundle::TargetRole::NoiseData) {
         b.noiseSize = t.fixedSize;
         b.noiseTexture = effects::noiseTextureRgba8(t.fixedSize);
@@ -155,7 +155,21 @@ class Assembler {
     return bundle::kNoIndex;
   }
 
+  void addResolvePass(const plan::PlanPass& p) {
+    bundle::Pass pass;
+    pass.name = p.name;
+    pass.kind = p.kind;
+    pass.program = bundle::kNoIndex;
+    pass.depthTest = false;
+    pass.depthWrite = false;
+    pass.cull = bundle::CullMode::None;
+    for (const auto& r : p.resolves)
+      pass.resolves.push_back({target(r.source), target(r.destination), r.opaque});
+    out_.bundle.passes.push_back(std::move(pass));
+  }
+
   void addPass(const plan::PlanPass& p) {
+    if (p.kind == bundle::PassKind::Resolve) return addResolvePass(p);
     bundle::Pass pass;
     pass.name = p.name;
     pass.kind = p.kind;
@@ -171,6 +185,7 @@ class Assembler {
     pass.depthWrite = p.depthWrite;
     pass.cull = p.cull;
     pass.lightSlot = p.lightSlot;
+    pass.alphaToCoverage = p.alphaToCoverage;
     out_.bundle.passes.push_back(std::move(pass));
   }
 

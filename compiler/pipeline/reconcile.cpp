@@ -32,7 +32,19 @@ void dropDeadPasses(plan::FramePlan& plan) {
   std::set<std::string> read{plan::kOutputTarget};
   std::vector<bool> live(plan.passes.size(), false);
   for (std::size_t i = plan.passes.size(); i-- > 0;) {
-    const plan::PlanPass& pass = plan.passes[i];
+    plan::PlanPass& pass = plan.passes[i];
+    if (pass.kind == bundle::PassKind::Resolve) {
+      // Each resolve lives on its own: a normal buffer nothing reads is not resolved.
+      std::erase_if(pass.resolves, [&](const plan::PlanResolve& r) {
+        if (read.count(r.destination)) return false;
+        plan.skipped.push_back("resolve " + r.source + " -> " + r.destination +
+                               ": nothing reads it: not resolved");
+        return true;
+      });
+      live[i] = !pass.resolves.empty();
+      for (const auto& r : pass.resolves) read.insert(r.source);
+      continue;
+    }
     bool writesRead =
         std::any_of(pass.colorTargets.begin(), pass.colorTargets.end(),
                     [&](const plan::PlanAttachment& a) { return read.count(a.target); });
@@ -61,6 +73,7 @@ void dropUnusedTargets(plan::FramePlan& plan) {
     for (const auto& a : pass.colorTargets) used.insert(a.target);
     if (!pass.depthTarget.empty()) used.insert(pass.depthTarget);
     for (const auto& in : pass.inputs) used.insert(in.target);
+    for (const auto& r : pass.resolves) used.insert({r.source, r.destination});
   }
   std::erase_if(plan.targets, [&](const plan::PlanTarget& t) {
     if (used.count(t.name)) return false;
@@ -71,7 +84,8 @@ void dropUnusedTargets(plan::FramePlan& plan) {
 
 void dropUnusedPrograms(plan::FramePlan& plan) {
   std::set<std::string> used;
-  for (const auto& pass : plan.passes) used.insert(pass.program);
+  for (const auto& pass : plan.passes)
+    if (!pass.program.empty()) used.insert(pass.program);
   std::erase_if(plan.programs,
                 [&](const variants::ProgramRequest& r) { return used.count(r.name) == 0; });
 }

@@ -24,6 +24,7 @@ struct PlanTarget {
   bundle::TargetRole role = bundle::TargetRole::Rendered;
   std::uint32_t sizeDivisor = 1;
   std::uint32_t fixedSize = 0;
+  std::uint32_t samples = 1;  // > 1: a multisampled renderbuffer (resolved, never sampled)
 };
 
 struct PlanInput {
@@ -35,6 +36,12 @@ struct PlanInput {
 struct PlanAttachment {
   std::string target;
   bundle::ColorClear clear = bundle::ColorClear::Keep;
+};
+
+struct PlanResolve {
+  std::string source;       // multisampled
+  std::string destination;  // its single-sample texture
+  bool opaque = false;      // alpha set to 1 afterwards (it carried edge coverage)
 };
 
 struct PlanPass {
@@ -53,6 +60,8 @@ struct PlanPass {
   // How far the pass draws outside its objects' own surfaces, as a multiple of each object's
   // radius (hull_reach.h); the bundle's camera.hullReach is the largest over the final passes.
   float outsideReach = 0.0f;
+  bool alphaToCoverage = false;       // multisampled surface and hull draws (EDGE_COVERAGE)
+  std::vector<PlanResolve> resolves;  // PassKind::Resolve: no program, no attachments
 };
 
 struct FramePlan {

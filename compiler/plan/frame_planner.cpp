@@ -117,28 +117,66 @@ class Planner {
     if (!any) plan_.skipped.push_back("no light casts a shadow: no shadow maps, no shadow code");
   }
 
-  void planSurfaces() {
-    bool post = anyPost();
-    bool normals = post && postNeedsNormals();
+  // Where the surfaces draw and what the post effects (or the output) then read. Without
+  // MSAA they are the same targets; with it the surfaces draw into multisampled ones that a
+  // resolve pass averages into the textures the post effects sample.
+  void planSceneTargets(bool post, bool normals) {
+    const std::uint32_t samples = msaaSamples(config_);
+    auto add = [&](const std::string& name, TargetFormat format, std::uint32_t n) {
+      plan_.targets.push_back({name, format, TargetRole::Rendered, 1, 0, n});
+    };
     if (post) {
       sceneColor_ = "scene.color";
       sceneDepth_ = "scene.depth";
-      plan_.targets.push_back({sceneColor_, TargetFormat::Rgba8, TargetRole::Rendered, 1, 0});
-      plan_.targets.push_back({sceneDepth_, TargetFormat::Depth24, TargetRole::Rendered, 1, 0});
+      add(sceneColor_, TargetFormat::Rgba8, 1);
+      add(sceneDepth_, TargetFormat::Depth24, 1);
       if (normals) {
         normalTarget_ = "scene.normal";
-        plan_.targets.push_back({normalTarget_, TargetFormat::Rgba8, TargetRole::Rendered, 1, 0});
+        add(normalTarget_, TargetFormat::Rgba8, 1);
       } else {
         plan_.skipped.push_back("no post effect reads normals: no normal buffer");
       }
     } else {
       sceneColor_ = kOutputTarget;
-      sceneDepth_ = kOutputDepthTarget;
-      plan_.targets.push_back({sceneDepth_, TargetFormat::Depth24, TargetRole::Rendered, 1, 0});
       plan_.skipped.push_back(
           "no post effect changes the picture: surfaces draw straight into the output, no extra "
           "render targets");
     }
+    drawColor_ = sceneColor_;
+    drawNormal_ = normalTarget_;
+    drawDepth_ = post ? sceneDepth_ : kOutputDepthTarget;
+    if (samples == 1) {
+      if (!post) add(drawDepth_, TargetFormat::Depth24, 1);
+      plan_.skipped.push_back("camera msaa 1: single-sampled surfaces, no resolve");
+      return;
+    }
+    drawColor_ = "msaa.color";
+    drawDepth_ = "msaa.depth";
+    add(drawColor_, TargetFormat::Rgba8, samples);
+    add(drawDepth_, TargetFormat::Depth24, samples);
+    if (normals) {
+      drawNormal_ = "msaa.normal";
+      add(drawNormal_, TargetFormat::Rgba8, samples);
+    }
+  }
+
+  // After the last surface draw: every multisampled target into the texture read next. Depth
+  // only where post effects read it; the picture comes out opaque (alpha was coverage).
+  void planResolve(bool post) {
+    if (msaaSamples(config_) == 1) return;
+    PlanPass pass;
+    pass.name = "msaa.resolve";
+    pass.kind = PassKind::Resolve;
+    pass.resolves.push_back({drawColor_, sceneColor_, true});
+    if (!drawNormal_.empty()) pass.resolves.push_back({drawNormal_, normalTarget_, false});
+    if (post) pass.resolves.push_back({drawDepth_, sceneDepth_, false});
+    plan_.passes.push_back(pass);
+  }
+
+  void planSurfaces() {
+    bool post = anyPost();
+    bool normals = post && postNeedsNormals();
+    planSceneTargets(post, normals);
     bool first = true;
     for (const auto& m : config_.mapping.objects) {
       const ShaderDef& shader = *config_.findShader(m.shader);
@@ -159,18 +197,20 @@ class Planner {
       pass.object = drawObject(m.object);
       // The first draw clears: the colour to the background, the normal to alpha 0, which
       // marks "no surface" for the post passes (shader_src/post/README.md).
-      pass.colorTargets = {{sceneColor_, first ? ColorClear::Background : ColorClear::Keep}};
+      pass.colorTargets = {{drawColor_, first ? ColorClear::Background : ColorClear::Keep}};
       if (normals)
         pass.colorTargets.push_back(
-            {normalTarget_, first ? ColorClear::Transparent : ColorClear::Keep});
-      pass.depthTarget = sceneDepth_;
+            {drawNormal_, first ? ColorClear::Transparent : ColorClear::Keep});
+      pass.depthTarget = drawDepth_;
       pass.clearDepth = first;
       pass.cull = m.object == "connector" ? CullMode::Back : CullMode::None;
+      pass.alphaToCoverage = msaaSamples(config_) > 1;
       addShadowInputs(pass);
       plan_.passes.push_back(pass);
       first = false;
       planHull(m.object, shader);
     }
+    planResolve(post);
   }
 
   void addShadowInputs(PlanPass& pass) const {
@@ -197,15 +237,17 @@ class Planner {
                 {},
                 {},
                 cameraUniforms(),
-                object + " inverted hull, size " + shortestNumber(toon.hull_size),
+                object + " inverted hull, size " + shortestNumber(toon.hull_size) +
+                    (msaaSamples(config_) > 1 ? " +coverage" : ""),
                 shader.name});
     PlanPass pass;
     pass.name = object + ".hull";
     pass.kind = PassKind::Hull;
     pass.program = program;
     pass.object = drawObject(object);
-    pass.colorTargets = {{sceneColor_, ColorClear::Keep}};
-    pass.depthTarget = sceneDepth_;
+    pass.colorTargets = {{drawColor_, ColorClear::Keep}};
+    pass.depthTarget = drawDepth_;
+    pass.alphaToCoverage = msaaSamples(config_) > 1;
     // Front faces culled, back faces drawn (the paper's hull method); sphere impostor quads
     // face the camera, so for atoms the "back face" is chosen in the fragment shader instead.
     pass.cull = object == "connector" ? CullMode::Front : CullMode::None;
@@ -233,13 +275,16 @@ class Planner {
     std::string key = object + " " + std::string(toString(shader.kind)) + " \"" + shader.name +
                       "\"" + (config_.camera.orthographic ? " ortho" : " persp");
     if (normals) key += " +normals";
+    if (msaaSamples(config_) > 1) key += " +coverage";
     return key + describeLights(config_);
   }
 
   const Config& config_;
   FramePlan plan_;
   std::vector<const ShaderDef*> activeEffects_;
+  // What the post effects read, and what the surfaces draw into (differ with MSAA).
   std::string sceneColor_, sceneDepth_, normalTarget_;
+  std::string drawColor_, drawDepth_, drawNormal_;
 };
 
 }  // namespace

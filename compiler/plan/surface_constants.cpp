@@ -75,6 +75,7 @@ Constants surfaceConstants(const Config& config, std::string_view object, const 
   c["ORTHOGRAPHIC"] = config.camera.orthographic;
   c["OBJECT_KIND"] = std::int32_t{object == "connector" ? 1 : 0};
   c["PASS_MODE"] = static_cast<std::int32_t>(mode);
+  if (msaaSamples(config) > 1) c["EDGE_COVERAGE"] = true;
   if (mode == SurfacePassMode::Hull) {
     const auto& toon = std::get<ToonProperties>(shader.properties);
     c["HULL_SIZE"] = f(toon.hull_size);

@@ -23,6 +23,12 @@ Constants shadowConstants(std::string_view object, bool orthographic);
 // shadow changes no pixel, so it gets no map, no pass and no code.
 bool castsShadow(const Light& light);
 
+// Samples per pixel of the scene targets: the camera's "msaa", already defaulted from the
+// budget profile by the caller; 0 (unset) draws single-sampled.
+inline std::uint32_t msaaSamples(const Config& config) {
+  return config.camera.msaa > 1 ? static_cast<std::uint32_t>(config.camera.msaa) : 1u;
+}
+
 // sRGB byte -> the shaders' linear space (gamma 2, matching their sqrt() encode).
 float toLinear(std::uint8_t c);
 

@@ -77,7 +77,9 @@ ProgramRow rowOf(const pipeline::CompiledProgram& p, const pipeline::CompileOutp
   ProgramRow row;
   row.program = p.name;
   for (const auto& pass : compiled.bundle.passes)
-    if (compiled.bundle.programs.at(pass.program).name == p.name) row.passes.push_back(pass.name);
+    if (pass.program < compiled.bundle.programs.size() &&
+        compiled.bundle.programs[pass.program].name == p.name)
+      row.passes.push_back(pass.name);
   row.cost = cost;
   for (const auto& bp : compiled.bundle.programs)
     if (bp.name == p.name)

@@ -80,6 +80,15 @@ std::vector<Candidate> candidateFixes(const Config& config, const std::string& s
                      pointer, std::move(c)});
     }
   }
+  // MSAA costs the frame (its resolve), not a program: fewer samples, then none.
+  if (shaderName.empty())
+    for (int fewer = config.camera.msaa / 2; fewer >= 1; fewer /= 2) {
+      Config c = config;
+      c.camera.msaa = fewer;
+      out.push_back(
+          {"camera msaa " + std::to_string(config.camera.msaa) + " -> " + std::to_string(fewer),
+           "/camera/msaa", std::move(c)});
+    }
   return out;
 }
 

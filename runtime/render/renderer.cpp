@@ -25,16 +25,31 @@ static_assert(offsetof(ConnectorInstance, colorB) == 32);
 
 // Filtering and wrapping come from sampler objects (the bundle's SamplerState), so a texture
 // needs only its storage.
+GLenum internalFormat(TargetFormat format) {
+  return format == TargetFormat::Depth24   ? GL_DEPTH_COMPONENT24
+         : format == TargetFormat::R8      ? GL_R8
+         : format == TargetFormat::Rgba16F ? GL_RGBA16F
+                                           : GL_RGBA8;
+}
+
 GLuint makeTexture(TargetFormat format, int w, int h) {
   GLuint t = 0;
   glGenTextures(1, &t);
   glBindTexture(GL_TEXTURE_2D, t);
-  GLenum internal = format == TargetFormat::Depth24   ? GL_DEPTH_COMPONENT24
-                    : format == TargetFormat::R8      ? GL_R8
-                    : format == TargetFormat::Rgba16F ? GL_RGBA16F
-                                                      : GL_RGBA8;
-  glTexStorage2D(GL_TEXTURE_2D, 1, internal, w, h);
+  glTexStorage2D(GL_TEXTURE_2D, 1, internalFormat(format), w, h);
   return t;
+}
+
+// ES 3.0 has no multisampled textures: a multisampled target is a renderbuffer, drawn into and
+// then resolved by a blit.
+GLuint makeMultisampledRenderbuffer(TargetFormat format, std::uint32_t samples, int w, int h) {
+  GLuint r = 0;
+  glGenRenderbuffers(1, &r);
+  glBindRenderbuffer(GL_RENDERBUFFER, r);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, static_cast<GLsizei>(samples),
+                                   internalFormat(format), w, h);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  return r;
 }
 
 // Unit box as 12 triangles wound counter-clockwise seen from outside (for back-face culling).
@@ -128,8 +143,8 @@ std::string checkTargetMemory(const bundle::Bundle& b, int width, int height) {
       return "target '" + t.name + "' would be " + std::to_string(w) + "x" + std::to_string(h) +
              ", more than this device's GL_MAX_TEXTURE_SIZE " + std::to_string(maxSize) +
              ": render at a smaller size";
-    total +=
-        static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) * bytesPerTexel(t.format);
+    total += static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) *
+             bytesPerTexel(t.format) * std::max<std::uint32_t>(1, t.samples);
   }
   if (total > Renderer::kMaxTargetBytes)
     return "the bundle's targets need " + std::to_string(total >> 20) + " MiB at " +
@@ -169,7 +184,14 @@ std::unique_ptr<Renderer> Renderer::create(const bundle::Bundle& bundle, int wid
 
 Renderer::~Renderer() {
   for (auto& p : programs_) glDeleteProgram(p.id);
-  for (auto& t : textures_) glDeleteTextures(1, &t.id);
+  for (auto& t : textures_) {
+    if (t.multisampled)
+      glDeleteRenderbuffers(1, &t.id);
+    else
+      glDeleteTextures(1, &t.id);
+  }
+  for (auto& pairs : resolveFramebuffers_)
+    for (auto& pair : pairs) glDeleteFramebuffers(2, pair.data());
   for (auto& [state, s] : samplers_) glDeleteSamplers(1, &s);
   glDeleteFramebuffers(static_cast<GLsizei>(framebuffers_.size()), framebuffers_.data());
   glDeleteBuffers(static_cast<GLsizei>(buffers_.size()), buffers_.data());
@@ -222,7 +244,10 @@ void Renderer::buildTargets() {
   for (std::size_t i = 0; i < bundle_.targets.size(); ++i) {
     const bundle::Target& t = bundle_.targets[i];
     auto [w, h] = targetSize(t, width_, height_);
-    Texture tex{makeTexture(t.format, w, h), w, h, t.format};
+    const bool multisampled = t.samples > 1;
+    Texture tex{multisampled ? makeMultisampledRenderbuffer(t.format, t.samples, w, h)
+                             : makeTexture(t.format, w, h),
+                w, h, t.format, multisampled};
     if (t.role == bundle::TargetRole::NoiseData && !bundle_.noiseTexture.empty())
       glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE,
                       bundle_.noiseTexture.data());
@@ -254,16 +279,50 @@ GLuint Renderer::samplerFor(const bundle::SamplerState& state) {
   return s;
 }
 
+void Renderer::attach(GLenum framebuffer, GLenum attachment, std::uint32_t target) const {
+  const Texture& t = textures_.at(target);
+  if (t.multisampled)
+    glFramebufferRenderbuffer(framebuffer, attachment, GL_RENDERBUFFER, t.id);
+  else
+    glFramebufferTexture2D(framebuffer, attachment, GL_TEXTURE_2D, t.id, 0);
+}
+
+// One framebuffer per side of each resolve: the blit reads the source's and draws the
+// destination's only attachment.
+void Renderer::buildResolveFramebuffers(const bundle::Pass& pass) {
+  auto& pairs = resolveFramebuffers_.emplace_back();
+  for (const auto& r : pass.resolves) {
+    std::array<GLuint, 2> fbo{};
+    glGenFramebuffers(2, fbo.data());
+    const bool depth = textures_.at(r.source).format == TargetFormat::Depth24;
+    const GLenum attachment = depth ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
+    attach(GL_READ_FRAMEBUFFER, attachment, r.source);
+    glReadBuffer(depth ? GL_NONE : GL_COLOR_ATTACHMENT0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
+    attach(GL_DRAW_FRAMEBUFFER, attachment, r.destination);
+    const GLenum drawBuffer = depth ? GL_NONE : GL_COLOR_ATTACHMENT0;
+    glDrawBuffers(1, &drawBuffer);
+    pairs.push_back(fbo);
+  }
+}
+
 bool Renderer::buildFramebuffers(std::string& error) {
   for (const auto& pass : bundle_.passes) {
+    if (pass.kind == bundle::PassKind::Resolve) {
+      framebuffers_.push_back(0);
+      buildResolveFramebuffers(pass);
+      continue;
+    }
+    resolveFramebuffers_.emplace_back();
     GLuint fbo = 0;
     glGenFramebuffers(1, &fbo);
     framebuffers_.push_back(fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     std::vector<GLenum> drawBuffers;
     for (std::size_t i = 0; i < pass.colorTargets.size(); ++i) {
-      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i),
-                             GL_TEXTURE_2D, textures_.at(pass.colorTargets[i].target).id, 0);
+      attach(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i),
+             pass.colorTargets[i].target);
       drawBuffers.push_back(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i));
     }
     if (drawBuffers.empty()) {
@@ -274,8 +333,7 @@ bool Renderer::buildFramebuffers(std::string& error) {
       glDrawBuffers(static_cast<GLsizei>(drawBuffers.size()), drawBuffers.data());
     }
     if (pass.depthTarget != bundle::kNoIndex)
-      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D,
-                             textures_.at(pass.depthTarget).id, 0);
+      attach(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, pass.depthTarget);
     GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
       error = "pass " + pass.name + ": framebuffer incomplete (" +
@@ -284,7 +342,44 @@ bool Renderer::buildFramebuffers(std::string& error) {
     }
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  for (std::size_t i = 0; i < bundle_.passes.size(); ++i)
+    for (std::size_t k = 0; k < resolveFramebuffers_[i].size(); ++k)
+      for (GLuint fbo : resolveFramebuffers_[i][k]) {
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+        GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+        if (status != GL_FRAMEBUFFER_COMPLETE) {
+          error = "pass " + bundle_.passes[i].name + ": resolve " + std::to_string(k) +
+                  " framebuffer incomplete (" + gles::framebufferStatusName(status) + ")";
+          glBindFramebuffer(GL_FRAMEBUFFER, 0);
+          return false;
+        }
+      }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return true;
+}
+
+// Each resolve averages the source's samples into the destination (depth: one of them,
+// ES 3.0 leaves which to the driver). An opaque destination then gets alpha 1: the surfaces'
+// alpha was their edge coverage, already spent on which samples they cover.
+void Renderer::resolve(std::size_t passIndex) {
+  const bundle::Pass& pass = bundle_.passes[passIndex];
+  for (std::size_t k = 0; k < pass.resolves.size(); ++k) {
+    const bundle::Resolve& r = pass.resolves[k];
+    const auto [w, h] = targetSizes_.at(r.destination);
+    const bool depth = textures_.at(r.source).format == TargetFormat::Depth24;
+    const auto& fbo = resolveFramebuffers_[passIndex][k];
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, depth ? GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    if (r.opaque) {
+      const GLfloat opaque[4] = {0, 0, 0, 1};
+      glViewport(0, 0, w, h);
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+      glClearBufferfv(GL_COLOR, 0, opaque);
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    }
+  }
 }
 
 // Geometry shared by every draw of an object; the layout is vertex_layout.h's.
@@ -401,6 +496,10 @@ void Renderer::setPassState(const bundle::Pass& pass) {
   else
     glDisable(GL_DEPTH_TEST);
   glDepthMask(pass.depthWrite ? GL_TRUE : GL_FALSE);
+  if (pass.alphaToCoverage)
+    glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  else
+    glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
   if (pass.cull == bundle::CullMode::None) {
     glDisable(GL_CULL_FACE);
   } else {
@@ -416,6 +515,15 @@ void Renderer::bindInputs(const bundle::Pass& pass, const Program& program, bool
     glBindTexture(GL_TEXTURE_2D, bind ? textures_.at(in.target).id : 0);
     glBindSampler(unit, bind ? samplerFor(in.state) : 0);
   }
+}
+
+void Renderer::finishTiming(const bundle::Pass& pass, std::chrono::steady_clock::time_point start,
+                            bool timePasses) {
+  if (!timePasses) return;
+  glFinish();
+  double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  timings_.push_back({pass.name, ms});
 }
 
 std::string Renderer::render(const Scene& scene, bool timePasses) {
@@ -443,6 +551,11 @@ std::string Renderer::render(const Scene& scene, bool timePasses) {
   for (std::size_t i = 0; i < bundle_.passes.size(); ++i) {
     const bundle::Pass& pass = bundle_.passes[i];
     auto start = std::chrono::steady_clock::now();
+    if (pass.kind == bundle::PassKind::Resolve) {
+      resolve(i);
+      finishTiming(pass, start, timePasses);
+      continue;
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffers_[i]);
     std::uint32_t sized =
         pass.colorTargets.empty() ? pass.depthTarget : pass.colorTargets.front().target;
@@ -455,13 +568,7 @@ std::string Renderer::render(const Scene& scene, bool timePasses) {
     setFrameUniforms(program, pass, frame);
     draw(pass);
     bindInputs(pass, program, false);
-    if (timePasses) {
-      glFinish();
-      double ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-              .count();
-      timings_.push_back({pass.name, ms});
-    }
+    finishTiming(pass, start, timePasses);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return gles::checkGlError("rendering");
@@ -470,7 +577,9 @@ std::string Renderer::render(const Scene& scene, bool timePasses) {
 std::vector<std::uint8_t> Renderer::readOutput() const { return readTarget(outputTarget_).rgba; }
 
 TargetImage Renderer::readTarget(std::uint32_t target) const {
-  if (target >= textures_.size() || textures_[target].format == TargetFormat::Depth24) return {};
+  if (target >= textures_.size() || textures_[target].format == TargetFormat::Depth24 ||
+      textures_[target].multisampled)
+    return {};
   const Texture& t = textures_[target];
   GLuint fbo = 0;
   glGenFramebuffers(1, &fbo);

@@ -57,7 +57,9 @@ void main() {
   if (d < 1.0 && normalEnc.a > 0.0) {
     highp float z = linearViewDepth(d);
     highp vec3 p = viewPosition(vUv, z);
-    highp vec3 n = normalize(normalEnc.xyz * 2.0 - 1.0);
+    // Premultiplied by alpha where an MSAA resolve averaged surface and empty samples:
+    // (2 xyz - a) / a has the direction of the surface's own encoded normal.
+    highp vec3 n = normalize(normalEnc.xyz * 2.0 - normalEnc.a);
     mediump vec2 noise = texture(uNoise, gl_FragCoord.xy / float(SSAO_NOISE_SIZE)).xy * 2.0 - 1.0;
     highp vec3 r = normalize(vec3(noise, 0.0));
 

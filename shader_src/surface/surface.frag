@@ -13,6 +13,9 @@ layout(constant_id = 1) const int OBJECT_KIND = 0;   // 0 sphere (atom), 1 cylin
 layout(constant_id = 2) const int SHADING = 0;       // 0 basic, 1 toon
 layout(constant_id = 3) const int PASS_MODE = 0;     // 0 colour, 1 hull outline, 2 depth only
 layout(constant_id = 4) const bool WRITE_NORMAL = false;  // second output for SSAO
+// MSAA: alpha = the share of the pixel inside the silhouette (alpha to coverage turns it into
+// samples). Impostors discard per pixel, so without it MSAA would leave their edges jagged.
+layout(constant_id = 5) const bool EDGE_COVERAGE = false;
 // -- basic ----------------------------------------------------------------------------------
 layout(constant_id = 10) const float SMOOTHNESS = 0.5;
 layout(constant_id = 11) const float METALLIC = 0.0;
@@ -115,6 +118,9 @@ struct Hit {
   highp float t;
   highp vec3 normal;
   mediump float endB;  // cylinders: 1 on the half towards end B
+  // The ray's discriminant: > 0 inside the silhouette, 0 on it; a function of the ray alone
+  // (not of where on the impostor it starts), so smooth across the quad for derivatives.
+  highp float discriminant;
 };
 
 // Ray from the impostor's own surface (not the eye): keeps |origin - centre| about one radius,
@@ -130,6 +136,7 @@ bool raySphere(highp vec3 ro, highp vec3 rd, bool farSide, out Hit hit) {
   hit.t = farSide ? -b + root : -b - root;
   hit.normal = (oc + rd * hit.t) / vPrimitiveA.w;
   hit.endB = 0.0;
+  hit.discriminant = h;
   return h >= 0.0;
 }
 
@@ -155,7 +162,16 @@ bool rayCylinder(highp vec3 ro, highp vec3 rd, bool farSide, out Hit hit) {
   hit.t = body ? t : capT;
   hit.normal = body ? (oc + t * rd - ba * (y / baba)) / r : ba * (sign(y) * inversesqrt(baba));
   hit.endB = body ? step(0.5 * baba, y) : (y < 0.0 ? 0.0 : 1.0);
-  return h >= 0.0 && (body || cap);
+  hit.discriminant = h;
+  return (h >= 0.0 || EDGE_COVERAGE) && (body || cap);
+}
+
+// The share of the pixel inside the silhouette: the discriminant over its screen gradient is
+// the signed distance to the silhouette in pixels, box-filtered over one pixel.
+mediump float edgeCoverage(highp float discriminant) {
+  highp vec2 gradient = vec2(dFdx(discriminant), dFdy(discriminant));
+  highp float pixels = discriminant * inversesqrt(max(dot(gradient, gradient), 1e-30));
+  return clamp(0.5 + pixels, 0.0, 1.0);
 }
 
 // The shadow maps span 2.1 bounding radii (runtime lightView: the sphere x 1.05), so a texel
@@ -280,14 +296,18 @@ void main() {
   bool farSide = PASS_MODE == 1;  // the hull outline is the enlarged object's back face
   Hit hit;
   bool found = OBJECT_KIND == 0 ? raySphere(ro, rd, farSide, hit) : rayCylinder(ro, rd, farSide, hit);
-  if (!found) discard;
+  // Derivatives before any discard (uniform control flow); a pixel whose centre lies up to
+  // half a pixel outside the silhouette still covers part of it.
+  mediump float coverage = EDGE_COVERAGE ? edgeCoverage(hit.discriminant) : 1.0;
+  if (EDGE_COVERAGE) found = found || (OBJECT_KIND == 0 && coverage > 0.0);
+  if (!found || coverage <= 0.0) discard;
   highp vec3 p = ro + rd * hit.t;
   highp vec4 clip = uProj * vec4(p, 1.0);
   gl_FragDepth = 0.5 * (clip.z / clip.w) + 0.5;
   if (PASS_MODE == 2) {
     oColor = vec4(0.0);
   } else if (PASS_MODE == 1) {
-    oColor = vec4(sqrt(vec3(OUTLINE_R, OUTLINE_G, OUTLINE_B)), 1.0);
+    oColor = vec4(sqrt(vec3(OUTLINE_R, OUTLINE_G, OUTLINE_B)), coverage);
   } else {
     highp vec3 n = normalize(hit.normal);
     highp vec3 v = -rd;
@@ -309,7 +329,7 @@ void main() {
                        uShadowMatrix3, albedo, p, n, v);
     if (SHADING == 1 && OUTLINE_BIAS > 0.0 && dot(n, v) < OUTLINE_BIAS)
       color = vec3(OUTLINE_R, OUTLINE_G, OUTLINE_B);
-    oColor = vec4(sqrt(max(color, vec3(0.0))), 1.0);  // linear -> display (gamma 2)
+    oColor = vec4(sqrt(max(color, vec3(0.0))), coverage);  // linear -> display (gamma 2)
     if (WRITE_NORMAL) oNormal = vec4(n * 0.5 + 0.5, 1.0);
   }
 }

@@ -3,6 +3,7 @@
 add_executable(post_accuracy_tests
   ssao_accuracy_test.cpp
   dof_accuracy_test.cpp
+  msaa_accuracy_test.cpp
   reference_math_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/compiler/compile_test_support.cpp
   ${PROJECT_SOURCE_DIR}/tests/gles/gles_environment.cpp)

@@ -119,12 +119,12 @@ TEST(BundleCodec, DeterministicBytes) {
 }
 
 TEST(BundleCodec, GoldenHeader) {
-  // magic | version 3 | header size 72 | 7 sections | flags 0 | version length 8 | "jcfc 1.0"
+  // magic | version 4 | header size 72 | 7 sections | flags 0 | version length 8 | "jcfc 1.0"
   // | first 28 bytes of SHA-256("abc").
   std::vector<std::uint8_t> bytes = writeBundle(smallBundle());
   EXPECT_EQ(jcf::bundle::testing::hex(bytes, 64),
             "4a4346424e444c00"
-            "03000000"
+            "04000000"
             "48000000"
             "07000000"
             "00000000"
@@ -149,12 +149,13 @@ std::string sectionHex(const std::vector<std::uint8_t>& bytes, const char* tag) 
 
 TEST(BundleCodec, GoldenTargetsAndPasses) {
   std::vector<std::uint8_t> bytes = writeBundle(smallBundle());
-  EXPECT_EQ(sectionHex(bytes, "TRGT"),
-            "02000000"                            // 2 targets
-            "02000000616f"                        // "ao"
-            "04000000010000000200000000000000"    // r8, rendered, divisor 2, fixed 0
-            "060000006f7574707574"                // "output"
-            "01000000020000000100000000000000");  // rgba8, output, divisor 1, fixed 0
+  EXPECT_EQ(
+      sectionHex(bytes, "TRGT"),
+      "02000000"                                    // 2 targets
+      "02000000616f"                                // "ao"
+      "0400000001000000020000000000000001000000"    // r8, rendered, divisor 2, fixed 0, 1 sample
+      "060000006f7574707574"                        // "output"
+      "0100000002000000010000000000000001000000");  // rgba8, output, divisor 1, fixed 0, 1
   EXPECT_EQ(sectionHex(bytes, "PASS"),
             "01000000"                  // 1 pass
             "04000000706f7374"          // "post"
@@ -168,7 +169,9 @@ TEST(BundleCodec, GoldenTargetsAndPasses) {
             "010000000000000000000000"  //   linear, clamp-to-edge, no compare
             "000101"                    // clearDepth, depthTest, depthWrite
             "01000000"                  // cull back
-            "ffffffff");                // lightSlot -1
+            "ffffffff"                  // lightSlot -1
+            "00"                        // no alpha to coverage
+            "00000000");                // no resolves
 }
 
 TEST(BundleCodec, GoldenCamera) {

@@ -70,7 +70,7 @@ void expectEveryMemberListed(const char* name) {
   EXPECT_EQ(memberCount<T>(), listedFields<T>()) << name << ": a member missing from fields.h";
 }
 
-static_assert(memberCount<Target>() == 5);  // the counter itself works
+static_assert(memberCount<Target>() == 6);  // the counter itself works
 
 TEST(BundleFields, ListEveryMember) {
   expectEveryMemberListed<Bundle>("Bundle");
@@ -81,6 +81,7 @@ TEST(BundleFields, ListEveryMember) {
   expectEveryMemberListed<PassInput>("PassInput");
   expectEveryMemberListed<ColorAttachment>("ColorAttachment");
   expectEveryMemberListed<Pass>("Pass");
+  expectEveryMemberListed<Resolve>("Resolve");
   expectEveryMemberListed<UniformValue>("UniformValue");
   expectEveryMemberListed<Attribute>("Attribute");
   expectEveryMemberListed<SamplerBinding>("SamplerBinding");
@@ -89,11 +90,12 @@ TEST(BundleFields, ListEveryMember) {
   expectEveryMemberListed<Program>("Program");
 }
 
-// Minimum sizes follow from the lists: Target is name + 4 u32; a pass has 3 bools.
+// Minimum sizes follow from the lists: Target is name + 5 u32; a pass has 4 bools and 3 lists.
 TEST(BundleFields, MinimumSizesFollowFromTheLists) {
-  EXPECT_EQ(minEncodedSize<Target>(), 4u + 4 * 4);
+  EXPECT_EQ(minEncodedSize<Target>(), 4u + 5 * 4);
   EXPECT_EQ(minEncodedSize<PassInput>(), 4u + 4 + 3 * 4);
-  EXPECT_EQ(minEncodedSize<Pass>(), 4u + 4 + 4 + 4 + 4 + 4 + 4 + 3 * 1 + 4 + 4);
+  EXPECT_EQ(minEncodedSize<Resolve>(), 4u + 4 + 1);
+  EXPECT_EQ(minEncodedSize<Pass>(), 4u + 4 + 4 + 4 + 4 + 4 + 4 + 3 * 1 + 4 + 4 + 1 + 4);
   EXPECT_EQ(minEncodedSize<RuntimeLight>(), 4u + 4 + 12 + 12 + 1 + 1 + 4);
   EXPECT_EQ(minEncodedSize<CameraData>(), 1u + 12 + 4 + 4 + 12 + 12 + 4);
 }

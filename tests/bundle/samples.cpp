@@ -46,6 +46,7 @@ Bundle fullBundle() {
   b.targets.push_back({"ldr", TargetFormat::Rgba8, TargetRole::Rendered, 4, 0});
   b.targets.push_back({"output", TargetFormat::Rgba8, TargetRole::Output, 1, 0});
   b.targets.push_back({"noise", TargetFormat::Rgba8, TargetRole::NoiseData, 1, 4});
+  b.targets.push_back({"msaa", TargetFormat::Rgba8, TargetRole::Rendered, 4, 0, 4});  // 8
 
   Program shadow;  // all vectors empty
   shadow.name = "shadow_atom";
@@ -135,6 +136,7 @@ Bundle fullBundle() {
   hull.depthTarget = 3;
   hull.depthWrite = false;
   hull.cull = CullMode::Front;
+  hull.alphaToCoverage = true;
   b.passes.push_back(hull);
 
   Pass ao;
@@ -157,6 +159,13 @@ Bundle fullBundle() {
   out.depthTest = false;
   out.cull = CullMode::None;
   b.passes.push_back(out);
+
+  Pass resolve;
+  resolve.name = "msaa.resolve";
+  resolve.kind = PassKind::Resolve;
+  resolve.program = kNoIndex;
+  resolve.resolves = {{8, 5, true}};
+  b.passes.push_back(resolve);
 
   b.noiseSize = 4;
   for (int i = 0; i < 4 * 4 * 4; ++i)

@@ -103,16 +103,16 @@ std::vector<int> outlineRunsFromOutside(const Frame& f, int rays) {
   for (int i = 0; i < rays; ++i) {
     const double a = 2 * M_PI * (i + 0.5) / rays;
     const double reach = std::min(f.width, f.height) * 0.5 - 1;
-    int run = -1;
+    int run = -1, blended = 0;
     for (double t = reach; t > 0; t -= 0.5) {
       const int x = static_cast<int>(c[0] + t * std::cos(a)),
                 y = static_cast<int>(c[1] + t * std::sin(a));
       const auto p = f.at(x, y);
       if (run < 0) {
-        if (!isBackground(p, bg))
-          run = 0;
-        else
-          continue;
+        if (isBackground(p, bg)) continue;
+        // An anti-aliased (MSAA) edge blends background and outline over about a pixel.
+        if (!isOutline(p) && ++blended <= 3) continue;
+        run = 0;
       }
       if (!isOutline(p)) break;
       ++run;

@@ -95,6 +95,10 @@ ProfileResult parseProfile(std::string_view text, const std::string& name) {
   number(f, "frame", "referenceWidth", p.frame.referenceWidth, errors);
   number(f, "frame", "referenceHeight", p.frame.referenceHeight, errors);
   number(f, "frame", "surfaceOverdraw", p.frame.surfaceOverdraw, errors);
+  number(f, "frame", "msaa", p.frame.msaa, errors, /*required=*/false);
+  if (p.frame.msaa != 1 && p.frame.msaa != 2 && p.frame.msaa != 4)
+    errors.push_back("'frame.msaa' must be 1, 2 or 4 (samples per pixel), got " +
+                     std::to_string(p.frame.msaa));
 
   if (root.contains("precisionWarningsAreErrors")) {
     if (root.at("precisionWarningsAreErrors").is_boolean())

@@ -79,6 +79,30 @@ Verdict checkProgram(const ProgramCost& cost, const Profile& profile) {
   return v;
 }
 
+namespace {
+
+// A blit resolve reads every sample of each multisampled target once and writes one pixel:
+// priced as a full-screen pass fetching `samples` texels per pixel per target (the texture
+// unit's work; Mali and Adreno drivers run blits as such shader passes).
+template <class Scale>
+FramePassRow resolveCost(const bundle::Bundle& bundle, const bundle::Pass& p, const Scale& scale,
+                         const Throughput& throughput) {
+  FramePassRow row;
+  row.pass = p.name;
+  row.kind = p.kind;
+  row.scale = 1.0;
+  for (const auto& r : p.resolves) {
+    if (r.source >= bundle.targets.size()) continue;
+    const double fetched = bundle.targets[r.source].samples * scale(r.source);
+    row.samplesPerPixel += fetched;
+    row.cyclesPerPixel += fetched / throughput.texture;
+  }
+  row.programCycles = row.cyclesPerPixel;
+  return row;
+}
+
+}  // namespace
+
 FrameCost frameCost(const bundle::Bundle& bundle, const std::map<std::string, ProgramCost>& costs,
                     const Profile& profile) {
   FrameCost fc;
@@ -92,6 +116,12 @@ FrameCost frameCost(const bundle::Bundle& bundle, const std::map<std::string, Pr
     return 1.0 / (d * d);
   };
   for (const auto& p : bundle.passes) {
+    if (p.kind == bundle::PassKind::Resolve) {
+      fc.rows.push_back(resolveCost(bundle, p, targetScale, profile.throughput));
+      fc.cyclesPerPixel += fc.rows.back().cyclesPerPixel;
+      fc.samplesPerPixel += fc.rows.back().samplesPerPixel;
+      continue;
+    }
     FramePassRow row;
     row.pass = p.name;
     row.program = p.program < bundle.programs.size() ? bundle.programs[p.program].name : "";
@@ -108,6 +138,8 @@ FrameCost frameCost(const bundle::Bundle& bundle, const std::map<std::string, Pr
       case bundle::PassKind::Surface:
       case bundle::PassKind::Hull:
         row.scale = targetScale(target) * profile.frame.surfaceOverdraw;
+        break;
+      case bundle::PassKind::Resolve:  // priced by resolveCost above
         break;
     }
     auto c = costs.find(row.program);

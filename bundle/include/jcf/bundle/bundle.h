@@ -16,7 +16,7 @@
 namespace jcf::bundle {
 
 inline constexpr std::array<char, 8> kMagic{'J', 'C', 'F', 'B', 'N', 'D', 'L', '\0'};
-inline constexpr std::uint32_t kFormatVersion = 3;
+inline constexpr std::uint32_t kFormatVersion = 4;
 
 // An index field that refers to nothing (a pass without a depth attachment).
 inline constexpr std::uint32_t kNoIndex = 0xFFFFFFFFu;
@@ -41,6 +41,9 @@ struct Target {
   TargetRole role = TargetRole::Rendered;
   std::uint32_t sizeDivisor = 1;  // 1 = output resolution, 2 = half in each axis, ...
   std::uint32_t fixedSize = 0;    // > 0: a square fixedSize x fixedSize texture (shadow maps)
+  // 1: a texture. > 1: a multisampled renderbuffer of that many samples per pixel, which passes
+  // draw into but never sample; a Resolve pass turns it into a texture.
+  std::uint32_t samples = 1;
 };
 
 enum class PassKind : std::uint32_t {
@@ -48,6 +51,7 @@ enum class PassKind : std::uint32_t {
   Surface = 2,     // draw of one scene object (instanced impostors)
   Hull = 3,        // inverted-hull outline draw of one scene object
   Fullscreen = 4,  // one full-screen triangle (post effects)
+  Resolve = 5,     // no draw, no program: each of `resolves` averages a multisampled target
 };
 
 // What a pass draws: the runtime's instance data for it (vertex_layout.h), or one triangle.
@@ -88,6 +92,15 @@ struct ColorAttachment {
   ColorClear clear = ColorClear::Keep;
 };
 
+// One multisample resolve (glBlitFramebuffer): `source` (samples > 1) into `destination` (a
+// texture of the same format and size). `opaque`: the destination's alpha is then set to 1 (the
+// surfaces' alpha carried their edge coverage, surface.frag; the picture itself is opaque).
+struct Resolve {
+  std::uint32_t source = 0;       // index into Bundle::targets
+  std::uint32_t destination = 0;  // index into Bundle::targets
+  bool opaque = false;
+};
+
 struct Pass {
   std::string name;
   PassKind kind = PassKind::Surface;
@@ -103,6 +116,10 @@ struct Pass {
   // The viewpoint: -1 the camera; >= 0 the light in that slot (shadow passes), whose view and
   // projection then stand for the camera's in ModelView and Projection.
   std::int32_t lightSlot = -1;
+  // The fragment's colour alpha becomes its sample coverage (GL_SAMPLE_ALPHA_TO_COVERAGE): how
+  // ray-cast impostors, which discard per pixel, get anti-aliased silhouettes from MSAA.
+  bool alphaToCoverage = false;
+  std::vector<Resolve> resolves;  // Resolve passes only
 };
 
 enum class ValueType : std::uint32_t { Float = 1, Vec2 = 2, Vec3 = 3, Vec4 = 4, Int = 5, Mat4 = 6 };

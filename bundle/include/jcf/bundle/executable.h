@@ -15,6 +15,8 @@ namespace jcf::bundle {
 inline constexpr std::uint32_t kEs3MaxDrawBuffers = 4;
 inline constexpr std::uint32_t kEs3MaxTextureUnits = 16;  // fragment stage
 inline constexpr std::uint32_t kEs3MaxTextureSize = 2048;
+// GL_MAX_SAMPLES: ES 3.0 guarantees 4 for every non-integer colour-renderable and depth format.
+inline constexpr std::uint32_t kEs3MaxSamples = 4;
 
 // "" when every pass can run, otherwise the first problem, naming the pass and its program:
 // - every pass input is a sampler its program declares, every sampler is fed exactly once,

@@ -66,11 +66,11 @@ struct EnumTraits<TargetRole> {
 template <>
 struct EnumTraits<PassKind> {
   static constexpr std::string_view name = "PassKind";
-  static constexpr std::array<EnumValue<PassKind>, 4> values{
-      {{PassKind::Shadow, "shadow"},
-       {PassKind::Surface, "surface"},
-       {PassKind::Hull, "hull"},
-       {PassKind::Fullscreen, "fullscreen"}}};
+  static constexpr std::array<EnumValue<PassKind>, 5> values{{{PassKind::Shadow, "shadow"},
+                                                              {PassKind::Surface, "surface"},
+                                                              {PassKind::Hull, "hull"},
+                                                              {PassKind::Fullscreen, "fullscreen"},
+                                                              {PassKind::Resolve, "resolve"}}};
 };
 
 template <>
@@ -220,6 +220,7 @@ requires(sizeof...(S) > 0 && (Self<S, Target> && ...)) constexpr void visitField
   v("role", t.role...);
   v("sizeDivisor", t.sizeDivisor...);
   v("fixedSize", t.fixedSize...);
+  v("samples", t.samples...);
 }
 
 template <class V, class... S>
@@ -246,6 +247,13 @@ requires(sizeof...(S) > 0 &&
 }
 
 template <class V, class... S>
+requires(sizeof...(S) > 0 && (Self<S, Resolve> && ...)) constexpr void visitFields(V& v, S&... r) {
+  v("source", r.source...);
+  v("destination", r.destination...);
+  v("opaque", r.opaque...);
+}
+
+template <class V, class... S>
 requires(sizeof...(S) > 0 && (Self<S, Pass> && ...)) constexpr void visitFields(V& v, S&... p) {
   v("name", p.name...);
   v("kind", p.kind...);
@@ -259,6 +267,8 @@ requires(sizeof...(S) > 0 && (Self<S, Pass> && ...)) constexpr void visitFields(
   v("depthWrite", p.depthWrite...);
   v("cull", p.cull...);
   v("lightSlot", p.lightSlot...);
+  v("alphaToCoverage", p.alphaToCoverage...);
+  v("resolves", p.resolves...);
 }
 
 template <class V, class... S>

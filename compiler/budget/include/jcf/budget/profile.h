@@ -26,6 +26,8 @@ struct FrameLimits {
   double textureSamplesPerPixel = 0;                            // summed over all passes of a plan
   std::uint32_t referenceWidth = 1920, referenceHeight = 1080;  // output resolution
   double surfaceOverdraw = 1.5;  // fragments per output pixel of one surface / hull draw
+  // Multisample anti-aliasing for a JCF whose camera sets no "msaa": samples per pixel.
+  std::uint32_t msaa = 1;
 };
 
 struct Profile {

@@ -7,6 +7,7 @@
 
 #include <GLES3/gl3.h>
 
+#include <chrono>
 #include <map>
 #include <memory>
 #include <optional>
@@ -75,9 +76,10 @@ class Renderer {
 
  private:
   struct Texture {
-    GLuint id = 0;
+    GLuint id = 0;  // a texture, or a renderbuffer when multisampled
     int width = 0, height = 0;
     bundle::TargetFormat format = bundle::TargetFormat::Rgba8;
+    bool multisampled = false;
   };
   struct Program {
     GLuint id = 0;
@@ -96,14 +98,21 @@ class Renderer {
   void bindInputs(const bundle::Pass& pass, const Program& program, bool bind);
   void setFrameUniforms(const Program& p, const bundle::Pass& pass, const FrameValues& frame);
   void draw(const bundle::Pass& pass);
+  void attach(GLenum framebuffer, GLenum attachment, std::uint32_t target) const;
+  void buildResolveFramebuffers(const bundle::Pass& pass);
+  void resolve(std::size_t passIndex);
+  void finishTiming(const bundle::Pass& pass, std::chrono::steady_clock::time_point start,
+                    bool timePasses);
 
   bundle::Bundle bundle_;
   int width_ = 0, height_ = 0;
   std::vector<Texture> textures_;  // parallel to bundle_.targets
   std::vector<std::array<int, 2>> targetSizes_;
   std::uint32_t outputTarget_ = bundle::kNoIndex;
-  std::vector<Program> programs_;                            // parallel to bundle_.programs
-  std::vector<GLuint> framebuffers_;                         // parallel to bundle_.passes
+  std::vector<Program> programs_;     // parallel to bundle_.programs
+  std::vector<GLuint> framebuffers_;  // parallel to bundle_.passes
+  // Resolve passes: a (read, draw) framebuffer pair per resolve; empty for other passes.
+  std::vector<std::vector<std::array<GLuint, 2>>> resolveFramebuffers_;
   std::map<std::array<std::uint32_t, 3>, GLuint> samplers_;  // by (filter, wrap, compare)
   std::map<bundle::DrawObject, GLuint> vaos_;
   std::vector<GLuint> buffers_;
