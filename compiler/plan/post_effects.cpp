@@ -135,7 +135,10 @@ class PostPlanner {
       plan_.skipped.push_back("\"" + n + "\" blur " + std::to_string(s.blur) + ": no AO blur taps");
   }
 
-  // DoF: separate near/far layers, separable Gaussian (two passes), compose (paper 4.3).
+  // DoF: separate near/far layers, separable Gaussian (two passes), compose (paper 4.3). With
+  // a near layer, its complement ("behind") is separated and blurred with the near kernel too:
+  // the compose shows it through the blurred near layer's rim, where the pinhole image has
+  // the near layer itself.
   void planDof(const ShaderDef& shader, const std::string& next) {
     const auto& d = std::get<DofProperties>(shader.properties);
     const std::string& n = shader.name;
@@ -145,7 +148,11 @@ class PostPlanner {
     spirv::Defines defines{{"DOF_HAS_NEAR", hasNear ? "1" : "0"},
                            {"DOF_HAS_FAR", hasFar ? "1" : "0"}};
     variants::Constants borders{{"ORTHOGRAPHIC", config_.camera.orthographic}};
-    std::vector<std::string> layers, blurred;
+    // One blurred layer: its sampler, the target separate and blur.v write, blur.h's target.
+    struct Layer {
+      std::string sampler, target, horizontal;
+    };
+    std::vector<Layer> layers;  // in the shaders' output locations: near, behind, far
     std::string key = "dof [" + shortestNumber(d.layers[0]) + ", " + shortestNumber(d.layers[1]) +
                       ", " + shortestNumber(d.layers[2]) + ", " + shortestNumber(d.layers[3]) + "]";
     auto taps = [divisor](double sigma) {
@@ -154,8 +161,8 @@ class PostPlanner {
     if (hasNear) {
       borders["DOF_TR0"] = f(d.layers[0]);
       borders["DOF_TR1"] = f(d.layers[1]);
-      layers.push_back(n + ".near");
-      blurred.push_back(n + ".near.h");
+      layers.push_back({"uNear", n + ".near", n + ".near.h"});
+      layers.push_back({"uBehind", n + ".behind", n + ".behind.h"});
       defines.push_back({"DOF_NEAR_TAPS", taps(d.near_blur)});
     } else {
       plan_.skipped.push_back("\"" + n +
@@ -165,31 +172,29 @@ class PostPlanner {
     if (hasFar) {
       borders["DOF_TR2"] = f(d.layers[2]);
       borders["DOF_TR3"] = f(d.layers[3]);
-      layers.push_back(n + ".far");
-      blurred.push_back(n + ".far.h");
+      layers.push_back({"uFar", n + ".far", n + ".far.h"});
       defines.push_back({"DOF_FAR_TAPS", taps(d.far_blur)});
     } else {
       plan_.skipped.push_back("\"" + n +
                               "\": far layer has zero width (TR2 = TR3 = 1): no far-layer work");
     }
-    for (const auto& t : layers)
+    std::vector<std::string> targets, horizontal;
+    std::vector<PlanInput> fromTargets, fromHorizontal;
+    for (const auto& l : layers) {
+      targets.push_back(l.target);
+      horizontal.push_back(l.horizontal);
+      fromTargets.push_back({l.sampler, l.target, colorSampler()});
+      fromHorizontal.push_back({l.sampler, l.horizontal, colorSampler()});
+    }
+    for (const auto& t : targets)
       addTarget({t, TargetFormat::Rgba8, TargetRole::Rendered, divisor, 0});
-    for (const auto& t : blurred)
+    for (const auto& t : horizontal)
       addTarget({t, TargetFormat::Rgba8, TargetRole::Rendered, divisor, 0});
 
-    // Layers are listed near first (when present), then far.
-    auto samplersOf = [&](const std::vector<std::string>& targets) {
-      std::vector<PlanInput> in;
-      for (std::size_t k = 0; k < targets.size(); ++k) {
-        bool near = hasNear && k == 0;
-        in.push_back({near ? "uNear" : "uFar", targets[k], colorSampler()});
-      }
-      return in;
-    };
     const std::vector<FrameUniform> nearFar{{"uNearFar", UniformMeaning::NearFar, "", 0}};
     // Both blur directions step by the texels of the layer buffers they write.
     const std::vector<FrameUniform> texel{
-        {"uTexelSize", UniformMeaning::TexelSize, blurred.front(), 0}};
+        {"uTexelSize", UniformMeaning::TexelSize, horizontal.front(), 0}};
     addProgram({n + ".separate",
                 kFullscreen,
                 "post/dof_separate.frag",
@@ -200,7 +205,7 @@ class PostPlanner {
                 key + " separate",
                 n});
     plan_.passes.push_back(
-        fullscreenPass(passPrefix() + ".separate", n + ".separate", layers,
+        fullscreenPass(passPrefix() + ".separate", n + ".separate", targets,
                        {{"uColor", color_, colorSampler()}, {"uDepth", depth_, depthSampler()}}));
     addProgram({n + ".blur.h",
                 kFullscreen,
@@ -212,7 +217,7 @@ class PostPlanner {
                 key + " horizontal blur",
                 n});
     plan_.passes.push_back(
-        fullscreenPass(passPrefix() + ".blur.h", n + ".blur.h", blurred, samplersOf(layers)));
+        fullscreenPass(passPrefix() + ".blur.h", n + ".blur.h", horizontal, fromTargets));
     addProgram({n + ".blur.v",
                 kFullscreen,
                 "post/dof_blur.frag",
@@ -223,10 +228,10 @@ class PostPlanner {
                 key + " vertical blur",
                 n});
     plan_.passes.push_back(
-        fullscreenPass(passPrefix() + ".blur.v", n + ".blur.v", layers, samplersOf(blurred)));
+        fullscreenPass(passPrefix() + ".blur.v", n + ".blur.v", targets, fromHorizontal));
     std::vector<PlanInput> composeInputs{{"uColor", color_, colorSampler()},
                                          {"uDepth", depth_, depthSampler()}};
-    for (const auto& in : samplersOf(layers)) composeInputs.push_back(in);
+    for (const auto& in : fromTargets) composeInputs.push_back(in);
     addProgram({n + ".compose",
                 kFullscreen,
                 "post/dof_compose.frag",

@@ -1,6 +1,7 @@
 #version 310 es
-// DoF step 3: compose sharp colour and the blurred layers by the same borders.
-// Contract: shader_src/post/README.md.
+// DoF step 3: compose sharp colour and the blurred layers by the same borders; the blurred
+// near layer goes over the focus/far result by its blurred coverage (it spreads outwards and
+// its rim lets what is behind show). Contract: shader_src/post/README.md.
 precision highp float;
 precision highp int;
 
@@ -18,7 +19,8 @@ layout(constant_id = 0) const bool ORTHOGRAPHIC = false;
 #if DOF_HAS_NEAR
 layout(constant_id = 110) const float DOF_TR0 = 0.0;
 layout(constant_id = 111) const float DOF_TR1 = 0.0;
-uniform highp sampler2D uNear;  // blurred near layer, premultiplied, LINEAR
+uniform highp sampler2D uNear;    // blurred near layer, premultiplied, LINEAR
+uniform highp sampler2D uBehind;  // blurred complement of the near layer, likewise
 #endif
 #if DOF_HAS_FAR
 layout(constant_id = 112) const float DOF_TR2 = 0.7;
@@ -60,18 +62,17 @@ void main() {
   result = mix(result, unpremultiply(texture(uFar, vUv), sharp), wFar);
 #endif
 #if DOF_HAS_NEAR
+  // The pixel's own near weight, as the separation wrote it.
+  highp float wNear = t < DOF_TR0 ? 1.0
+                    : (DOF_TR1 > DOF_TR0 ? clamp((DOF_TR1 - t) / (DOF_TR1 - DOF_TR0), 0.0, 1.0)
+                                         : 0.0);
+  // What the near layer lies over: the focus/far result, but where the pixel is itself near,
+  // what is behind it is hidden from the pinhole; the blurred colours of the non-near pixels
+  // around it stand in (a lens sees past a blurred foreground's rim).
+  mediump vec3 behind = mix(result, unpremultiply(texture(uBehind, vUv), result), wNear);
+  // The blurred near layer OVER that by its blurred coverage, on both sides of its silhouette.
   mediump vec4 nearBlur = texture(uNear, vUv);
-  mediump vec3 nearColour = unpremultiply(nearBlur, sharp);
-  if (t < DOF_TR1) {
-    // Own pixels of the near layer / near transition: by position, as the separation.
-    highp float wNear = t < DOF_TR0 ? 1.0
-                      : (DOF_TR1 > DOF_TR0 ? clamp((DOF_TR1 - t) / (DOF_TR1 - DOF_TR0), 0.0, 1.0)
-                                           : 0.0);
-    result = mix(result, nearColour, wNear);
-  } else {
-    // Near colour spread over focus/far pixels: blurred near drawn OVER with its blurred alpha.
-    result = mix(result, nearColour, nearBlur.a);
-  }
+  result = nearBlur.rgb + (1.0 - nearBlur.a) * behind;
 #endif
   oColor = vec4(result, 1.0);
 }

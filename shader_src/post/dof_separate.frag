@@ -1,6 +1,7 @@
 #version 310 es
 // DoF step 1 (paper Section 4.3, Filion & McNaughton five layers): separate the near and far
-// layers into premultiplied RGBA8 targets (full or half resolution).
+// layers into premultiplied RGBA8 targets (full or half resolution); with a near layer, also
+// its complement ("behind"), which stands in for what the near layer hides.
 // DOF_HAS_NEAR / DOF_HAS_FAR are defines (0/1, default 1): they decide which outputs exist
 // and their locations, which a spec constant cannot. Contract: shader_src/post/README.md.
 precision highp float;
@@ -33,7 +34,10 @@ uniform highp vec2 uNearFar;     // near, far (view-space distances, positive)
 in highp vec2 vUv;
 #if DOF_HAS_NEAR
 layout(location = 0) out mediump vec4 oNear;
-layout(location = 1) out mediump vec4 oFar;
+layout(location = 1) out mediump vec4 oBehind;
+#if DOF_HAS_FAR
+layout(location = 2) out mediump vec4 oFar;
+#endif
 #else
 layout(location = 0) out mediump vec4 oFar;
 #endif
@@ -58,6 +62,9 @@ void main() {
                     : (DOF_TR1 > DOF_TR0 ? clamp((DOF_TR1 - t) / (DOF_TR1 - DOF_TR0), 0.0, 1.0)
                                          : 0.0);
   oNear = vec4(colour * wNear, wNear);
+  // The complement, blurred with the near kernel: around a near pixel, the colour of what is
+  // not near, which the compose shows through the near layer's blurred rim.
+  oBehind = vec4(colour * (1.0 - wNear), 1.0 - wNear);
 #endif
 #if DOF_HAS_FAR
   // Far coverage: every pixel behind the focus layer (far transition and far layer).

@@ -2,6 +2,8 @@
 // does not need"), checked on the bundles of the paper's configs and small variations.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "compile_test_support.h"
 #include "jcf/bundle/validate.h"
 
@@ -98,6 +100,25 @@ TEST(FramePlan, ZeroWidthNearRangeHasNoNearLayer) {
   EXPECT_TRUE(hasTarget(withNear.bundle, "d.near"));
   EXPECT_EQ(countOf(findProgram(withNear.bundle, "d.compose")->fragmentSource, "sampler2D uNear;"),
             1u);
+  // Its complement is separated and blurred beside it (the compose shows it through the blurred
+  // near layer's rim), in the shaders' output order: near, behind, far.
+  const bundle::Pass* separate = findPass(withNear.bundle, "d.separate");
+  ASSERT_NE(separate, nullptr);
+  EXPECT_EQ(colorTargetsOf(withNear.bundle, *separate),
+            (std::vector<std::string>{"d.near", "d.behind", "d.far"}));
+  const bundle::Pass* blurH = findPass(withNear.bundle, "d.blur.h");
+  ASSERT_NE(blurH, nullptr);
+  EXPECT_EQ(colorTargetsOf(withNear.bundle, *blurH),
+            (std::vector<std::string>{"d.near.h", "d.behind.h", "d.far.h"}));
+  const bundle::Pass* compose = findPass(withNear.bundle, "d.compose");
+  ASSERT_NE(compose, nullptr);
+  const bundle::Program& program = withNear.bundle.programs.at(compose->program);
+  std::map<std::string, std::string> composeReads;  // sampler -> target
+  for (const auto& in : compose->inputs)
+    composeReads[program.samplers.at(in.sampler).name] = withNear.bundle.targets.at(in.target).name;
+  EXPECT_EQ(composeReads["uNear"], "d.near");
+  EXPECT_EQ(composeReads["uBehind"], "d.behind");
+  EXPECT_EQ(composeReads["uFar"], "d.far");
 }
 
 TEST(FramePlan, DofWithEverythingInFocusIsSkipped) {

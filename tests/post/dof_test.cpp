@@ -51,12 +51,13 @@ void expectLayerInterface(const Variant& v, const Layers& l, std::string_view ne
                           std::string_view farSampler) {
   const std::string& e = v.fragmentEssl;
   if (l.hasNear()) {
+    // The near layer and its complement, blurred alike; far after them.
     EXPECT_TRUE(contains(e, "layout(location = 0) out mediump vec4 oNear;")) << e;
-    if (l.hasFar()) {
-      EXPECT_TRUE(contains(e, "layout(location = 1) out mediump vec4 oFar;")) << e;
-    }
+    EXPECT_TRUE(contains(e, "layout(location = 1) out mediump vec4 oBehind;")) << e;
+    EXPECT_EQ(contains(e, "layout(location = 2) out mediump vec4 oFar;"), l.hasFar()) << e;
   } else {
     EXPECT_FALSE(contains(e, "oNear")) << e;
+    EXPECT_FALSE(contains(e, "oBehind")) << e;
     EXPECT_FALSE(contains(e, "location = 1")) << e;
     EXPECT_TRUE(contains(e, "layout(location = 0) out mediump vec4 oFar;")) << e;
   }
@@ -111,6 +112,7 @@ TEST_P(DofVariants, BlurBothDirections) {
     const size_t nearFetches = c.layers.hasNear() ? 2 * nearTaps.size() - 1 : 0;
     const size_t farFetches = c.layers.hasFar() ? 2 * farTaps.size() - 1 : 0;
     EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uNear"), nearFetches) << v.fragmentEssl;
+    EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uBehind"), nearFetches) << v.fragmentEssl;
     EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uFar"), farFetches) << v.fragmentEssl;
     EXPECT_FALSE(contains(v.fragmentEssl, "vec2[")) << v.fragmentEssl;  // taps folded
     // Only the blur direction's texel size component is read.
@@ -132,6 +134,7 @@ TEST_P(DofVariants, Compose) {
   EXPECT_TRUE(contains(e, "layout(location = 0) out mediump vec4 oColor;")) << e;
   EXPECT_FALSE(contains(e, "location = 1")) << e;
   EXPECT_EQ(contains(e, "sampler2D uNear;"), c.layers.hasNear()) << e;
+  EXPECT_EQ(contains(e, "sampler2D uBehind;"), c.layers.hasNear()) << e;
   EXPECT_EQ(contains(e, "sampler2D uFar;"), c.layers.hasFar()) << e;
   // Zero-width transitions are folded away: no division by (TR1 - TR0) == 0 etc.
   EXPECT_FALSE(contains(e, "/ 0.0")) << e;
