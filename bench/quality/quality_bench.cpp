@@ -5,7 +5,9 @@
 // reference (reference/: ray-traced AO, the thin-lens accumulation buffer, analytic spheres).
 // Writes bench/results/quality_{ssao,dof,impostor}.json, quality_*.png and quality.md.
 //
-//   build/bin/quality_bench [--out DIR] [--frames N] [--quick]
+//   build/bin/quality_bench [--out DIR] [--frames N] [--quick] [--only ssao|dof|impostor]
+// --only runs one sweep and writes the others' files empty: give it an --out of its own.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +23,7 @@
 #include "jcf/molecule/molecule.hpp"
 #include "jcf/reference/accumulation_buffer.h"
 #include "jcf/reference/ambient_occlusion.h"
+#include "jcf/reference/near_band.h"
 #include "jcf/reference/post_readback.h"
 #include "jcf/render/readback.h"
 #include "jcf/scene/molecule_scene.h"
@@ -36,10 +39,17 @@ constexpr const char* kMolecule = "/usr/share/pymol/test/dat/3al1.pdb";
 constexpr double kAoTolerance = 0.1, kDofTolerance = 0.05, kNormalToleranceDegrees = 2;
 constexpr int kAoRays = 512, kLensSamples = 128;
 
+std::string fmt(double v, int digits) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
 struct Options {
   std::string out = std::string(JCF_SOURCE_DIR) + "/bench/results";
   int frames = 9;
   bool quick = false;
+  std::string only;  // one sweep (e.g. a before/after comparison of one effect); "" = all
 };
 
 struct Bench {
@@ -141,9 +151,32 @@ struct Bench {
     render::FrameCamera camera = render::frameScene(sharpBundle.camera, scene, 1.0f);
     if (std::string e = sharp->render(scene); !e.empty()) throw std::runtime_error(e);
     reference::ColorImage pinhole = reference::colorImageOf(sharp->readOutputImage());
+    auto pixels = reference::PixelCamera::frame(sharpBundle.camera, scene, kErrorSize, kErrorSize);
+    auto tracer = reference::RayTracer::inViewSpace(scene, pixels.camera().view);
+    // The protein does not fill its bounding sphere: its visible surface starts well behind
+    // t = 0 (the near+far set's near layer [0, 0.2) holds none of it). The near set puts the
+    // front quarter of the visible surface (TR1 at its quartile, rounded up to 0.05) in the
+    // near layer over an in-focus rest: its silhouettes are where the near compose shows.
+    std::vector<double> visible;
+    for (int y = 0; y < kErrorSize; ++y)
+      for (int x = 0; x < kErrorSize; ++x)
+        if (auto hit = tracer.nearest(pixels.pixelRay(x, y)))
+          visible.push_back((-hit->position.z - camera.nearPlane) /
+                            (camera.farPlane - camera.nearPlane));
+    std::sort(visible.begin(), visible.end());
+    double front = visible.empty() ? 0 : visible.front();
+    double quartile = visible.empty() ? 0.2 : visible[visible.size() / 4];
+    double tr1 = std::ceil(quartile * 20) / 20;
+    std::array<double, 4> nearOnly{std::max(0.0, tr1 - 0.1), tr1, 1, 1};
+    char nearName[64];
+    std::snprintf(nearName, sizeof nearName, "near [%g,%g,1,1]", nearOnly[0], nearOnly[1]);
+    depthNote = "visible surface from t = " + fmt(front, 3) + ", quartile " + fmt(quartile, 3) +
+                ", median " + fmt(visible.empty() ? 0 : visible[visible.size() / 2], 3);
+    std::printf("dof: %s\n", depthNote.c_str());
     std::vector<std::pair<std::string, std::array<double, 4>>> layerSets{
         {"paper [0,0,0.7,0.9]", {0, 0, 0.7, 0.9}},
-        {"near+far [0.1,0.2,0.4,0.6]", {0.1, 0.2, 0.4, 0.6}}};
+        {"near+far [0.1,0.2,0.4,0.6]", {0.1, 0.2, 0.4, 0.6}},
+        {nearName, nearOnly}};
     std::vector<double> sigmas{1, 2, 4, 8};
     if (options.quick) sigmas = {2, 4};
     for (const auto& [layerName, borders] : layerSets)
@@ -157,8 +190,21 @@ struct Bench {
         if (!error.empty()) throw std::runtime_error(error);
         reference::ErrorStats none =
             reference::compareRgb(pinhole.rgb, truth.rgb, {}, kDofTolerance);
+        // The band of a CoC radius either side of the near layer's silhouettes.
+        std::vector<std::uint8_t> band;
+        reference::ErrorStats noneBand;
+        if (borders[1] > 0) {
+          band =
+              reference::borderBand(reference::nearLayerPixels(pixels, tracer, borders[1]),
+                                    kErrorSize, kErrorSize, static_cast<int>(std::ceil(2 * sigma)));
+          noneBand = reference::compareRgb(pinhole.rgb, truth.rgb, band, kDofTolerance);
+        }
         noDofErrors.push_back(layerName + ", sigma " + std::to_string(static_cast<int>(sigma)) +
                               ": the sharp image scores RMSE " + std::to_string(none.rmse) +
+                              (band.empty()
+                                   ? std::string()
+                                   : ", near band " + std::to_string(noneBand.rmse) + " on " +
+                                         std::to_string(noneBand.pixels) + " px") +
                               " (lens focus " + std::to_string(lens.focusDistance) +
                               " A, aperture " + std::to_string(lens.aperture) + " A)");
         for (const char* resolution : {"full", "half"}) {
@@ -179,16 +225,22 @@ struct Bench {
               compileJcf(text(withPostEffect(base, effect)), "dof.json").bundle;
           auto r = rendererOf(measured, kErrorSize);
           if (std::string e = r->render(scene); !e.empty()) throw std::runtime_error(e);
-          p.error = reference::compareRgb(reference::colorImageOf(r->readOutputImage()).rgb,
-                                          truth.rgb, {}, kDofTolerance);
-          std::printf("dof %-40s time x%.3f (%.2f / %.2f ms)  cycles/px %.1f  RMSE %.4f\n",
+          reference::ColorImage image = reference::colorImageOf(r->readOutputImage());
+          p.error = reference::compareRgb(image.rgb, truth.rgb, {}, kDofTolerance);
+          if (noneBand.pixels > 0) {
+            p.hasBand = true;
+            p.bandError = reference::compareRgb(image.rgb, truth.rgb, band, kDofTolerance);
+          }
+          std::printf("dof %-40s time x%.3f (%.2f / %.2f ms)  cycles/px %.1f  RMSE %.4f%s\n",
                       p.label.c_str(), p.timeRatio, p.frameMs, p.baselineMs, p.effectCyclesPerPixel,
-                      p.error.rmse);
+                      p.error.rmse,
+                      p.hasBand ? (", band " + fmt(p.bandError.rmse, 4)).c_str() : "");
           points.push_back(p);
         }
       }
   }
   std::vector<std::string> noDofErrors;
+  std::string depthNote;
 
   // The sphere and cylinder impostors against the analytic surfaces: coverage and normals.
   void impostors() {
@@ -269,16 +321,13 @@ Options parse(int argc, char** argv) {
       o.frames = std::max(1, std::atoi(argv[++i]));
     else if (a == "--quick")
       o.quick = true;
+    else if (a == "--only" && i + 1 < argc)
+      o.only = argv[++i];
     else
-      throw std::runtime_error("usage: quality_bench [--out DIR] [--frames N] [--quick]");
+      throw std::runtime_error(
+          "usage: quality_bench [--out DIR] [--frames N] [--quick] [--only ssao|dof|impostor]");
   }
   return o;
-}
-
-std::string fmt(double v, int digits) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
 }
 
 int run(int argc, char** argv) {
@@ -299,9 +348,10 @@ int run(int argc, char** argv) {
   bench.scientificBundle = compileJcf(Bench::text(bench.scientific), "scientific.json").bundle;
   bench.baseline = bench.rendererOf(bench.scientificBundle, kTimeSize);
 
-  bench.ssao();
-  bench.dof();
-  bench.impostors();
+  const std::string& only = bench.options.only;
+  if (only.empty() || only == "ssao") bench.ssao();
+  if (only.empty() || only == "dof") bench.dof();
+  if (only.empty() || only == "impostor") bench.impostors();
   auto& points = bench.points;
   for (const char* effect : {"ssao", "dof", "impostor"}) markFront(points, effect);
   // RMSE differences below kNoise are within the run-to-run spread of the estimates.
@@ -372,6 +422,7 @@ int run(int argc, char** argv) {
     md << "**No SSAO point fits the mid-range budget.**\n\n";
   }
   md << "## Depth of field\n\n![DoF](quality_dof.png)\n\n" << plotDof << "\n\n";
+  md << "Protein depth (normalized, pinhole): " << bench.depthNote << ".\n\n";
   for (const auto& line : bench.noDofErrors) md << "- " << line << "\n";
   md << "\n" << markdownTable(points, "dof") << "\n";
   if (dofDefault >= 0) {

@@ -25,6 +25,10 @@ struct QualityPoint {
   bool fitsBudget = false;
   std::string overLimits;  // the budget lines that fail, if any
   reference::ErrorStats error;
+  // DoF with a near layer: the error on the band of a CoC radius (2 near sigma) either side of
+  // the near layer's silhouettes (reference/near_band.h), where a hard near mask fails.
+  bool hasBand = false;
+  reference::ErrorStats bandError;
   double tolerance = 0;
   bool onFront = false;
   bool chosen = false;

@@ -85,6 +85,11 @@ void writeJson(const std::string& path, const std::vector<QualityPoint>& points,
     } else if (effect == "dof") {
       j["sigma"] = p.sigma;
       j["layers"] = p.layers;
+      if (p.hasBand)
+        j["near_silhouette_band"] = {{"rmse", p.bandError.rmse},
+                                     {"max", p.bandError.maxError},
+                                     {"share_over_tolerance", p.bandError.shareOver},
+                                     {"pixels", p.bandError.pixels}};
     }
     out["points"].push_back(j);
   }
@@ -151,15 +156,21 @@ std::string writePlot(const std::string& dir, const std::vector<QualityPoint>& p
 
 std::string markdownTable(const std::vector<QualityPoint>& points, const std::string& effect) {
   std::ostringstream md;
+  // DoF adds the near silhouette band's RMSE (blank for layers without a near layer).
+  bool band = effect == "dof";
   md << "| point | time ratio | effect cycles/px | frame cycles/px | fits mid-range | RMSE | max | "
-        "share > tol | front |\n|---|---|---|---|---|---|---|---|---|\n";
+        "share > tol | "
+     << (band ? "near band RMSE | " : "") << "front |\n|---|---|---|---|---|---|---|---|---|"
+     << (band ? "---|" : "") << "\n";
   for (const auto& p : points) {
     if (p.effect != effect) continue;
     md << "| " << (p.chosen ? "**" + p.label + "** (pick)" : p.label) << " | "
        << fixed(p.timeRatio, 2) << " | " << fixed(p.effectCyclesPerPixel, 1) << " | "
        << fixed(p.frameCyclesPerPixel, 1) << " | " << (p.fitsBudget ? "yes" : "no: " + p.overLimits)
        << " | " << fixed(p.error.rmse, 4) << " | " << fixed(p.error.maxError, 3) << " | "
-       << fixed(p.error.shareOver, 3) << " | " << (p.onFront ? "yes" : "") << " |\n";
+       << fixed(p.error.shareOver, 3) << " | "
+       << (band ? (p.hasBand ? fixed(p.bandError.rmse, 4) : std::string()) + " | " : "")
+       << (p.onFront ? "yes" : "") << " |\n";
   }
   return md.str();
 }
