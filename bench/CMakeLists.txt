@@ -46,3 +46,11 @@ target_link_libraries(mesa_crosscheck PRIVATE jcf_crosscheck jcf_backend jcf_bud
 target_include_directories(mesa_crosscheck PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mesa)
 target_compile_definitions(mesa_crosscheck PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 jcf_project_warnings(mesa_crosscheck)
+
+# MSAA: edge error against a 16x supersampled render, time and budget (scripts/bench-msaa,
+# bench/results/msaa.{json,md}).
+add_executable(msaa_bench msaa/msaa_bench.cpp quality/static_cost.cpp quality/frame_timing.cpp)
+target_link_libraries(msaa_bench PRIVATE jcf_reference_post jcf_pipeline jcf_budget jcf_molecule
+                                         jcf_scene jcf_gles nlohmann_json::nlohmann_json)
+target_compile_definitions(msaa_bench PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+jcf_project_warnings(msaa_bench)
