@@ -389,10 +389,18 @@ class ConfigReader {
   // formats the scene targets use, so 4 runs everywhere; more would need a device query.
   void readMsaa(const json& v, const std::string& p, Camera& camera) {
     int samples = 0;
-    if (!readInt(v, p, "msaa", 1, 4, samples)) return;
+    if (!readInt(v, p, "msaa", 1, 64, samples)) return;
     if (samples == 3) {
       error(child(p, "msaa"), "3 samples per pixel is not a multisample count GPUs offer",
             "use 2 or 4 (or 1 for no anti-aliasing)");
+      return;
+    }
+    if (samples > 4) {
+      error(child(p, "msaa"),
+            std::to_string(samples) +
+                " samples per pixel: OpenGL ES 3.0 guarantees 4, and a bundle must run on every "
+                "device",
+            "use 4 (or 2, or 1 for no anti-aliasing)");
       return;
     }
     camera.msaa = samples;

@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "compile_test_support.h"
+#include "jcf/budget/profile.h"
 #include "jcf/bundle/executable.h"
+#include "jcf/validate.h"
+#include "report/msaa_choice.h"
 
 namespace jcf::testing {
 namespace {
@@ -113,6 +117,88 @@ TEST(MsaaPlan, OnlyWhatIsReadIsResolved) {
   for (const auto& r : resolve->resolves)
     EXPECT_NE(b.targets[r.destination].format, bundle::TargetFormat::Depth24)
         << "depth resolved though no post effect reads it";
+}
+
+TEST(MsaaPlan, CheckExecutableRefusesWhatEs3CannotDo) {
+  const bundle::Bundle good = paperWithMsaa("future", 4).bundle;
+  ASSERT_EQ(bundle::checkExecutable(good), "");
+  auto index = [&](const std::string& name) {
+    for (std::uint32_t i = 0; i < good.targets.size(); ++i)
+      if (good.targets[i].name == name) return i;
+    return bundle::kNoIndex;
+  };
+  auto expectRefused = [&](const std::function<void(bundle::Bundle&)>& change,
+                           const std::string& message) {
+    bundle::Bundle b = good;
+    change(b);
+    EXPECT_NE(bundle::checkExecutable(b).find(message), std::string::npos)
+        << "got: " << bundle::checkExecutable(b);
+  };
+  expectRefused([&](bundle::Bundle& b) { b.targets[index("msaa.color")].samples = 8; },
+                "8 samples, ES 3.0 guarantees 4");
+  expectRefused(
+      [&](bundle::Bundle& b) {
+        for (auto& p : b.passes)
+          for (auto& in : p.inputs)
+            if (in.target == index("scene.color")) in.target = index("msaa.color");
+      },
+      "a multisampled target cannot be sampled: resolve it");
+  expectRefused([&](bundle::Bundle& b) { b.targets[index("msaa.depth")].samples = 2; },
+                "differ in samples per pixel");
+  expectRefused(
+      [&](bundle::Bundle& b) {
+        for (auto& p : b.passes)
+          for (auto& r : p.resolves) r.destination = index("scene.depth");
+      },
+      "formats differ");
+  expectRefused([&](bundle::Bundle& b) { b.targets[index("scene.color")].samples = 4; },
+                "the destination must have one sample");
+  expectRefused(
+      [&](bundle::Bundle& b) {
+        for (auto& t : b.targets) t.samples = 1;
+      },
+      "alpha to coverage needs multisampled attachments");
+}
+
+// Unset, the profile's 4 samples as far as the frame fits: the paper styles but Advertisement
+// (62 of 64 texture samples per pixel already) keep 4 on mid-range; a JCF's own count stands.
+TEST(MsaaPlan, TheProfileDefaultYieldsToTheFrameBudget) {
+  budget::ProfileResult profile =
+      budget::loadProfile(std::string(JCF_SOURCE_DIR) + "/configs/budgets/mid-range.json");
+  ASSERT_TRUE(profile.ok()) << profile.error();
+  ASSERT_EQ(profile.profile().frame.msaa, 4u);
+  variants::ProgramBuilder builder;
+  report::CostMemo costs;
+  auto choose = [&](const std::string& text) {
+    LoadResult loaded = loadConfigText(text, "t.json");
+    EXPECT_TRUE(loaded.config.has_value());
+    return report::compileWithDefaultMsaa(*loaded.config, text, "t.json", profile.profile(),
+                                          builder, costs, 1);
+  };
+  const report::MsaaChoice scientific = choose(paperText("scientific"));
+  EXPECT_EQ(scientific.samples, 4);
+  EXPECT_EQ(scientific.note, "");
+  const report::MsaaChoice advertisement = choose(paperText("advertisement"));
+  EXPECT_LT(advertisement.samples, 4);
+  EXPECT_NE(advertisement.note.find("would put the frame over budget"), std::string::npos);
+  std::string forced = paperText("advertisement");
+  forced.insert(forced.find("\"camera\": {") + 11, " \"msaa\": 4,");
+  EXPECT_EQ(choose(forced).samples, 4);
+}
+
+TEST(MsaaPlan, ProfilesTakeOneTwoOrFourSamples) {
+  const std::string base = R"({"name": "p", "gpuClass": "x",
+    "throughput": {"fma": 1, "cvt": 1, "sfu": 1, "texture": 1, "loadStore": 1},
+    "stage": {"fragmentCycles": 1, "vertexCycles": 1, "vertexUniformVectors": 1,
+              "fragmentUniformVectors": 1, "varyingVectors": 1, "samplers": 1, "drawBuffers": 1,
+              "uniformBlockSize": 1},
+    "frame": {"fragmentCyclesPerPixel": 1, "textureSamplesPerPixel": 1, "referenceWidth": 1,
+              "referenceHeight": 1, "surfaceOverdraw": 1)";
+  EXPECT_EQ(budget::parseProfile(base + "}}").profile().frame.msaa, 1u);
+  EXPECT_EQ(budget::parseProfile(base + R"(, "msaa": 2}})").profile().frame.msaa, 2u);
+  budget::ProfileResult three = budget::parseProfile(base + R"(, "msaa": 3}})");
+  ASSERT_FALSE(three.ok());
+  EXPECT_NE(three.error().find("'frame.msaa' must be 1, 2 or 4"), std::string::npos);
 }
 
 }  // namespace
