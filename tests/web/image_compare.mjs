@@ -37,5 +37,5 @@ export function compare(a, b, width, height) {
   const pixels = width * height;
   const rmse = squares.map((s) => Math.sqrt(s / pixels));
   return { rmse, rmseMax: Math.max(...rmse), offShare: off / pixels,
-           offOnEdgeShare: off ? offOnEdge / off : 1 };
+           offOnEdgeShare: off ? offOnEdge / off : 1, offInteriorShare: (off - offOnEdge) / pixels };
 }

@@ -21,7 +21,7 @@ import { serve } from './static_server.mjs';
 const { values: args } = parseArgs({
   options: {
     root: { type: 'string' }, web: { type: 'string' }, 'jcf-render': { type: 'string' },
-    out: { type: 'string' }, chromium: { type: 'string', default: '/usr/bin/chromium-headless-shell' },
+    out: { type: 'string' }, single: { type: 'string' }, chromium: { type: 'string', default: '/usr/bin/chromium-headless-shell' },
   },
 });
 const W = 256, H = 256;
@@ -30,6 +30,12 @@ const W = 256, H = 256;
 // that flip between object and background (up to 255/255); elsewhere the two agree within 2/255.
 const MAX_RMSE = 12;         // per colour channel, in 1/255
 const MAX_OFF_SHARE = 0.03;  // share of pixels with a channel off by more than 2/255
+// The shipped (multisampled) bundles: edges may differ, since sample positions and alpha-to-
+// coverage masks are the implementation's; off the edges they agree as the single-sampled do
+// (measured worst: RMSE 12.2, 2.9 % of pixels off away from edges, Future, whose DoF blurs the
+// edges' differences into their neighbours).
+const MAX_RMSE_MSAA = 16;
+const MAX_OFF_INSIDE_SHARE_MSAA = 0.04;
 
 const styles = ['advertisement', 'education', 'scientific', 'future'];
 const avogadro = '/usr/share/avogadro2/molecules';
@@ -77,7 +83,7 @@ function jcfRender(bundle, molecule, file) {
 
 
 const server = await serve({ '/web/': args.web, '/generated/': join(args.root, 'generated'),
-                             '/molecules/': served });
+                             '/single/': args.single, '/molecules/': served });
 const browser = await launchChromium(args.chromium);
 const rows = [];
 try {
@@ -102,25 +108,37 @@ try {
     return { ok: true, pixels: btoa(s) };
   }, [bundleUrl, moleculeUrl, W, H]);
 
-  for (const m of molecules) {
-    for (const style of styles) {
-      const bundle = join(args.root, 'generated', `${style}.bundle`);
-      const web = await renderInPage(`/generated/${style}.bundle`, m.url);
-      check(web.ok, `browser renders ${style} x ${m.name}${web.ok ? '' : ': ' + web.error}`);
-      if (!web.ok) continue;
-      const webPixels = new Uint8Array(Buffer.from(web.pixels, 'base64'));
-      writePng(join(out, `web-${style}-${slug(m.name)}.png`), webPixels);
-      const native = jcfRender(bundle, m.file, join(out, `native-${style}-${slug(m.name)}.png`));
-      const row = { style, molecule: m.name, ...compare(native, webPixels, W, H) };
-      if (m.convert) {
-        const nativeSdf = jcfRender(bundle, m.webFile, join(out, `native-sdf-${style}-${slug(m.name)}.png`));
-        row.conversion = compare(native, nativeSdf, W, H);
+  const sets = [{ name: 'single', dir: args.single, url: '/single/', msaa: false },
+                { name: 'shipped', dir: join(args.root, 'generated'), url: '/generated/', msaa: true }];
+  for (const set of sets) {
+    for (const m of molecules) {
+      for (const style of styles) {
+        const what = `${style} x ${m.name} (${set.name})`;
+        const bundle = join(set.dir, `${style}.bundle`);
+        const web = await renderInPage(`${set.url}${style}.bundle`, m.url);
+        check(web.ok, `browser renders ${what}${web.ok ? '' : ': ' + web.error}`);
+        if (!web.ok) continue;
+        const webPixels = new Uint8Array(Buffer.from(web.pixels, 'base64'));
+        const tag = `${set.name}-${style}-${slug(m.name)}`;
+        writePng(join(out, `web-${tag}.png`), webPixels);
+        const native = jcfRender(bundle, m.file, join(out, `native-${tag}.png`));
+        const row = { set: set.name, style, molecule: m.name, ...compare(native, webPixels, W, H) };
+        if (m.convert) {
+          const nativeSdf = jcfRender(bundle, m.webFile, join(out, `native-sdf-${tag}.png`));
+          row.conversion = compare(native, nativeSdf, W, H);
+        }
+        rows.push(row);
+        const figures = `RMSE ${row.rmse.map((v) => v.toFixed(3)).join('/')}, ` +
+          `${(100 * row.offShare).toFixed(3)} % pixels > 2/255, ` +
+          `${(100 * row.offOnEdgeShare).toFixed(1)} % of those on edges, ` +
+          `${(100 * row.offInteriorShare).toFixed(3)} % off away from edges`;
+        if (set.msaa)
+          check(row.rmseMax < MAX_RMSE_MSAA && row.offInteriorShare < MAX_OFF_INSIDE_SHARE_MSAA,
+                `${what}: ${figures} (< ${MAX_RMSE_MSAA}, < ${100 * MAX_OFF_INSIDE_SHARE_MSAA} % away from edges)`);
+        else
+          check(row.rmseMax < MAX_RMSE && row.offShare < MAX_OFF_SHARE,
+                `${what}: ${figures} (< ${MAX_RMSE}, < ${100 * MAX_OFF_SHARE} %)`);
       }
-      rows.push(row);
-      check(row.rmseMax < MAX_RMSE && row.offShare < MAX_OFF_SHARE,
-            `${style} x ${m.name}: RMSE ${row.rmse.map((v) => v.toFixed(3)).join('/')} ` +
-            `(< ${MAX_RMSE}), ${(100 * row.offShare).toFixed(3)} % pixels > 2/255 ` +
-            `(< ${100 * MAX_OFF_SHARE} %), ${(100 * row.offOnEdgeShare).toFixed(1)} % of those on edges`);
     }
   }
 
@@ -162,14 +180,19 @@ try {
   await server.close();
 }
 
-// The table for docs/runtime.md: molecules x styles, RMSE (worst channel) / % pixels > 2/255.
-const cell = (r) => `${r.rmseMax.toFixed(3)} / ${(100 * r.offShare).toFixed(2)} %`;
-let md = `| molecule | ${styles.join(' | ')} |\n|---|${styles.map(() => '---').join('|')}|\n`;
-for (const m of molecules) {
-  md += `| ${m.name} | ${styles.map((s) => { const r = rows.find((x) => x.style === s && x.molecule === m.name); return r ? cell(r) : 'failed'; }).join(' | ')} |\n`;
+// The tables for docs/runtime.md: molecules x styles, RMSE (worst channel) / % pixels > 2/255
+// (shipped: / % away from edges), single-sampled then shipped.
+const cell = (r) => `${r.rmseMax.toFixed(3)} / ${(100 * r.offShare).toFixed(2)} %` +
+  (r.set === 'shipped' ? ` / ${(100 * r.offInteriorShare).toFixed(2)} %` : '');
+let md = '';
+for (const set of ['single', 'shipped']) {
+  md += `\n${set}:\n\n| molecule | ${styles.join(' | ')} |\n|---|${styles.map(() => '---').join('|')}|\n`;
+  for (const m of molecules) {
+    md += `| ${m.name} | ${styles.map((s) => { const r = rows.find((x) => x.set === set && x.style === s && x.molecule === m.name); return r ? cell(r) : 'failed'; }).join(' | ')} |\n`;
+  }
 }
 writeFileSync(join(out, 'pixel_agreement.md'), md);
-writeFileSync(join(out, 'pixel_agreement.json'), JSON.stringify({ size: [W, H], maxRmse: MAX_RMSE, maxOffShare: MAX_OFF_SHARE, rows }, null, 2) + '\n');
+writeFileSync(join(out, 'pixel_agreement.json'), JSON.stringify({ size: [W, H], maxRmse: MAX_RMSE, maxOffShare: MAX_OFF_SHARE, maxRmseMsaa: MAX_RMSE_MSAA, maxOffInsideShareMsaa: MAX_OFF_INSIDE_SHARE_MSAA, rows }, null, 2) + '\n');
 console.log(md);
 console.log(summary());
 process.exit(failures.length ? 1 : 0);
