@@ -46,3 +46,15 @@ target_link_libraries(mesa_crosscheck PRIVATE jcf_crosscheck jcf_backend jcf_bud
 target_include_directories(mesa_crosscheck PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mesa)
 target_compile_definitions(mesa_crosscheck PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 jcf_project_warnings(mesa_crosscheck)
+
+# The frame cost of the four paper styles side by side on llvmpipe, with the budget model's
+# mid-range figures (scripts/bench-style-cost): writes bench/results/style_cost.{json,md}.
+add_executable(style_cost
+  style_cost/style_cost.cpp
+  style_cost/style_measure.cpp
+  style_cost/style_report.cpp
+  quality/static_cost.cpp)
+target_link_libraries(style_cost PRIVATE jcf_pipeline jcf_budget jcf_molecule jcf_scene jcf_render
+                                         jcf_gles jcf_fileio nlohmann_json::nlohmann_json)
+target_compile_definitions(style_cost PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+jcf_project_warnings(style_cost)

@@ -49,6 +49,12 @@ if(TARGET mesa_crosscheck)
   set_tests_properties(mesa_crosscheck_bench PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
 
+# The style-cost bench on a tiny frame: files well-formed, no timing asserted.
+if(TARGET style_cost)
+  add_test(NAME style_cost_bench
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/style_cost_bench_test.sh $<TARGET_FILE:style_cost>)
+endif()
+
 add_test(NAME jcf_render_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcf_render_test.sh $<TARGET_FILE:jcf-render> ${PROJECT_SOURCE_DIR})
 

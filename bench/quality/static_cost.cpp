@@ -47,6 +47,7 @@ StaticCost staticCost(const pipeline::CompileOutput& compiled, const std::string
   for (const auto& limit : budget::checkFrame("frame", frame, profile).exceeded())
     over.push_back(limit);
   out.fits = over.empty();
+  out.frame = std::move(frame);
   for (const auto& o : over) out.overLimits += (out.overLimits.empty() ? "" : "; ") + o;
   return out;
 }

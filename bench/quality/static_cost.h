@@ -4,6 +4,7 @@
 #include <string>
 
 #include "jcf/budget/profile.h"
+#include "jcf/budget/verdict.h"
 #include "pipeline/compile_config.h"
 
 namespace jcf::quality {
@@ -14,6 +15,7 @@ struct StaticCost {
   double programCycles = 0;  // the effect's dearest program, fragment longest path
   bool fits = false;         // every program and frame limit of the profile passes
   std::string overLimits;
+  budget::FrameCost frame;  // every pass of the frame (bench/style_cost prints them)
 };
 
 // Throws std::runtime_error with the diagnostics when the JCF does not compile.
