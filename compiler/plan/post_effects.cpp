@@ -89,8 +89,8 @@ class PostPlanner {
     plan_.programs.push_back(std::move(r));
   }
 
-  // SSAO: occlusion into an R8 buffer, then blur + multiply into the colour of the pixels that
-  // have a surface (paper 4.2).
+  // SSAO: occlusion into an R8 buffer, then the box blur (horizontal pass, vertical in the
+  // apply) and the multiply into the colour of the pixels that have a surface (paper 4.2).
   void planSsao(const ShaderDef& shader, const std::string& next) {
     const auto& s = std::get<SsaoProperties>(shader.properties);
     const std::string& n = shader.name;
@@ -118,6 +118,24 @@ class PostPlanner {
                                           {{"uDepth", depth_, depthSampler()},
                                            {"uNormal", normals_, colorSampler()},
                                            {"uNoise", "noise", noiseSampler()}}));
+    // The box is separable: a horizontal pass into an R8 buffer of the AO buffer's size, then
+    // the vertical taps in the apply, 2B fetches per pixel instead of B^2.
+    std::string blurred = ao;
+    if (s.blur > 1) {
+      blurred = n + ".ao.h";
+      addTarget({blurred, TargetFormat::R8, TargetRole::Rendered, divisorOf(s.resolution), 0});
+      addProgram({n + ".blur",
+                  kFullscreen,
+                  "post/ssao_blur.frag",
+                  {{"SSAO_BLUR", std::int32_t{s.blur}}},
+                  {},
+                  {},
+                  {{"uAoTexelSize", UniformMeaning::TexelSize, ao, 0}},
+                  "ssao horizontal blur " + std::to_string(s.blur),
+                  n});
+      plan_.passes.push_back(fullscreenPass(passPrefix() + ".blur", n + ".blur", {blurred},
+                                            {{"uAo", ao, colorSampler()}}));
+    }
     addProgram({n + ".apply",
                 kFullscreen,
                 "post/ssao_apply.frag",
@@ -125,12 +143,12 @@ class PostPlanner {
                 {},
                 {},
                 {{"uAoTexelSize", UniformMeaning::TexelSize, ao, 0}},
-                "ssao apply, blur " + std::to_string(s.blur) + "x" + std::to_string(s.blur),
+                "ssao apply, vertical blur " + std::to_string(s.blur),
                 n});
     plan_.passes.push_back(fullscreenPass(passPrefix() + ".apply", n + ".apply", {next},
                                           {{"uColor", color_, colorSampler()},
                                            {"uDepth", depth_, depthSampler()},
-                                           {"uAo", ao, colorSampler()}}));
+                                           {"uAo", blurred, colorSampler()}}));
     if (s.blur <= 1)
       plan_.skipped.push_back("\"" + n + "\" blur " + std::to_string(s.blur) + ": no AO blur taps");
   }

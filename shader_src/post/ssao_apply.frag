@@ -1,8 +1,8 @@
 #version 310 es
 #extension GL_EXT_control_flow_attributes : require
-// SSAO apply: box blur of the AO buffer over SSAO_BLUR x SSAO_BLUR of its texels, then
-// colour * (1 - intensity * ao) on pixels with a surface: a background pixel keeps its colour
-// however much occlusion the blur brings from beside a silhouette. Contract:
+// SSAO apply: the vertical half of the B x B box blur (ssao_blur.frag took the horizontal
+// half), then colour * (1 - intensity * ao) on pixels with a surface: a background pixel keeps
+// its colour however much occlusion the blur brings from beside a silhouette. Contract:
 // shader_src/post/README.md.
 precision highp float;
 precision highp int;
@@ -12,7 +12,8 @@ layout(constant_id = 104) const float SSAO_INTENSITY = 1.0;
 
 uniform highp sampler2D uColor;   // RGBA8 scene colour
 uniform highp sampler2D uDepth;   // DEPTH_COMPONENT24, NEAREST, full resolution: 1 = background
-uniform highp sampler2D uAo;      // R8 AO (.r), LINEAR, CLAMP_TO_EDGE; may be half resolution
+uniform highp sampler2D uAo;      // R8 AO (.r), horizontally blurred when B > 1, LINEAR,
+                                  // CLAMP_TO_EDGE; may be half resolution
 uniform highp vec2 uAoTexelSize;  // 1 / size of the AO buffer
 
 in highp vec2 vUv;
@@ -26,14 +27,12 @@ void main() {
     // Offsets j - (B-1)/2 texels: integers for odd B; for even B half-integers, where the
     // LINEAR fetch averages two texels, which is exactly a box of width B centred on the pixel
     // (end texels weighted 1/2), not a box shifted by half a texel.
-    highp float sum = 0.0;  // mediump: 16x16 taps drift 5 steps (tests/stability)
+    highp float sum = 0.0;  // highp as the 2D sum was (tests/stability)
     [[unroll]] for (highp int y = 0; y < SSAO_BLUR; ++y) {
-      [[unroll]] for (highp int x = 0; x < SSAO_BLUR; ++x) {
-        highp vec2 offset = vec2(float(x), float(y)) - 0.5 * float(SSAO_BLUR - 1);
-        sum += texture(uAo, vUv + offset * uAoTexelSize).r;
-      }
+      highp float offset = float(y) - 0.5 * float(SSAO_BLUR - 1);
+      sum += texture(uAo, vUv + vec2(0.0, offset * uAoTexelSize.y)).r;
     }
-    ao = sum / float(SSAO_BLUR * SSAO_BLUR);
+    ao = sum / float(SSAO_BLUR);
   }
   // Background has nothing to occlude; the blur brings it the occlusion of the surface beside it.
   if (texture(uDepth, vUv).r >= 1.0) ao = 0.0;

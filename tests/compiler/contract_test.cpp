@@ -204,7 +204,7 @@ TEST_F(Executable, TheCompiledBundleRuns) { EXPECT_EQ(bundle::checkExecutable(b_
 
 TEST_F(Executable, AnUnfedSamplerIsRefused) {
   pass("ssao.apply").inputs.pop_back();
-  expectRefused("pass 9 'ssao.apply' (program 'ssao.apply'): sampler 'uAo' is never fed");
+  expectRefused("pass 10 'ssao.apply' (program 'ssao.apply'): sampler 'uAo' is never fed");
 }
 
 TEST_F(Executable, FilteredDepthIsRefused) {

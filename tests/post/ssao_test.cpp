@@ -99,18 +99,27 @@ TEST(Ssao, MissingKernelIsAnError) {
 
 class SsaoApplyVariants : public ::testing::TestWithParam<int32_t> {};
 
-TEST_P(SsaoApplyVariants, BlurUnrolledToBTimesBTaps) {
+// The B x B box is separable: ssao_blur.frag takes B taps along x, the apply B along y.
+TEST_P(SsaoApplyVariants, BlurUnrolledToBTapsPerDirection) {
   const int32_t blur = GetParam();
   const Variant v =
       buildVariant("ssao_apply.frag", {}, {{103u, SpecValue{blur}}, {104u, SpecValue{0.9f}}});
   ASSERT_FALSE(v.fragmentEssl.empty());
   expectNoLoops(v.fragmentEssl);
   expectNoSpecConstants(v);
-  const size_t taps = blur <= 1 ? 1u : static_cast<size_t>(blur * blur);
+  const size_t taps = blur <= 1 ? 1u : static_cast<size_t>(blur);
   EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uAo"), taps) << v.fragmentEssl;
   EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uColor"), 1u);
   if (blur <= 1) {
     EXPECT_FALSE(contains(v.fragmentEssl, "uAoTexelSize")) << v.fragmentEssl;
+  }
+  if (blur > 1) {
+    const Variant h = buildVariant("ssao_blur.frag", {}, {{103u, SpecValue{blur}}});
+    ASSERT_FALSE(h.fragmentEssl.empty());
+    expectNoLoops(h.fragmentEssl);
+    expectNoSpecConstants(h);
+    EXPECT_EQ(countOccurrences(h.fragmentEssl, "texture(uAo"), static_cast<size_t>(blur))
+        << h.fragmentEssl;
   }
 }
 
