@@ -1,4 +1,5 @@
-// style_cost: the frame cost of the four paper styles (configs/*.json) on one molecule on
+// style_cost: the frame cost of the four paper styles (configs/*.json; and Advertisement with
+// half-resolution SSAO, bench/style_cost/advertisement_ssao_half.json) on one molecule on
 // llvmpipe, side by side, and what the budget model predicts for each on the mid-range phone
 // profile. Not a test: it asserts nothing about time (docs/runtime.md "Frame cost of the
 // styles"). Writes OUT/style_cost.json and OUT/style_cost.md.
@@ -23,7 +24,18 @@
 namespace jcf::style_cost {
 namespace {
 
-constexpr const char* kStyles[] = {"advertisement", "education", "future", "scientific"};
+// The four paper styles, and Advertisement with the cheaper SSAO path the JCF can ask for
+// ("resolution": "half"; docs/runtime.md "Frame cost of the styles").
+struct Style {
+  const char* name;
+  const char* path;  // under the source directory
+};
+constexpr Style kStyles[] = {
+    {"advertisement", "configs/advertisement.json"},
+    {"advertisement-ssao-half", "bench/style_cost/advertisement_ssao_half.json"},
+    {"education", "configs/education.json"},
+    {"future", "configs/future.json"},
+    {"scientific", "configs/scientific.json"}};
 constexpr const char* kBaseline = "scientific";
 
 struct Options {
@@ -115,8 +127,8 @@ int run(int argc, char** argv) {
   std::vector<std::unique_ptr<render::Renderer>> renderers;
   std::vector<quality::StaticCost> costs;
   std::vector<StyleUnderTest> styles;
-  for (const char* name : kStyles) {
-    std::string path = std::string(JCF_SOURCE_DIR) + "/configs/" + name + ".json";
+  for (const auto& [name, file] : kStyles) {
+    std::string path = std::string(JCF_SOURCE_DIR) + "/" + file;
     pipeline::CompileOutput compiled = quality::compileJcf(readText(path), path);
     costs.push_back(quality::staticCost(compiled, "", profile.profile()));
     renderers.push_back(render::Renderer::create(compiled.bundle, o.width, o.height, error));

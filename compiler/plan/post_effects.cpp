@@ -51,13 +51,27 @@ class PostPlanner {
 
   void run() {
     for (std::size_t i = 0; i < active_.size(); ++i) {
+      const ShaderDef& effect = *active_[i];
+      begin(effect);
+      // DoF then SSAO: the occlusion reads only depth and normals, so it can run before the
+      // DoF compose, and the compose darkens its own result (one full-screen pass less; the
+      // same picture as the two passes, without the RGBA8 rounding between them).
+      if (effect.kind == ShaderKind::DofPost && i + 1 < active_.size() &&
+          active_[i + 1]->kind == ShaderKind::SsaoPost) {
+        std::string next = i + 2 == active_.size() ? kOutputTarget : pingPong();
+        DofLayers layers = planDofLayers(effect);
+        begin(*active_[i + 1]);
+        SsaoBuffer ao = planSsaoOcclusion(*active_[i + 1]);
+        planDofCompose(layers, &ao, next);
+        color_ = next;
+        ++i;
+        continue;
+      }
       std::string next = i + 1 == active_.size() ? kOutputTarget : pingPong();
-      current_ = active_[i]->name;
-      ++uses_[current_];
-      if (active_[i]->kind == ShaderKind::SsaoPost)
-        planSsao(*active_[i], next);
+      if (effect.kind == ShaderKind::SsaoPost)
+        planSsaoApply(planSsaoOcclusion(effect), next);
       else
-        planDof(*active_[i], next);
+        planDofCompose(planDofLayers(effect), nullptr, next);
       color_ = next;
     }
   }
@@ -65,10 +79,31 @@ class PostPlanner {
  private:
   // Pass names are unique: an effect listed again gets "#2", "#3", ... (its programs and
   // targets are shared, the passes run one after the other).
-  std::string passPrefix() const {
-    int use = uses_.at(current_);
-    return use == 1 ? current_ : current_ + "#" + std::to_string(use);
+  std::string passPrefix() const { return prefixOf(current_); }
+  std::string prefixOf(const std::string& effect) const {
+    int use = uses_.at(effect);
+    return use == 1 ? effect : effect + "#" + std::to_string(use);
   }
+  void begin(const ShaderDef& effect) {
+    current_ = effect.name;
+    ++uses_[current_];
+  }
+
+  // What the occlusion passes leave for the pass that darkens the colour.
+  struct SsaoBuffer {
+    std::string shader, prefix;  // JCF name, pass-name prefix
+    std::string buffer;          // the (blurred) AO buffer the apply reads
+    std::string texelOf;         // the AO buffer whose texel size the apply steps by
+    std::int32_t applyTaps = 1;  // vertical taps left to the apply (1: one LINEAR fetch)
+    float intensity = 1;
+  };
+  // What the DoF layer passes leave for the compose.
+  struct DofLayers {
+    std::string shader, prefix, key;
+    variants::Constants borders;
+    spirv::Defines defines;
+    std::vector<PlanInput> blurred;  // uNear / uFar
+  };
 
   std::string pingPong() {
     std::string name = usedA_ ? "post.b" : "post.a";
@@ -89,13 +124,19 @@ class PostPlanner {
     plan_.programs.push_back(std::move(r));
   }
 
-  // SSAO: occlusion into an R8 buffer, then the box blur (horizontal pass, vertical in the
-  // apply) and the multiply into the colour of the pixels that have a surface (paper 4.2).
-  void planSsao(const ShaderDef& shader, const std::string& next) {
+  // SSAO: occlusion into an R8 buffer, then the box blur and the multiply into the colour of
+  // the pixels that have a surface (paper 4.2). The box is separable: a horizontal pass into an
+  // R8 buffer of the AO buffer's size, then the vertical taps, 2B fetches per pixel instead of
+  // B^2. At full resolution the apply takes the vertical taps; at half resolution a second
+  // half-resolution pass does (a quarter of the fetches) and the apply upsamples with one
+  // LINEAR fetch.
+  SsaoBuffer planSsaoOcclusion(const ShaderDef& shader) {
     const auto& s = std::get<SsaoProperties>(shader.properties);
     const std::string& n = shader.name;
+    const std::uint32_t divisor = divisorOf(s.resolution);
+    SsaoBuffer out{n, passPrefix(), n + ".ao", n + ".ao", 1, f(s.intensity)};
     std::string ao = n + ".ao";
-    addTarget({ao, TargetFormat::R8, TargetRole::Rendered, divisorOf(s.resolution), 0});
+    addTarget({ao, TargetFormat::R8, TargetRole::Rendered, divisor, 0});
     addTarget({"noise", TargetFormat::Rgba8, TargetRole::NoiseData, 1,
                static_cast<std::uint32_t>(s.noise_size)});
     spirv::Defines defines{{"SSAO_KERNEL", effects::glslVec3List(effects::ssaoKernel(
@@ -118,43 +159,68 @@ class PostPlanner {
                                           {{"uDepth", depth_, depthSampler()},
                                            {"uNormal", normals_, colorSampler()},
                                            {"uNoise", "noise", noiseSampler()}}));
-    // The box is separable: a horizontal pass into an R8 buffer of the AO buffer's size, then
-    // the vertical taps in the apply, 2B fetches per pixel instead of B^2.
-    std::string blurred = ao;
-    if (s.blur > 1) {
-      blurred = n + ".ao.h";
-      addTarget({blurred, TargetFormat::R8, TargetRole::Rendered, divisorOf(s.resolution), 0});
-      addProgram({n + ".blur",
+    if (s.blur <= 1) {
+      plan_.skipped.push_back("\"" + n + "\" blur " + std::to_string(s.blur) + ": no AO blur taps");
+      return out;
+    }
+    auto blurPass = [&](bool vertical, const std::string& from, const std::string& to) {
+      addTarget({to, TargetFormat::R8, TargetRole::Rendered, divisor, 0});
+      const std::string program = n + (vertical ? ".blur.v" : ".blur");
+      addProgram({program,
                   kFullscreen,
                   "post/ssao_blur.frag",
-                  {{"SSAO_BLUR", std::int32_t{s.blur}}},
+                  {{"SSAO_BLUR", std::int32_t{s.blur}}, {"SSAO_BLUR_VERTICAL", vertical}},
                   {},
                   {},
                   {{"uAoTexelSize", UniformMeaning::TexelSize, ao, 0}},
-                  "ssao horizontal blur " + std::to_string(s.blur),
+                  std::string("ssao ") + (vertical ? "vertical" : "horizontal") + " blur " +
+                      std::to_string(s.blur),
                   n});
-      plan_.passes.push_back(fullscreenPass(passPrefix() + ".blur", n + ".blur", {blurred},
-                                            {{"uAo", ao, colorSampler()}}));
+      plan_.passes.push_back(fullscreenPass(passPrefix() + (vertical ? ".blur.v" : ".blur"),
+                                            program, {to}, {{"uAo", from, colorSampler()}}));
+    };
+    blurPass(false, ao, n + ".ao.h");
+    out.buffer = n + ".ao.h";
+    if (s.resolution == Resolution::Half) {
+      blurPass(true, n + ".ao.h", n + ".ao.hv");
+      out.buffer = n + ".ao.hv";
+    } else {
+      out.applyTaps = s.blur;
     }
-    addProgram({n + ".apply",
+    return out;
+  }
+
+  // The apply's constants, uniforms and AO input (ssao_apply.frag, or dof_compose.frag with
+  // DOF_SSAO_APPLY).
+  static variants::Constants applyConstants(const SsaoBuffer& ao) {
+    return {{"SSAO_BLUR", ao.applyTaps}, {"SSAO_INTENSITY", ao.intensity}};
+  }
+  static std::string applyKey(const SsaoBuffer& ao) {
+    return ao.applyTaps > 1 ? "ssao apply, vertical blur " + std::to_string(ao.applyTaps)
+                            : std::string("ssao apply");
+  }
+  static FrameUniform applyTexel(const SsaoBuffer& ao) {
+    return {"uAoTexelSize", UniformMeaning::TexelSize, ao.texelOf, 0};
+  }
+
+  void planSsaoApply(const SsaoBuffer& ao, const std::string& next) {
+    addProgram({ao.shader + ".apply",
                 kFullscreen,
                 "post/ssao_apply.frag",
-                {{"SSAO_BLUR", std::int32_t{s.blur}}, {"SSAO_INTENSITY", f(s.intensity)}},
+                applyConstants(ao),
                 {},
                 {},
-                {{"uAoTexelSize", UniformMeaning::TexelSize, ao, 0}},
-                "ssao apply, vertical blur " + std::to_string(s.blur),
-                n});
-    plan_.passes.push_back(fullscreenPass(passPrefix() + ".apply", n + ".apply", {next},
+                {applyTexel(ao)},
+                applyKey(ao),
+                ao.shader});
+    plan_.passes.push_back(fullscreenPass(ao.prefix + ".apply", ao.shader + ".apply", {next},
                                           {{"uColor", color_, colorSampler()},
                                            {"uDepth", depth_, depthSampler()},
-                                           {"uAo", blurred, colorSampler()}}));
-    if (s.blur <= 1)
-      plan_.skipped.push_back("\"" + n + "\" blur " + std::to_string(s.blur) + ": no AO blur taps");
+                                           {"uAo", ao.buffer, colorSampler()}}));
   }
 
   // DoF: separate near/far layers, separable Gaussian (two passes), compose (paper 4.3).
-  void planDof(const ShaderDef& shader, const std::string& next) {
+  DofLayers planDofLayers(const ShaderDef& shader) {
     const auto& d = std::get<DofProperties>(shader.properties);
     const std::string& n = shader.name;
     bool hasNear = d.layers[1] > 0;
@@ -242,20 +308,39 @@ class PostPlanner {
                 n});
     plan_.passes.push_back(
         fullscreenPass(passPrefix() + ".blur.v", n + ".blur.v", layers, samplersOf(blurred)));
-    std::vector<PlanInput> composeInputs{{"uColor", color_, colorSampler()},
-                                         {"uDepth", depth_, depthSampler()}};
-    for (const auto& in : samplersOf(layers)) composeInputs.push_back(in);
-    addProgram({n + ".compose",
+    return {n, passPrefix(), key, borders, defines, samplersOf(layers)};
+  }
+
+  // The compose (dof_compose.frag) writes the frame colour; with `ao` it also darkens it.
+  void planDofCompose(const DofLayers& dof, const SsaoBuffer* ao, const std::string& next) {
+    std::vector<PlanInput> inputs{{"uColor", color_, colorSampler()},
+                                  {"uDepth", depth_, depthSampler()}};
+    for (const auto& in : dof.blurred) inputs.push_back(in);
+    std::vector<FrameUniform> uniforms{{"uNearFar", UniformMeaning::NearFar, "", 0}};
+    variants::Constants constants = dof.borders;
+    spirv::Defines defines = dof.defines;
+    std::string program = dof.shader + ".compose", pass = dof.prefix + ".compose";
+    std::string key = dof.key + " compose", owner = dof.shader;
+    if (ao) {
+      program += "+" + ao->shader + ".apply";
+      pass += "+" + ao->prefix + ".apply";
+      key += " + " + applyKey(*ao);
+      owner = ao->shader;  // the occlusion taps are most of its cost
+      defines.push_back({"DOF_SSAO_APPLY", "1"});
+      for (const auto& [name, value] : applyConstants(*ao)) constants[name] = value;
+      uniforms.push_back(applyTexel(*ao));
+      inputs.push_back({"uAo", ao->buffer, colorSampler()});
+    }
+    addProgram({program,
                 kFullscreen,
                 "post/dof_compose.frag",
-                borders,
+                constants,
                 defines,
                 {},
-                nearFar,
-                key + " compose",
-                n});
-    plan_.passes.push_back(
-        fullscreenPass(passPrefix() + ".compose", n + ".compose", {next}, composeInputs));
+                uniforms,
+                key,
+                owner});
+    plan_.passes.push_back(fullscreenPass(pass, program, {next}, inputs));
   }
 
   const Config& config_;

@@ -1,5 +1,9 @@
 #version 310 es
+#extension GL_EXT_control_flow_attributes : require
 // DoF step 3: compose sharp colour and the blurred layers by the same borders.
+// DOF_SSAO_APPLY (define, 0/1, default 0): the chain lists SSAO right after this DoF, and this
+// pass also darkens the composed colour by the occlusion, the text of ssao_apply.frag: one
+// full-screen pass instead of two, and no RGBA8 rounding in between.
 // Contract: shader_src/post/README.md.
 precision highp float;
 precision highp int;
@@ -9,6 +13,9 @@ precision highp int;
 #endif
 #ifndef DOF_HAS_FAR
 #define DOF_HAS_FAR 1
+#endif
+#ifndef DOF_SSAO_APPLY
+#define DOF_SSAO_APPLY 0
 #endif
 #if !DOF_HAS_NEAR && !DOF_HAS_FAR
 #error "DoF with neither near nor far layer is the identity: do not plan the pass"
@@ -42,6 +49,37 @@ highp float linearViewDepth(highp float d) {
 }
 // --- end shared depth helpers ---
 
+#if DOF_SSAO_APPLY
+// --- shared ssao apply (identical text in ssao_apply.frag, dof_compose.frag) ---
+layout(constant_id = 103) const int SSAO_BLUR = 4;  // vertical taps here; 0 or 1: one fetch
+layout(constant_id = 104) const float SSAO_INTENSITY = 1.0;
+uniform highp sampler2D uAo;      // R8 AO (.r), blurred along x (and y at half resolution)
+                                  // when B > 1, LINEAR, CLAMP_TO_EDGE; may be half resolution
+uniform highp vec2 uAoTexelSize;  // 1 / size of the AO buffer
+
+// colour * (1 - intensity * ao) at a surface pixel (depth d < 1); the background keeps it.
+mediump vec3 ssaoDarken(mediump vec3 colour, highp float d) {
+  mediump float ao;
+  if (SSAO_BLUR <= 1) {
+    ao = texture(uAo, vUv).r;
+  } else {
+    // Offsets j - (B-1)/2 texels: integers for odd B; for even B half-integers, where the
+    // LINEAR fetch averages two texels, which is exactly a box of width B centred on the pixel
+    // (end texels weighted 1/2), not a box shifted by half a texel.
+    highp float sum = 0.0;  // highp as the 2D sum was (tests/stability)
+    [[unroll]] for (highp int y = 0; y < SSAO_BLUR; ++y) {
+      highp float offset = float(y) - 0.5 * float(SSAO_BLUR - 1);
+      sum += texture(uAo, vUv + vec2(0.0, offset * uAoTexelSize.y)).r;
+    }
+    ao = sum / float(SSAO_BLUR);
+  }
+  // Background has nothing to occlude; the blur brings it the occlusion of the surface beside it.
+  if (d >= 1.0) ao = 0.0;
+  return colour * clamp(1.0 - SSAO_INTENSITY * ao, 0.0, 1.0);
+}
+// --- end shared ssao apply ---
+#endif
+
 // Blurred layer colour without premultiplication (the sharp colour where the layer is empty).
 mediump vec3 unpremultiply(mediump vec4 c, mediump vec3 fallback) {
   return c.a > 0.0 ? c.rgb / c.a : fallback;
@@ -72,6 +110,9 @@ void main() {
     // Near colour spread over focus/far pixels: blurred near drawn OVER with its blurred alpha.
     result = mix(result, nearColour, nearBlur.a);
   }
+#endif
+#if DOF_SSAO_APPLY
+  result = ssaoDarken(result, d);
 #endif
   oColor = vec4(result, 1.0);
 }

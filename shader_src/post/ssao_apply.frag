@@ -1,25 +1,29 @@
 #version 310 es
 #extension GL_EXT_control_flow_attributes : require
 // SSAO apply: the vertical half of the B x B box blur (ssao_blur.frag took the horizontal
-// half), then colour * (1 - intensity * ao) on pixels with a surface: a background pixel keeps
-// its colour however much occlusion the blur brings from beside a silhouette. Contract:
-// shader_src/post/README.md.
+// half; at half resolution it took the vertical one too and SSAO_BLUR is 1 here: one LINEAR
+// fetch upsamples), then colour * (1 - intensity * ao) on pixels with a surface: a background
+// pixel keeps its colour however much occlusion the blur brings from beside a silhouette.
+// dof_compose.frag with DOF_SSAO_APPLY runs the same helper on its composed colour when the
+// chain lists SSAO right after the DoF. Contract: shader_src/post/README.md.
 precision highp float;
 precision highp int;
 
-layout(constant_id = 103) const int SSAO_BLUR = 4;            // 0 or 1: no blur
-layout(constant_id = 104) const float SSAO_INTENSITY = 1.0;
-
-uniform highp sampler2D uColor;   // RGBA8 scene colour
-uniform highp sampler2D uDepth;   // DEPTH_COMPONENT24, NEAREST, full resolution: 1 = background
-uniform highp sampler2D uAo;      // R8 AO (.r), horizontally blurred when B > 1, LINEAR,
-                                  // CLAMP_TO_EDGE; may be half resolution
-uniform highp vec2 uAoTexelSize;  // 1 / size of the AO buffer
+uniform highp sampler2D uColor;  // RGBA8 scene colour
+uniform highp sampler2D uDepth;  // DEPTH_COMPONENT24, NEAREST, full resolution: 1 = background
 
 in highp vec2 vUv;
 layout(location = 0) out mediump vec4 oColor;
 
-void main() {
+// --- shared ssao apply (identical text in ssao_apply.frag, dof_compose.frag) ---
+layout(constant_id = 103) const int SSAO_BLUR = 4;  // vertical taps here; 0 or 1: one fetch
+layout(constant_id = 104) const float SSAO_INTENSITY = 1.0;
+uniform highp sampler2D uAo;      // R8 AO (.r), blurred along x (and y at half resolution)
+                                  // when B > 1, LINEAR, CLAMP_TO_EDGE; may be half resolution
+uniform highp vec2 uAoTexelSize;  // 1 / size of the AO buffer
+
+// colour * (1 - intensity * ao) at a surface pixel (depth d < 1); the background keeps it.
+mediump vec3 ssaoDarken(mediump vec3 colour, highp float d) {
   mediump float ao;
   if (SSAO_BLUR <= 1) {
     ao = texture(uAo, vUv).r;
@@ -35,7 +39,12 @@ void main() {
     ao = sum / float(SSAO_BLUR);
   }
   // Background has nothing to occlude; the blur brings it the occlusion of the surface beside it.
-  if (texture(uDepth, vUv).r >= 1.0) ao = 0.0;
+  if (d >= 1.0) ao = 0.0;
+  return colour * clamp(1.0 - SSAO_INTENSITY * ao, 0.0, 1.0);
+}
+// --- end shared ssao apply ---
+
+void main() {
   mediump vec3 colour = texture(uColor, vUv).rgb;
-  oColor = vec4(colour * clamp(1.0 - SSAO_INTENSITY * ao, 0.0, 1.0), 1.0);
+  oColor = vec4(ssaoDarken(colour, texture(uDepth, vUv).r), 1.0);
 }

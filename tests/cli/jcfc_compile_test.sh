@@ -6,7 +6,7 @@ source "$(dirname "$0")/test_lib.sh"
 
 "$jcfc" compile "$root/configs/advertisement.json" -o "$work/ad.bundle" >"$work/out.txt" 2>&1
 check "compile exits 0" "[[ $? -eq 0 ]]"
-check "compile prints passes" "grep -q 'pass ssao.apply' '$work/out.txt'"
+check "compile prints passes" "grep -q 'pass ssao.occlusion' '$work/out.txt'"
 check "compile prints what it skipped" "grep -q 'skipped:.*near layer' '$work/out.txt'"
 check "no temporary left behind" "[[ ! -e '$work/ad.bundle.tmp' ]]"
 

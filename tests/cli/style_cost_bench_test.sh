@@ -18,7 +18,7 @@ work = sys.argv[1]
 r = json.load(open(f"{work}/style_cost.json"))
 assert (r["width"], r["height"], r["rounds"]) == (48, 32, 1), r
 names = [s["name"] for s in r["styles"]]
-assert names == ["advertisement", "education", "future", "scientific"], names
+assert names == ["advertisement", "advertisement-ssao-half", "education", "future", "scientific"], names
 for s in r["styles"]:
     assert s["passes"], s
     assert s["medianMs"] > 0 and s["cyclesPerPixel"] > 0, s

@@ -128,7 +128,7 @@ TEST(Contract, OnlyMovableLightsHaveUniformsToMove) {
 
 TEST(Contract, TexelSizesNameTheTargetTheyMeasure) {
   auto b = compilePaperConfig("advertisement").bundle;
-  const bundle::Program* apply = testing::findProgram(b, "ssao.apply");
+  const bundle::Program* apply = testing::findProgram(b, "dof.compose+ssao.apply");
   ASSERT_NE(apply, nullptr);
   const bundle::UniformSlot* texel = nullptr;
   for (const auto& u : apply->uniforms)
@@ -203,8 +203,10 @@ class Executable : public ::testing::Test {
 TEST_F(Executable, TheCompiledBundleRuns) { EXPECT_EQ(bundle::checkExecutable(b_), ""); }
 
 TEST_F(Executable, AnUnfedSamplerIsRefused) {
-  pass("ssao.apply").inputs.pop_back();
-  expectRefused("pass 10 'ssao.apply' (program 'ssao.apply'): sampler 'uAo' is never fed");
+  pass("dof.compose+ssao.apply").inputs.pop_back();
+  expectRefused(
+      "pass 9 'dof.compose+ssao.apply' (program 'dof.compose+ssao.apply'): sampler 'uAo' "
+      "is never fed");
 }
 
 TEST_F(Executable, FilteredDepthIsRefused) {
@@ -238,7 +240,7 @@ TEST_F(Executable, AShadowSamplerNeedsAComparison) {
 }
 
 TEST_F(Executable, AMeaningMustFitTheType) {
-  b_.programs[bundle::findProgram(b_, "ssao.apply")].uniforms.at(0).meaning =
+  b_.programs[bundle::findProgram(b_, "dof.compose+ssao.apply")].uniforms.at(0).meaning =
       bundle::UniformMeaning::ShadowMatrix;
   expectRefused("its meaning needs mat4");
 }

@@ -2,6 +2,8 @@
 // does not need"), checked on the bundles of the paper's configs and small variations.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "compile_test_support.h"
 #include "jcf/bundle/validate.h"
 
@@ -54,22 +56,77 @@ TEST(FramePlan, HullPassOnlyWhenHullSizeIsPositive) {
   for (const auto& pass : future.passes) EXPECT_NE(pass.kind, bundle::PassKind::Hull) << pass.name;
 }
 
+// ["dof", "ssao"]: SSAO darkens the DoF result. The occlusion reads only depth and normals, so
+// it runs before the compose, and the compose darkens its own result in the same pass.
 TEST(FramePlan, PostEffectsRunInTheOrderListed) {
   auto b = compilePaperConfig("advertisement").bundle;
   auto names = passNames(b);
   auto at = [&](const std::string& n) {
     return std::find(names.begin(), names.end(), n) - names.begin();
   };
-  EXPECT_LT(at("dof.compose"), at("ssao.occlusion"));
-  const bundle::Pass* compose = findPass(b, "dof.compose");
-  const bundle::Pass* apply = findPass(b, "ssao.apply");
-  ASSERT_TRUE(compose && apply);
-  EXPECT_EQ(colorTargetsOf(b, *apply), (std::vector<std::string>{"output"}));
-  ASSERT_EQ(compose->colorTargets.size(), 1u);
-  bool applyReadsDof = false;
-  for (const auto& in : apply->inputs)
-    applyReadsDof |= in.target == compose->colorTargets[0].target;
-  EXPECT_TRUE(applyReadsDof) << "ssao must shade the DoF result";
+  EXPECT_EQ(std::vector<std::string>(names.begin() + 4, names.end()),
+            (std::vector<std::string>{"dof.separate", "dof.blur.h", "dof.blur.v", "ssao.occlusion",
+                                      "ssao.blur", "dof.compose+ssao.apply"}));
+  EXPECT_EQ(findPass(b, "ssao.apply"), nullptr);
+  EXPECT_EQ(findPass(b, "dof.compose"), nullptr);
+  const bundle::Pass* fused = findPass(b, "dof.compose+ssao.apply");
+  ASSERT_NE(fused, nullptr);
+  EXPECT_EQ(colorTargetsOf(b, *fused), (std::vector<std::string>{"output"}));
+  std::set<std::string> read;
+  for (const auto& in : fused->inputs) read.insert(b.targets.at(in.target).name);
+  // The sharp colour is the scene's (DoF comes first), the AO the blurred buffer.
+  EXPECT_TRUE(read.count("scene.color") && read.count("dof.far") && read.count("ssao.ao.h"))
+      << ::testing::PrintToString(read);
+  const bundle::Program* program = findProgram(b, "dof.compose+ssao.apply");
+  ASSERT_NE(program, nullptr);
+  EXPECT_EQ(countOf(program->fragmentSource, "texture(uAo"), 4u) << "the 4 vertical taps";
+  EXPECT_LT(at("ssao.occlusion"), at("dof.compose+ssao.apply"));
+}
+
+// ["ssao", "dof"]: the DoF blurs the darkened colour; nothing is fused.
+TEST(FramePlan, SsaoBeforeDofKeepsItsApplyPass) {
+  auto out = compileText(singleShaderConfig(
+      R"("shader": "basic")",
+      R"(, {"name": "d", "shader": "dofPost"}, {"name": "ao", "shader": "ssaoPost"})",
+      R"(["ao", "d"])"));
+  ASSERT_TRUE(out.ok());
+  const auto& b = out.bundle;
+  const bundle::Pass* apply = findPass(b, "ao.apply");
+  const bundle::Pass* separate = findPass(b, "d.separate");
+  const bundle::Pass* compose = findPass(b, "d.compose");
+  ASSERT_TRUE(apply && separate && compose);
+  EXPECT_EQ(colorTargetsOf(b, *compose), (std::vector<std::string>{"output"}));
+  bool separateReadsSsao = false;
+  for (const auto& in : separate->inputs)
+    separateReadsSsao |= in.target == apply->colorTargets[0].target;
+  EXPECT_TRUE(separateReadsSsao) << "the DoF must blur the SSAO result";
+}
+
+// Half-resolution SSAO: both blur directions at the AO buffer's size, the apply upsamples with
+// one LINEAR fetch.
+TEST(FramePlan, HalfResolutionSsaoBlursAtHalfResolution) {
+  auto out = compileText(singleShaderConfig(
+      R"("shader": "basic")",
+      R"(, {"name": "ao", "shader": "ssaoPost", "properties": {"resolution": "half"}})",
+      R"(["ao"])"));
+  ASSERT_TRUE(out.ok());
+  const auto& b = out.bundle;
+  const auto names = passNames(b);
+  EXPECT_EQ(std::vector<std::string>(names.begin() + 2, names.end()),
+            (std::vector<std::string>{"ao.occlusion", "ao.blur", "ao.blur.v", "ao.apply"}));
+  int halfTargets = 0;
+  for (const auto& t : b.targets)
+    if (t.name == "ao.ao" || t.name == "ao.ao.h" || t.name == "ao.ao.hv") {
+      EXPECT_EQ(t.sizeDivisor, 2u) << t.name;
+      ++halfTargets;
+    }
+  EXPECT_EQ(halfTargets, 3);
+  const bundle::Pass* apply = findPass(b, "ao.apply");
+  ASSERT_NE(apply, nullptr);
+  bool readsHv = false;
+  for (const auto& in : apply->inputs) readsHv |= b.targets.at(in.target).name == "ao.ao.hv";
+  EXPECT_TRUE(readsHv);
+  EXPECT_EQ(countOf(findProgram(b, "ao.apply")->fragmentSource, "texture(uAo"), 1u);
 }
 
 TEST(FramePlan, NormalBufferOnlyWhenAPostEffectReadsIt) {

@@ -87,9 +87,9 @@ INSTANTIATE_TEST_SUITE_P(Post, Reconstruct, ::testing::Values(false, true),
                            return std::string(i.param ? "Ortho" : "Persp");
                          });
 
-std::string sharedHelpers(const std::string& source) {
-  const std::string begin = "// --- shared depth helpers";
-  const std::string end = "// --- end shared depth helpers ---";
+std::string sharedHelpers(const std::string& source, const std::string& what = "depth helpers") {
+  const std::string begin = "// --- shared " + what;
+  const std::string end = "// --- end shared " + what + " ---";
   const size_t b = source.find(begin);
   const size_t e = source.find(end);
   if (b == std::string::npos || e == std::string::npos) return {};
@@ -104,6 +104,14 @@ TEST(SharedHelpers, IdenticalInEveryDepthShader) {
   for (const char* file : {"dof_separate.frag", "dof_compose.frag"}) {
     EXPECT_EQ(sharedHelpers(readShader(file)), ref) << file;
   }
+}
+
+// dof_compose.frag with DOF_SSAO_APPLY darkens by the same text as ssao_apply.frag.
+TEST(SharedHelpers, SsaoApplyIdenticalInTheDofCompose) {
+  const std::string ref = sharedHelpers(readShader("ssao_apply.frag"), "ssao apply");
+  ASSERT_FALSE(ref.empty());
+  EXPECT_TRUE(contains(ref, "colour * clamp(1.0 - SSAO_INTENSITY * ao, 0.0, 1.0)"));
+  EXPECT_EQ(sharedHelpers(readShader("dof_compose.frag"), "ssao apply"), ref);
 }
 
 }  // namespace
