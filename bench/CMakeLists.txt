@@ -54,3 +54,15 @@ target_link_libraries(msaa_bench PRIVATE jcf_reference_post jcf_pipeline jcf_bud
                                          jcf_scene jcf_gles nlohmann_json::nlohmann_json)
 target_compile_definitions(msaa_bench PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 jcf_project_warnings(msaa_bench)
+
+# The frame cost of the four paper styles side by side on llvmpipe, with the budget model's
+# mid-range figures (scripts/bench-style-cost): writes bench/results/style_cost.{json,md}.
+add_executable(style_cost
+  style_cost/style_cost.cpp
+  style_cost/style_measure.cpp
+  style_cost/style_report.cpp
+  quality/static_cost.cpp)
+target_link_libraries(style_cost PRIVATE jcf_pipeline jcf_budget jcf_molecule jcf_scene jcf_render
+                                         jcf_gles jcf_fileio nlohmann_json::nlohmann_json)
+target_compile_definitions(style_cost PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+jcf_project_warnings(style_cost)
