@@ -160,30 +160,40 @@ TEST(MsaaPlan, CheckExecutableRefusesWhatEs3CannotDo) {
       "alpha to coverage needs multisampled attachments");
 }
 
-// Unset, the profile's 4 samples as far as the frame fits: the paper styles but Advertisement
-// (62 of 64 texture samples per pixel already) keep 4 on mid-range; a JCF's own count stands.
+// Unset, the profile's 4 samples as far as the frame fits; a JCF's own count stands. Scientific
+// reads no texture but its resolve's (4 samples per pixel at 4x, 2 at 2x): a profile allowing 3
+// samples per pixel gets 2x, one allowing 1 gets 1x, and each says why.
 TEST(MsaaPlan, TheProfileDefaultYieldsToTheFrameBudget) {
-  budget::ProfileResult profile =
-      budget::loadProfile(std::string(JCF_SOURCE_DIR) + "/configs/budgets/mid-range.json");
-  ASSERT_TRUE(profile.ok()) << profile.error();
-  ASSERT_EQ(profile.profile().frame.msaa, 4u);
+  std::ifstream in(std::string(JCF_SOURCE_DIR) + "/configs/budgets/mid-range.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  auto withSampleBudget = [&](int samples) {
+    std::string p = text.str();
+    const std::string key = "\"textureSamplesPerPixel\": 64";
+    p.replace(p.find(key), key.size(), "\"textureSamplesPerPixel\": " + std::to_string(samples));
+    budget::ProfileResult r = budget::parseProfile(p);
+    EXPECT_TRUE(r.ok()) << r.error();
+    return r.profile();
+  };
   variants::ProgramBuilder builder;
   report::CostMemo costs;
-  auto choose = [&](const std::string& text) {
-    LoadResult loaded = loadConfigText(text, "t.json");
+  auto choose = [&](const std::string& jcf, const budget::Profile& profile) {
+    LoadResult loaded = loadConfigText(jcf, "t.json");
     EXPECT_TRUE(loaded.config.has_value());
-    return report::compileWithDefaultMsaa(*loaded.config, text, "t.json", profile.profile(),
-                                          builder, costs, 1);
+    return report::compileWithDefaultMsaa(*loaded.config, jcf, "t.json", profile, builder, costs,
+                                          1);
   };
-  const report::MsaaChoice scientific = choose(paperText("scientific"));
-  EXPECT_EQ(scientific.samples, 4);
-  EXPECT_EQ(scientific.note, "");
-  const report::MsaaChoice advertisement = choose(paperText("advertisement"));
-  EXPECT_LT(advertisement.samples, 4);
-  EXPECT_NE(advertisement.note.find("would put the frame over budget"), std::string::npos);
-  std::string forced = paperText("advertisement");
+  const std::string scientific = paperText("scientific");
+  const report::MsaaChoice roomy = choose(scientific, withSampleBudget(64));
+  EXPECT_EQ(roomy.samples, 4);
+  EXPECT_EQ(roomy.note, "");
+  const report::MsaaChoice tight = choose(scientific, withSampleBudget(3));
+  EXPECT_EQ(tight.samples, 2);
+  EXPECT_NE(tight.note.find("would put the frame over budget"), std::string::npos) << tight.note;
+  EXPECT_EQ(choose(scientific, withSampleBudget(1)).samples, 1);
+  std::string forced = scientific;
   forced.insert(forced.find("\"camera\": {") + 11, " \"msaa\": 4,");
-  EXPECT_EQ(choose(forced).samples, 4);
+  EXPECT_EQ(choose(forced, withSampleBudget(1)).samples, 4);
 }
 
 TEST(MsaaPlan, ProfilesTakeOneTwoOrFourSamples) {
