@@ -26,6 +26,11 @@ std::string_view toString(ShaderKind kind) {
   return "?";
 }
 
+std::uint32_t shadowMapSize(const Light& light) {
+  if (light.shadow_map) return *light.shadow_map;
+  return light.shadow == ShadowType::Hard ? kDefaultHardShadowMap : kDefaultSoftShadowMap;
+}
+
 std::string_view toString(LightType type) {
   return type == LightType::Point ? "point" : "directional";
 }

@@ -83,6 +83,17 @@ struct ShaderDef {
 enum class LightType { Point, Directional };
 enum class ShadowType { None, Hard, Soft };
 
+// Shadow-map sizes a light may ask for: powers of two up to 2048, OpenGL ES 3.0's guaranteed
+// GL_MAX_TEXTURE_SIZE (a bundle must run on any ES 3.0 device, bundle::checkExecutable).
+inline constexpr std::array<std::uint32_t, 4> kShadowMapSizes{256, 512, 1024, 2048};
+// Defaults per shadow type, from the measured front (docs/accuracy.md "Shadows"): a hard edge
+// keeps losing error up to 2048; a soft one blurs the texels away already at 1024.
+inline constexpr std::uint32_t kDefaultHardShadowMap = 2048;
+inline constexpr std::uint32_t kDefaultSoftShadowMap = 1024;
+// Bilinear comparisons of the soft filter: the uber-shader's loop holds at most 16.
+inline constexpr int kMaxShadowTaps = 16;
+inline constexpr int kDefaultShadowTaps = 4;
+
 struct Light {
   LightType type = LightType::Directional;
   // View space (x right, y up, z towards the viewer), in bounding-sphere radii from the
@@ -92,8 +103,16 @@ struct Light {
   double intensity = 1.0;
   ShadowType shadow = ShadowType::None;
   double strength = 1.0;  // shadow darkness 0..1
-  bool movable = false;   // false: baked into the shaders as constants
+  // Texels per side of the shadow map (one of kShadowMapSizes); unset: the default of the
+  // light's shadow type, so that changing "shadow" alone takes that type's default
+  // (shadowMapSize). And the soft filter's taps.
+  std::optional<std::uint32_t> shadow_map;
+  int shadow_taps = kDefaultShadowTaps;
+  bool movable = false;  // false: baked into the shaders as constants
 };
+
+// The light's shadow-map size: its "shadow_map", else the default of its shadow type.
+std::uint32_t shadowMapSize(const Light& light);
 
 // Objects of the molecule scene a shader can be mapped to, in drawing order.
 inline constexpr std::array<std::string_view, 2> kSceneObjects{"atom", "connector"};

@@ -93,6 +93,8 @@ ojson toJson(const Config& config) {
                       {"intensity", l.intensity},
                       {"shadow", toString(l.shadow)},
                       {"strength", l.strength},
+                      {"shadow_map", shadowMapSize(l)},
+                      {"shadow_taps", l.shadow_taps},
                       {"movable", l.movable}});
   out["lights"] = lights;
   return out;
@@ -118,7 +120,9 @@ std::string summarize(const Config& config) {
     out += "    " + std::string(toString(l.type)) + " at [" + num(l.position.x) + ", " +
            num(l.position.y) + ", " + num(l.position.z) + "], colour " + rgbText(l.color) +
            ", intensity " + num(l.intensity) + ", shadow " + std::string(toString(l.shadow));
-    if (l.shadow != ShadowType::None) out += " strength " + num(l.strength);
+    if (l.shadow != ShadowType::None)
+      out += " strength " + num(l.strength) + " map " + std::to_string(shadowMapSize(l));
+    if (l.shadow == ShadowType::Soft) out += " taps " + std::to_string(l.shadow_taps);
     out += l.movable ? ", movable\n" : ", fixed\n";
   }
   for (const auto& s : config.shaders)

@@ -621,10 +621,10 @@ class ConfigReader {
       const json& l = v[i];
       std::string lp = child(p, i);
       if (!expectObject(l, lp, "a light")) continue;
-      checkKeys(
-          l, lp,
-          toStrings({"type", "position", "color", "intensity", "shadow", "strength", "movable"}),
-          "a light");
+      checkKeys(l, lp,
+                toStrings({"type", "position", "color", "intensity", "shadow", "strength",
+                           "shadow_map", "shadow_taps", "movable"}),
+                "a light");
       Light light;
       std::size_t index = 0;
       bool ok = true;
@@ -653,6 +653,7 @@ class ConfigReader {
           light.shadow == ShadowType::None)
         warning(child(lp, "strength"), "strength has no effect on a light without shadow",
                 "set \"shadow\" to \"hard\" or \"soft\", or remove \"strength\"");
+      readShadowFilter(l, lp, light);
       readBool(l, lp, "movable", light.movable);
       const Vec3& q = light.position;
       if (ok && light.type == LightType::Point && light.shadow != ShadowType::None &&
@@ -665,6 +666,73 @@ class ConfigReader {
       }
       if (ok) config.lights.push_back(light);
     }
+  }
+
+  // "shadow_map" (texels per side, one of kShadowMapSizes) and "shadow_taps" (soft only).
+  void readShadowFilter(const json& l, const std::string& lp, Light& light) {
+    if (const json* v = member(l, lp, "shadow_map")) {
+      std::string p = child(lp, "shadow_map");
+      std::uint32_t size = 0;
+      if (readShadowMapSize(*v, p, size)) light.shadow_map = size;
+      if (light.shadow_map && light.shadow == ShadowType::None)
+        warning(p, "shadow_map has no effect on a light without shadow",
+                "set \"shadow\" to \"hard\" or \"soft\", or remove \"shadow_map\"");
+    }
+    if (readInt(l, lp, "shadow_taps", 1, kMaxShadowTaps, light.shadow_taps) &&
+        light.shadow != ShadowType::Soft)
+      warning(child(lp, "shadow_taps"),
+              "shadow_taps only applies to a soft shadow; this light's shadow is \"" +
+                  std::string(toString(light.shadow)) + "\"",
+              "set \"shadow\": \"soft\", or remove \"shadow_taps\"");
+  }
+
+  bool readShadowMapSize(const json& v, const std::string& p, std::uint32_t& out) {
+    std::vector<std::string> sizes;
+    for (std::uint32_t n : kShadowMapSizes) sizes.push_back(std::to_string(n));
+    std::string expected = "expected a shadow-map size of " + sizes.front();
+    for (std::size_t i = 1; i < sizes.size(); ++i)
+      expected += (i + 1 == sizes.size() ? " or " : ", ") + sizes[i];
+    expected += " texels per side, got ";
+    if (v.is_number_float()) {
+      double d = v.get<double>();
+      bool whole = std::isfinite(d) && d == std::floor(d) && std::abs(d) < 1e9;
+      error(p, expected + describeJson(v),
+            whole ? "write " + formatNumber(d) + " without the decimal point"
+                  : "use a whole number, e.g. " + std::to_string(kDefaultSoftShadowMap));
+      return false;
+    }
+    if (!v.is_number()) {
+      error(p, expected + describeJson(v),
+            v.is_string() ? "write the number without quotes" : "e.g. " + sizes[2]);
+      return false;
+    }
+    const std::uint32_t largest = kShadowMapSizes.back();
+    if (v.is_number_unsigned() ? v.get<std::uint64_t>() > largest
+                               : v.get<std::int64_t>() > largest) {
+      error(p,
+            expected + v.dump() + ": OpenGL ES 3.0 guarantees textures of only " +
+                std::to_string(largest) + " x " + std::to_string(largest),
+            "use " + std::to_string(largest) + ", the largest map every ES 3.0 device takes");
+      return false;
+    }
+    std::int64_t n = v.get<std::int64_t>();
+    for (std::uint32_t size : kShadowMapSizes)
+      if (n == size) {
+        out = size;
+        return true;
+      }
+    // The nearest allowed size by ratio: what a designer asking for 1000 meant.
+    std::uint32_t nearest = kShadowMapSizes.front();
+    for (std::uint32_t size : kShadowMapSizes)
+      if (n > 0 && std::abs(std::log2(static_cast<double>(size) / static_cast<double>(n))) <
+                       std::abs(std::log2(static_cast<double>(nearest) / static_cast<double>(n))))
+        nearest = size;
+    error(p, expected + v.dump(),
+          n < kShadowMapSizes.front()
+              ? "use " + sizes.front() + ", the smallest map"
+              : "did you mean " + std::to_string(nearest) + "? (the sizes are powers of two from " +
+                    sizes.front() + " to " + sizes.back() + ")");
+    return false;
   }
 
   // Resolves a shader reference; reports undefined names (with a suggestion).

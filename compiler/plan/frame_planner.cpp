@@ -37,7 +37,10 @@ std::string describeLights(const Config& config) {
     const Light& l = config.lights[i];
     out += " L" + std::to_string(i) + "=" + std::string(toString(l.type)) +
            (l.movable ? "/movable" : "/baked");
-    if (castsShadow(l)) out += "/shadow-" + std::string(toString(l.shadow));
+    if (castsShadow(l))
+      out += "/shadow-" + std::string(toString(l.shadow)) + "/map" +
+             std::to_string(shadowMapSize(l)) +
+             (l.shadow == ShadowType::Soft ? "/taps" + std::to_string(l.shadow_taps) : "");
   }
   return out;
 }
@@ -86,7 +89,7 @@ class Planner {
       any = true;
       std::string target = "shadow" + std::to_string(slot);
       plan_.targets.push_back(
-          {target, TargetFormat::Depth24, TargetRole::Rendered, 1, kShadowMapSize});
+          {target, TargetFormat::Depth24, TargetRole::Rendered, 1, shadowMapSize(light)});
       bool orthographic = light.type == LightType::Directional;
       bool first = true;
       for (const auto& m : config_.mapping.objects) {

@@ -48,10 +48,12 @@ void setLights(Constants& c, const Config& config) {
         static_cast<std::int32_t>(shadow ? light.shadow : ShadowType::None);
     if (shadow) {
       c[lightConstant(slot, "STRENGTH")] = f(light.strength);
-      c["SHADOW_TEXEL"] = 1.0f / static_cast<float>(kShadowMapSize);
+      const std::uint32_t mapSize = shadowMapSize(light);
+      c[lightConstant(slot, "SHADOW_TEXEL")] = 1.0f / static_cast<float>(mapSize);
       if (light.shadow == ShadowType::Soft) {
-        c["SHADOW_SOFT_RADIUS"] = f(softShadowRadiusTexels());
-        c["SHADOW_TAPS"] = kSoftShadowTaps;
+        // The radius in texels follows the map size: the penumbra keeps its width at the molecule.
+        c[lightConstant(slot, "SHADOW_RADIUS")] = f(softShadowRadiusTexels(mapSize));
+        c[lightConstant(slot, "SHADOW_TAPS")] = std::int32_t{light.shadow_taps};
         c["SHADOW_SOFT_SIN"] = f(std::sin(kSoftLightAngularRadius));
       }
     }

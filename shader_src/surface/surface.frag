@@ -73,13 +73,23 @@ layout(constant_id = 76) const float L3_G = 1.0;
 layout(constant_id = 77) const float L3_B = 1.0;
 layout(constant_id = 78) const int L3_SHADOW = 0;
 layout(constant_id = 79) const float L3_STRENGTH = 1.0;
-layout(constant_id = 80) const float SHADOW_TEXEL = 1.0 / 1024.0;
-// Soft shadows: Vogel-disc PCF radius in map texels (set from the assumed light size,
-// docs/accuracy.md "Shadows") and its tap count.
-layout(constant_id = 81) const float SHADOW_SOFT_RADIUS = 6.0;
-layout(constant_id = 82) const int SHADOW_TAPS = 6;
 // sin of the angular radius of the light a soft shadow stands for (self-shadow penumbra).
 layout(constant_id = 83) const float SHADOW_SOFT_SIN = 0.05;
+// -- per shadow-casting slot: 1 / map size (JCF shadow_map), and for soft shadows the
+//    Vogel-disc PCF radius in map texels (the assumed light size, docs/accuracy.md "Shadows",
+//    so it follows the map size) and its tap count (JCF shadow_taps)
+layout(constant_id = 84) const float L0_SHADOW_TEXEL = 1.0 / 1024.0;
+layout(constant_id = 85) const float L0_SHADOW_RADIUS = 6.0;
+layout(constant_id = 86) const int L0_SHADOW_TAPS = 6;
+layout(constant_id = 87) const float L1_SHADOW_TEXEL = 1.0 / 1024.0;
+layout(constant_id = 88) const float L1_SHADOW_RADIUS = 6.0;
+layout(constant_id = 89) const int L1_SHADOW_TAPS = 6;
+layout(constant_id = 90) const float L2_SHADOW_TEXEL = 1.0 / 1024.0;
+layout(constant_id = 91) const float L2_SHADOW_RADIUS = 6.0;
+layout(constant_id = 92) const int L2_SHADOW_TAPS = 6;
+layout(constant_id = 93) const float L3_SHADOW_TEXEL = 1.0 / 1024.0;
+layout(constant_id = 94) const float L3_SHADOW_RADIUS = 6.0;
+layout(constant_id = 95) const int L3_SHADOW_TAPS = 6;
 
 layout(location = 0) in highp vec3 vViewPos;
 layout(location = 1) in highp vec4 vPrimitiveA;  // sphere: centre, radius; cylinder: end A, radius
@@ -159,16 +169,17 @@ bool rayCylinder(highp vec3 ro, highp vec3 rd, bool farSide, out Hit hit) {
 }
 
 // The shadow maps span 2.1 bounding radii (runtime lightView: the sphere x 1.05), so a texel
-// covers about 2.1 uFrame.w SHADOW_TEXEL at the molecule, whatever the light type.
-highp float shadowTexelSize() { return 2.1 * uFrame.w * SHADOW_TEXEL; }
+// covers about 2.1 uFrame.w texel at the molecule, whatever the light type.
+highp float shadowTexelSize(highp float texel) { return 2.1 * uFrame.w * texel; }
 
 // Receiver bias in view space: the lookup moves along the normal (normal offset, growing
 // with sin of the light angle) and towards the light (depth bias, growing with its tangent:
 // the slope of the surface across one filter footprint). Both in texels of the map, scaled
 // by the filter's reach, so no texel of the surface's own depth ever passes for an occluder.
-highp vec3 shadowLookupPoint(int mode, highp vec3 p, highp vec3 n, highp vec3 l) {
-  highp float texel = shadowTexelSize();
-  highp float reach = mode == 1 ? 1.0 : SHADOW_SOFT_RADIUS + 1.0;
+highp vec3 shadowLookupPoint(int mode, highp float mapTexel, highp float radius, highp vec3 p,
+                             highp vec3 n, highp vec3 l) {
+  highp float texel = shadowTexelSize(mapTexel);
+  highp float reach = mode == 1 ? 1.0 : radius + 1.0;
   highp float cosTheta = clamp(dot(n, l), 0.05, 1.0);
   highp float sinTheta = sqrt(1.0 - cosTheta * cosTheta);
   highp float tanTheta = sinTheta / cosTheta;
@@ -186,26 +197,29 @@ mediump float selfVisibility(int mode, highp float nDotL) {
   return 0.5 + (t * sqrt(1.0 - t * t) + asin(t)) / 3.14159265;
 }
 
-mediump float shadowVisibility(int mode, highp sampler2DShadow map, highp mat4 toShadow,
-                               highp vec3 p, highp vec3 n, highp vec3 l) {
-  highp vec4 s = toShadow * vec4(shadowLookupPoint(mode, p, n, l), 1.0);
+// A slot's map and filter arrive as its spec constants (`texel` = 1 / map size, `radius` the
+// soft disc in texels, `taps`), so they fold once the slot's call is inlined.
+mediump float shadowVisibility(int mode, highp float texel, highp float radius, int taps,
+                               highp sampler2DShadow map, highp mat4 toShadow, highp vec3 p,
+                               highp vec3 n, highp vec3 l) {
+  highp vec4 s = toShadow * vec4(shadowLookupPoint(mode, texel, radius, p, n, l), 1.0);
   highp vec3 coord = s.xyz / s.w;
   mediump float visible = 0.0;
   if (mode == 1) {
     visible = texture(map, coord);  // one bilinear comparison: hardware 2x2 PCF
   } else {
-    // A fixed Vogel (golden-angle) disc of SHADOW_TAPS bilinear comparisons: even density over
+    // A fixed Vogel (golden-angle) disc of `taps` bilinear comparisons: even density over
     // the disc with no per-pixel noise; positions fold to constants once the loop unrolls.
     // A literal bound (at most 16 taps) keeps the unspecialized shader's cost bounded.
     [[unroll]] for (int i = 0; i < 16; ++i) {
-      if (i < SHADOW_TAPS) {
-        highp float r = sqrt((float(i) + 0.5) / float(SHADOW_TAPS)) * SHADOW_SOFT_RADIUS;
+      if (i < taps) {
+        highp float r = sqrt((float(i) + 0.5) / float(taps)) * radius;
         highp float a = 2.39996323 * float(i);
-        highp vec2 o = r * SHADOW_TEXEL * vec2(cos(a), sin(a));
+        highp vec2 o = r * texel * vec2(cos(a), sin(a));
         visible += texture(map, coord + vec3(o, 0.0));
       }
     }
-    visible *= 1.0 / float(SHADOW_TAPS);
+    visible *= 1.0 / float(taps);
   }
   return min(visible, selfVisibility(mode, dot(n, l)));
 }
@@ -259,7 +273,8 @@ mediump vec3 shade(mediump vec3 albedo, highp vec3 n, highp vec3 v, highp vec3 l
 
 mediump vec3 lightSlot(int source, int type, highp vec3 baked, mediump vec3 bakedColor,
                        highp vec3 movable, mediump vec3 movableColor, int shadowMode,
-                       float strength, highp sampler2DShadow map, highp mat4 toShadow,
+                       float strength, highp float shadowTexel, highp float shadowRadius,
+                       int shadowTaps, highp sampler2DShadow map, highp mat4 toShadow,
                        mediump vec3 albedo, highp vec3 p, highp vec3 n, highp vec3 v) {
   mediump vec3 lit = vec3(0.0);
   if (source == 0) return lit;  // folded away: source is a constant
@@ -270,7 +285,8 @@ mediump vec3 lightSlot(int source, int type, highp vec3 baked, mediump vec3 bake
                           : normalize(uFrame.xyz + where * uFrame.w - p);
   lit = shade(albedo, n, v, l) * color;
   if (shadowMode != 0)
-    lit *= 1.0 - strength * (1.0 - shadowVisibility(shadowMode, map, toShadow, p, n, l));
+    lit *= 1.0 - strength * (1.0 - shadowVisibility(shadowMode, shadowTexel, shadowRadius,
+                                                    shadowTaps, map, toShadow, p, n, l));
   return lit;
 }
 
@@ -296,16 +312,20 @@ void main() {
                                              : vColorA;
     mediump vec3 color = AMBIENT * albedo;
     color += lightSlot(L0_SOURCE, L0_TYPE, vec3(L0_X, L0_Y, L0_Z), vec3(L0_R, L0_G, L0_B),
-                       uLight0Position, uLight0Color, L0_SHADOW, L0_STRENGTH, uShadowMap0,
+                       uLight0Position, uLight0Color, L0_SHADOW, L0_STRENGTH, L0_SHADOW_TEXEL,
+                       L0_SHADOW_RADIUS, L0_SHADOW_TAPS, uShadowMap0,
                        uShadowMatrix0, albedo, p, n, v);
     color += lightSlot(L1_SOURCE, L1_TYPE, vec3(L1_X, L1_Y, L1_Z), vec3(L1_R, L1_G, L1_B),
-                       uLight1Position, uLight1Color, L1_SHADOW, L1_STRENGTH, uShadowMap1,
+                       uLight1Position, uLight1Color, L1_SHADOW, L1_STRENGTH, L1_SHADOW_TEXEL,
+                       L1_SHADOW_RADIUS, L1_SHADOW_TAPS, uShadowMap1,
                        uShadowMatrix1, albedo, p, n, v);
     color += lightSlot(L2_SOURCE, L2_TYPE, vec3(L2_X, L2_Y, L2_Z), vec3(L2_R, L2_G, L2_B),
-                       uLight2Position, uLight2Color, L2_SHADOW, L2_STRENGTH, uShadowMap2,
+                       uLight2Position, uLight2Color, L2_SHADOW, L2_STRENGTH, L2_SHADOW_TEXEL,
+                       L2_SHADOW_RADIUS, L2_SHADOW_TAPS, uShadowMap2,
                        uShadowMatrix2, albedo, p, n, v);
     color += lightSlot(L3_SOURCE, L3_TYPE, vec3(L3_X, L3_Y, L3_Z), vec3(L3_R, L3_G, L3_B),
-                       uLight3Position, uLight3Color, L3_SHADOW, L3_STRENGTH, uShadowMap3,
+                       uLight3Position, uLight3Color, L3_SHADOW, L3_STRENGTH, L3_SHADOW_TEXEL,
+                       L3_SHADOW_RADIUS, L3_SHADOW_TAPS, uShadowMap3,
                        uShadowMatrix3, albedo, p, n, v);
     if (SHADING == 1 && OUTLINE_BIAS > 0.0 && dot(n, v) < OUTLINE_BIAS)
       color = vec3(OUTLINE_R, OUTLINE_G, OUTLINE_B);

@@ -4,6 +4,7 @@
 
 #include "compile_test_support.h"
 #include "jcf/bundle/validate.h"
+#include "plan/surface_constants.h"
 
 namespace jcf::testing {
 namespace {
@@ -120,6 +121,77 @@ TEST(FramePlan, ShadowMapsOnlyForShadowCastingLights) {
   EXPECT_EQ(findPass(future, "shadow0.atom")->lightSlot, 0);
   auto education = compilePaperConfig("education").bundle;
   for (const auto& p : education.programs) EXPECT_EQ(countOf(p.fragmentSource, "uShadowMap"), 0u);
+}
+
+// A JCF with a basic surface and the given lights (a JSON array's elements).
+std::string withLights(const std::string& lights) {
+  return R"({"mapping": {"atom": "s", "connector": "s"}, "shaders": [{"name": "s", )"
+         R"("shader": "basic"}], "lights": [)" +
+         lights + "]}";
+}
+
+const bundle::Target* targetNamed(const bundle::Bundle& b, const std::string& name) {
+  for (const auto& t : b.targets)
+    if (t.name == name) return &t;
+  return nullptr;
+}
+
+// Each light's map is as large as its "shadow_map" says (when it says nothing, 2048 for a hard
+// shadow, 1024 for a soft one): the bundle's fixedSize is all the runtime reads to allocate it.
+TEST(FramePlan, ShadowTargetTakesItsLightsMapSize) {
+  auto b = compileText(withLights(R"({"type": "directional", "position": [1, 1, 1],
+      "shadow": "hard"}, {"type": "directional", "position": [-1, 1, 1], "shadow": "soft",
+      "shadow_map": 256}, {"type": "point", "position": [2, 2, 2], "shadow": "hard",
+      "shadow_map": 512}, {"type": "directional", "position": [0, 1, 1], "shadow": "soft"})"))
+               .bundle;
+  ASSERT_NE(targetNamed(b, "shadow0"), nullptr);
+  EXPECT_EQ(targetNamed(b, "shadow0")->fixedSize, 2048u);
+  ASSERT_NE(targetNamed(b, "shadow1"), nullptr);
+  EXPECT_EQ(targetNamed(b, "shadow1")->fixedSize, 256u);
+  ASSERT_NE(targetNamed(b, "shadow2"), nullptr);
+  EXPECT_EQ(targetNamed(b, "shadow2")->fixedSize, 512u);
+  ASSERT_NE(targetNamed(b, "shadow3"), nullptr);
+  EXPECT_EQ(targetNamed(b, "shadow3")->fixedSize, 1024u);
+  EXPECT_EQ(bundle::validateBundle(b), "");
+}
+
+// The soft filter's taps are "shadow_taps" bilinear comparisons (4 by default), unrolled into
+// the variant; a hard shadow is one.
+TEST(FramePlan, SoftShadowUnrollsItsTaps) {
+  auto lookups = [](const std::string& light) {
+    auto b = compileText(withLights(light)).bundle;
+    const bundle::Program* atom = findProgram(b, "atom.s");
+    return atom ? countOf(atom->fragmentSource, "texture(uShadowMap0") : 0u;
+  };
+  EXPECT_EQ(lookups(R"({"type": "directional", "position": [1, 1, 1], "shadow": "hard"})"), 1u);
+  EXPECT_EQ(lookups(R"({"type": "directional", "position": [1, 1, 1], "shadow": "soft"})"), 4u);
+  EXPECT_EQ(lookups(R"({"type": "directional", "position": [1, 1, 1], "shadow": "soft",
+      "shadow_taps": 3, "shadow_map": 2048})"),
+            3u);
+}
+
+// The soft disc's radius is a width at the molecule: in texels it grows with the map.
+TEST(FramePlan, SoftRadiusInTexelsFollowsTheMapSize) {
+  auto constants = [](int mapSize) {
+    LoadResult r = loadConfigText(
+        withLights(R"({"type": "directional", "position": [1, 1, 1], "shadow": "soft",
+          "shadow_map": )" +
+                   std::to_string(mapSize) + "}"),
+        "t.json");
+    EXPECT_TRUE(r.config) << formatText(r.diagnostics);
+    return plan::surfaceConstants(*r.config, "atom", r.config->shaders[0],
+                                  plan::SurfacePassMode::Colour, false);
+  };
+  auto value = [](const variants::Constants& c, const std::string& name) {
+    return std::get<float>(c.at(name));
+  };
+  auto at512 = constants(512), at2048 = constants(2048);
+  EXPECT_FLOAT_EQ(value(at512, "L0_SHADOW_TEXEL"), 1.0f / 512);
+  EXPECT_FLOAT_EQ(value(at2048, "L0_SHADOW_TEXEL"), 1.0f / 2048);
+  EXPECT_FLOAT_EQ(value(at2048, "L0_SHADOW_RADIUS"), 4 * value(at512, "L0_SHADOW_RADIUS"));
+  EXPECT_FLOAT_EQ(value(at512, "L0_SHADOW_RADIUS") * value(at512, "L0_SHADOW_TEXEL"),
+                  value(at2048, "L0_SHADOW_RADIUS") * value(at2048, "L0_SHADOW_TEXEL"));
+  EXPECT_EQ(std::get<std::int32_t>(at512.at("L0_SHADOW_TAPS")), kDefaultShadowTaps);
 }
 
 TEST(FramePlan, IdenticalVariantsAreStoredOnce) {

@@ -78,7 +78,88 @@ TEST(Defaults, OmittedKeysTakeTheDocumentedDefaults) {
   EXPECT_EQ(l.color, (Rgb8{255, 255, 255}));
   EXPECT_DOUBLE_EQ(l.intensity, 1.0);
   EXPECT_EQ(l.shadow, ShadowType::None);
+  EXPECT_FALSE(l.shadow_map);  // the default of the shadow type, below
+  EXPECT_EQ(l.shadow_taps, 4);
   EXPECT_FALSE(l.movable);
+}
+
+// A JCF whose one light is `light` (the body of a light object after its type and position).
+LoadResult withLight(const std::string& light) {
+  return loadConfigText(R"({"mapping": {"atom": "s"}, "shaders": [{"name": "s", "shader": )"
+                        R"("basic"}], "lights": [{"type": "directional", "position": [1, 1, 1], )" +
+                            light + "}]}",
+                        "t.json");
+}
+
+TEST(Validation, ShadowMapIsAPowerOfTwoUpToTheEs3TextureLimit) {
+  for (int size : {256, 512, 1024, 2048}) {
+    LoadResult r = withLight(R"("shadow": "hard", "shadow_map": )" + std::to_string(size));
+    ASSERT_TRUE(r.config) << size << formatText(r.diagnostics);
+    EXPECT_EQ(shadowMapSize(r.config->lights[0]), static_cast<std::uint32_t>(size));
+    EXPECT_EQ(r.diagnostics.items().size(), 0u) << formatText(r.diagnostics);
+  }
+  struct Bad {
+    const char* value;
+    const char* fix;
+  };
+  for (Bad bad : {Bad{"1000", "did you mean 1024? (the sizes are powers of two from 256 to 2048)"},
+                  Bad{"3000", "use 2048, the largest map every ES 3.0 device takes"},
+                  Bad{"128", "use 256, the smallest map"}, Bad{"-1", "use 256, the smallest map"},
+                  Bad{"512.0", "write 512 without the decimal point"},
+                  Bad{"\"512\"", "write the number without quotes"}}) {
+    LoadResult r = withLight(std::string(R"("shadow": "soft", "shadow_map": )") + bad.value);
+    EXPECT_FALSE(r.config) << bad.value;
+    const Diagnostic* d = findDiagnostic(r, "/lights/0/shadow_map");
+    ASSERT_NE(d, nullptr) << bad.value;
+    EXPECT_EQ(d->message.rfind("expected a shadow-map size of 256, 512, 1024 or 2048 texels per "
+                               "side, got ",
+                               0),
+              0u)
+        << d->message;
+    EXPECT_EQ(d->fix, bad.fix) << bad.value;
+  }
+}
+
+// The defaults come from the measured front (docs/accuracy.md "Shadows"): 2048 for a hard
+// shadow, 1024 and 4 taps for a soft one; an unset map follows a change of "shadow".
+TEST(Defaults, ShadowMapDefaultFollowsTheShadowType) {
+  LoadResult hard = withLight(R"("shadow": "hard")");
+  LoadResult soft = withLight(R"("shadow": "soft")");
+  ASSERT_TRUE(hard.config && soft.config);
+  EXPECT_EQ(shadowMapSize(hard.config->lights[0]), 2048u);
+  EXPECT_EQ(shadowMapSize(soft.config->lights[0]), 1024u);
+  EXPECT_EQ(soft.config->lights[0].shadow_taps, 4);
+  Light changed = soft.config->lights[0];
+  changed.shadow = ShadowType::Hard;
+  EXPECT_EQ(shadowMapSize(changed), 2048u);
+}
+
+TEST(Validation, ShadowTapsAreOneToSixteenAndOnlyForSoftShadows) {
+  LoadResult r = withLight(R"("shadow": "soft", "shadow_taps": 16)");
+  ASSERT_TRUE(r.config) << formatText(r.diagnostics);
+  EXPECT_EQ(r.config->lights[0].shadow_taps, 16);
+  for (const char* value : {"0", "17"}) {
+    LoadResult bad = withLight(std::string(R"("shadow": "soft", "shadow_taps": )") + value);
+    EXPECT_FALSE(bad.config) << value;
+    const Diagnostic* d = findDiagnostic(bad, "/lights/0/shadow_taps");
+    ASSERT_NE(d, nullptr) << value;
+    EXPECT_EQ(d->message, std::string("expected an integer in [1, 16], got ") + value);
+  }
+  // Valid but without effect: warnings that say what to change.
+  LoadResult hard = withLight(R"("shadow": "hard", "shadow_taps": 4)");
+  ASSERT_TRUE(hard.config) << formatText(hard.diagnostics);
+  const Diagnostic* taps = findDiagnostic(hard, "/lights/0/shadow_taps");
+  ASSERT_NE(taps, nullptr);
+  EXPECT_EQ(taps->severity, Severity::Warning);
+  EXPECT_EQ(taps->message,
+            "shadow_taps only applies to a soft shadow; this light's shadow is "
+            "\"hard\"");
+  LoadResult none = withLight(R"("shadow_map": 512)");
+  ASSERT_TRUE(none.config) << formatText(none.diagnostics);
+  const Diagnostic* map = findDiagnostic(none, "/lights/0/shadow_map");
+  ASSERT_NE(map, nullptr);
+  EXPECT_EQ(map->severity, Severity::Warning);
+  EXPECT_EQ(map->fix, "set \"shadow\" to \"hard\" or \"soft\", or remove \"shadow_map\"");
 }
 
 TEST(DofLayers, FlatAndNestedFormsAreTheSame) {

@@ -31,7 +31,8 @@ class Candidates {
     forEachShader([&](const std::string& shader) { dropAllKeys(shader + "/properties"); });
     dropAllKeys("/camera");
     forEachLight([&](const std::string& light) {
-      for (const char* key : {"shadow", "strength", "movable", "color", "intensity"})
+      for (const char* key :
+           {"shadow", "strength", "shadow_map", "shadow_taps", "movable", "color", "intensity"})
         dropKey(light, key);
     });
     forEachShader([&](const std::string& shader) { unnestLayers(shader + "/properties/layers"); });
