@@ -18,9 +18,11 @@ namespace {
 constexpr const char* kToon = R"("shader": "toon", "properties": {"steps": 4})";
 constexpr const char* kBasic = R"("shader": "basic", "properties": {"smoothness": 0.5})";
 
-std::string light(const char* type, const char* position, const char* shadow) {
+// `extra`: more keys of the light, e.g. R"(, "shadow_map": 512)".
+std::string light(const char* type, const char* position, const char* shadow,
+                  const char* extra = "") {
   return std::string(R"([{"type": ")") + type + R"(", "position": )" + position +
-         R"(, "shadow": ")" + shadow + R"("}])";
+         R"(, "shadow": ")" + shadow + "\"" + extra + "}]";
 }
 
 render::Scene loneSphere() {
@@ -81,15 +83,30 @@ struct RmseCase {
   const char* shadow;
   double bound;  // RMSE in 1/255 steps: the measured value with margin (docs/accuracy.md)
   bool closerThanNoShadow;  // whether the map must beat leaving the shadow out altogether
+  const char* extra = "";   // shadow_map / shadow_taps when not the defaults
 };
 
 const RmseCase kRmseCases[] = {
-    {"DirectionalHard", kBasic, "directional", "[1, 1.5, 2]", "hard", 0.8, true},
-    {"DirectionalSoft", kBasic, "directional", "[1, 1.5, 2]", "soft", 0.7, true},
+    // The defaults: a 2048 map for a hard shadow, 1024 and 4 taps for a soft one.
+    {"DirectionalHard", kBasic, "directional", "[1, 1.5, 2]", "hard", 0.95, true},
+    {"DirectionalSoft", kBasic, "directional", "[1, 1.5, 2]", "soft", 0.9, true},
     // Toon lights the back (n.l < 0): the self-shadow there is the primitive's own, exact
     // (convexity), not the map's, whose bias lets a band behind the terminator through.
-    {"PointHard", kToon, "point", "[2, 1, 2]", "hard", 0.9, true},
-    {"PointSoft", kToon, "point", "[2, 1, 2]", "soft", 1.1, true},
+    {"PointHard", kToon, "point", "[2, 1, 2]", "hard", 0.7, true},
+    {"PointSoft", kToon, "point", "[2, 1, 2]", "soft", 1.0, true},
+    // Other sizes and taps (the old 1024 / 6-tap defaults among them).
+    {"DirectionalHardMap512", kBasic, "directional", "[1, 1.5, 2]", "hard", 1.15, true,
+     R"(, "shadow_map": 512)"},
+    {"DirectionalHardMap1024", kBasic, "directional", "[1, 1.5, 2]", "hard", 0.8, true,
+     R"(, "shadow_map": 1024)"},
+    {"PointHardMap1024", kToon, "point", "[2, 1, 2]", "hard", 0.9, true, R"(, "shadow_map": 1024)"},
+    {"DirectionalSoftTaps6", kBasic, "directional", "[1, 1.5, 2]", "soft", 0.7, true,
+     R"(, "shadow_taps": 6)"},
+    {"PointSoftTaps6", kToon, "point", "[2, 1, 2]", "soft", 1.1, true, R"(, "shadow_taps": 6)"},
+    {"PointSoftMap2048Taps12", kToon, "point", "[2, 1, 2]", "soft", 1.1, true,
+     R"(, "shadow_map": 2048, "shadow_taps": 12)"},
+    {"DirectionalSoftMap256Taps2", kBasic, "directional", "[1, 1.5, 2]", "soft", 1.35, true,
+     R"(, "shadow_map": 256, "shadow_taps": 2)"},
 };
 
 class ShadowRmse : public gles::test::WithGlesContext<::testing::TestWithParam<RmseCase>> {};
@@ -97,8 +114,8 @@ class ShadowRmse : public gles::test::WithGlesContext<::testing::TestWithParam<R
 TEST_P(ShadowRmse, WithinTheBoundOfRayTracedShadows) {
   const RmseCase& c = GetParam();
   render::Scene scene = smallScene(true);
-  GpuFrame frame = renderJcf(oneShaderJcf(c.shader, light(c.type, c.position, c.shadow), false),
-                             scene, 192, 160);
+  GpuFrame frame = renderJcf(
+      oneShaderJcf(c.shader, light(c.type, c.position, c.shadow, c.extra), false), scene, 192, 160);
   ASSERT_EQ(frame.error, "");
   std::string error;
   ShadowComparison r = compareShadows(frame, scene, error);
