@@ -12,8 +12,11 @@ add_executable(quality_bench
   quality/config_variants.cpp
   quality/static_cost.cpp
   quality/frame_timing.cpp
-  quality/quality_report.cpp)
-target_link_libraries(quality_bench PRIVATE jcf_reference_post jcf_pipeline jcf_budget
+  quality/quality_report.cpp
+  quality/shadow_error.cpp
+  quality/shadow_sweep.cpp)
+target_link_libraries(quality_bench PRIVATE jcf_reference_post jcf_reference_jcf jcf_pipeline
+                                            jcf_budget
                                             jcf_molecule jcf_scene jcf_gles
                                             nlohmann_json::nlohmann_json)
 target_compile_definitions(quality_bench PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

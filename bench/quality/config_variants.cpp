@@ -53,4 +53,14 @@ nlohmann::json perspective(nlohmann::json style) {
   return style;
 }
 
+nlohmann::json withShadow(nlohmann::json style, const std::string& mode, int mapSize, int taps) {
+  nlohmann::json& light = style["lights"][0];
+  light["position"] = {1, 1.5, 2};
+  light["shadow"] = mode;
+  light["strength"] = 1;
+  light["shadow_map"] = mapSize;
+  if (mode == "soft") light["shadow_taps"] = taps;
+  return style;
+}
+
 }  // namespace jcf::quality

@@ -19,5 +19,9 @@ nlohmann::json dofEffect(const std::array<double, 4>& layers, double sigma,
 nlohmann::json overLit(nlohmann::json style);
 // Scientific under a 35 degree perspective camera (a thin lens needs one).
 nlohmann::json perspective(nlohmann::json style);
+// `style` with its first light moved to [1, 1.5, 2] (a light from the viewer throws shadows
+// the camera cannot see) casting a `mode` ("hard" / "soft") shadow of strength 1 from a
+// `mapSize` map, with `taps` for a soft one.
+nlohmann::json withShadow(nlohmann::json style, const std::string& mode, int mapSize, int taps);
 
 }  // namespace jcf::quality

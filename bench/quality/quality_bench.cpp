@@ -2,10 +2,11 @@
 // (docs/accuracy.md, "Run time against error"). For each sweep point it measures the GPU
 // time on llvmpipe as a ratio to the Scientific style (interleaved frames, medians), prices the
 // variant with the budget model on the mid-range profile, and holds the image against its
-// reference (reference/: ray-traced AO, the thin-lens accumulation buffer, analytic spheres).
-// Writes bench/results/quality_{ssao,dof,impostor}.json, quality_*.png and quality.md.
+// reference (reference/: ray-traced AO, the thin-lens accumulation buffer, analytic spheres,
+// shadow rays). Writes bench/results/quality_{ssao,dof,impostor,shadow}.json, quality_*.png
+// and quality.md.
 //
-//   build/bin/quality_bench [--out DIR] [--frames N] [--quick]
+//   build/bin/quality_bench [--out DIR] [--frames N] [--quick] [--only EFFECT]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +26,7 @@
 #include "jcf/render/readback.h"
 #include "jcf/scene/molecule_scene.h"
 #include "quality_report.h"
+#include "shadow_sweep.h"
 #include "static_cost.h"
 
 namespace jcf::quality {
@@ -40,6 +42,8 @@ struct Options {
   std::string out = std::string(JCF_SOURCE_DIR) + "/bench/results";
   int frames = 9;
   bool quick = false;
+  std::string only;  // one of ssao, dof, impostor, shadow: run that section alone
+  bool runs(const char* section) const { return only.empty() || only == section; }
 };
 
 struct Bench {
@@ -269,8 +273,12 @@ Options parse(int argc, char** argv) {
       o.frames = std::max(1, std::atoi(argv[++i]));
     else if (a == "--quick")
       o.quick = true;
+    else if (a == "--only" && i + 1 < argc)
+      o.only = argv[++i];
     else
-      throw std::runtime_error("usage: quality_bench [--out DIR] [--frames N] [--quick]");
+      throw std::runtime_error(
+          "usage: quality_bench [--out DIR] [--frames N] [--quick] "
+          "[--only ssao|dof|impostor|shadow]");
   }
   return o;
 }
@@ -299,11 +307,25 @@ int run(int argc, char** argv) {
   bench.scientificBundle = compileJcf(Bench::text(bench.scientific), "scientific.json").bundle;
   bench.baseline = bench.rendererOf(bench.scientificBundle, kTimeSize);
 
-  bench.ssao();
-  bench.dof();
-  bench.impostors();
+  if (bench.options.runs("ssao")) bench.ssao();
+  if (bench.options.runs("dof")) bench.dof();
+  if (bench.options.runs("impostor")) bench.impostors();
+  ShadowSweep shadows;
+  if (bench.options.runs("shadow")) {
+    ShadowSweepInput in;
+    in.molecule = &bench.scene;
+    in.profile = &bench.profile;
+    in.scientific = bench.scientific;
+    in.baseline = bench.baseline.get();
+    in.frames = bench.options.frames;
+    in.errorSize = kErrorSize;
+    in.timeSize = kTimeSize;
+    in.quick = bench.options.quick;
+    shadows = shadowSweep(in);
+    bench.points.insert(bench.points.end(), shadows.points.begin(), shadows.points.end());
+  }
   auto& points = bench.points;
-  for (const char* effect : {"ssao", "dof", "impostor"}) markFront(points, effect);
+  for (const char* effect : {"ssao", "dof", "impostor", "shadow"}) markFront(points, effect);
   // RMSE differences below kNoise are within the run-to-run spread of the estimates.
   constexpr double kNoise = 0.002;
   int ssaoDefault = chooseDefault(points, "ssao", kNoise, [](const QualityPoint&) { return true; });
@@ -312,6 +334,12 @@ int run(int argc, char** argv) {
   int dofDefault = chooseDefault(points, "dof", kNoise, [](const QualityPoint& p) {
     return p.layers.rfind("paper", 0) == 0 && p.sigma == 4;
   });
+  // Shadows: RMSE in 1/255 steps; a hard and a soft pick (the JCF's defaults per mode).
+  constexpr double kShadowNoise = 0.02;
+  int hardDefault = chooseDefault(points, "shadow", kShadowNoise,
+                                  [](const QualityPoint& p) { return p.shadow == "hard"; });
+  int softDefault = chooseDefault(points, "shadow", kShadowNoise,
+                                  [](const QualityPoint& p) { return p.shadow == "soft"; });
   const std::string& out = bench.options.out;
   std::string about = "molecule " + std::string(kMolecule) + " (" +
                       std::to_string(bench.scene.atoms.size()) + " atoms, " +
@@ -319,21 +347,41 @@ int run(int argc, char** argv) {
                       std::to_string(kErrorSize) + "^2, times at " + std::to_string(kTimeSize) +
                       "^2, " + std::to_string(bench.options.frames) +
                       " interleaved frames per point; budget profile mid-range";
-  writeJson(
-      out + "/quality_ssao.json", points, "ssao",
-      about + "; SSAO radius 1 A against " + std::to_string(kAoRays) + " cosine-weighted rays");
-  writeJson(out + "/quality_dof.json", points, "dof",
-            about + "; five-layer DoF against a " + std::to_string(kLensSamples) +
-                "-sample accumulation-buffer thin lens");
-  writeJson(out + "/quality_impostor.json", points, "impostor",
-            about + "; impostor normals (degrees) against the analytic surfaces");
+  const Options& o = bench.options;
+  if (o.runs("ssao"))
+    writeJson(
+        out + "/quality_ssao.json", points, "ssao",
+        about + "; SSAO radius 1 A against " + std::to_string(kAoRays) + " cosine-weighted rays");
+  if (o.runs("dof"))
+    writeJson(out + "/quality_dof.json", points, "dof",
+              about + "; five-layer DoF against a " + std::to_string(kLensSamples) +
+                  "-sample accumulation-buffer thin lens");
+  if (o.runs("impostor"))
+    writeJson(out + "/quality_impostor.json", points, "impostor",
+              about + "; impostor normals (degrees) against the analytic surfaces");
+  if (o.runs("shadow"))
+    writeJson(out + "/quality_shadow.json", points, "shadow",
+              about +
+                  "; Scientific's key light moved to [1, 1.5, 2] casting the shadow, "
+                  "against shadow rays (soft: 16 x 16 over a 0.05 rad disc), RMSE in "
+                  "1/255 steps; second error: the accuracy tests' small scene at 192 x 160");
   std::string plotSsao =
-      writePlot(out, points, "ssao",
-                "SSAO: error against run time (labels: samples; Bn: blur size at 16 samples)",
-                "RMSE of applied occlusion vs ray-traced AO");
-  std::string plotDof =
-      writePlot(out, points, "dof", "Five-layer DoF: error against run time (labels: sigma px)",
-                "RMSE of colour vs thin-lens accumulation");
+      o.runs("ssao")
+          ? writePlot(out, points, "ssao",
+                      "SSAO: error against run time (labels: samples; Bn: blur size at 16 samples)",
+                      "RMSE of applied occlusion vs ray-traced AO")
+          : "";
+  std::string plotDof = o.runs("dof")
+                            ? writePlot(out, points, "dof",
+                                        "Five-layer DoF: error against run time (labels: sigma px)",
+                                        "RMSE of colour vs thin-lens accumulation")
+                            : "";
+  std::string plotShadow =
+      o.runs("shadow")
+          ? writePlot(out, points, "shadow",
+                      "Shadow maps: error against run time (labels: soft taps; hard: map size)",
+                      "RMSE (1/255) vs shadow rays, 3al1")
+          : "";
   double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
 
@@ -348,49 +396,60 @@ int run(int argc, char** argv) {
         "the budget "
         "model (`compiler/budget`) on `configs/budgets/mid-range.json`. Whole run: "
      << fmt(seconds, 0) << " s.\n\n";
-  md << "## Ambient occlusion\n\n![SSAO](quality_ssao.png)\n\n"
-     << plotSsao << "\n\n"
-     << "No SSAO at all (occlusion 0) scores RMSE " << fmt(bench.noAoError.rmse, 4)
-     << " on the same pixels.\n\n"
-     << markdownTable(points, "ssao") << "\n";
-  if (ssaoDefault >= 0) {
-    const auto& p = points[static_cast<std::size_t>(ssaoDefault)];
-    md << "**Pick for mid-range: " << p.label << "**: of the points whose whole frame "
-       << "(Scientific + SSAO) passes every mid-range limit, the statically cheapest within "
-       << fmt(kNoise, 3) << " RMSE of the least error"
-       << (p.onFront ? " (it is on the measured front)" : "") << ".\n\n";
-    // What the JCF ships when a config sets nothing (docs/jcf.md), against the pick.
-    for (const auto& shipped : points)
-      if (shipped.effect == "ssao" && shipped.label == "16 samples, blur 4, full")
-        md << "**Shipped default: " << shipped.label << "** (the paper's 16 samples and 4 x 4 "
-           << "blur): RMSE " << fmt(shipped.error.rmse, 4) << ", "
-           << fmt(shipped.effectCyclesPerPixel, 1) << " cycles/px, time x"
-           << fmt(shipped.timeRatio, 2) << ", against the pick's " << fmt(p.error.rmse, 4) << ", "
-           << fmt(p.effectCyclesPerPixel, 1) << " cycles/px, x" << fmt(p.timeRatio, 2)
-           << ". Why it stays: docs/accuracy.md, \"Chosen defaults\".\n\n";
-  } else {
-    md << "**No SSAO point fits the mid-range budget.**\n\n";
+  if (o.runs("ssao")) {
+    md << "## Ambient occlusion\n\n![SSAO](quality_ssao.png)\n\n"
+       << plotSsao << "\n\n"
+       << "No SSAO at all (occlusion 0) scores RMSE " << fmt(bench.noAoError.rmse, 4)
+       << " on the same pixels.\n\n"
+       << markdownTable(points, "ssao") << "\n";
+    if (ssaoDefault >= 0) {
+      const auto& p = points[static_cast<std::size_t>(ssaoDefault)];
+      md << "**Pick for mid-range: " << p.label << "**: of the points whose whole frame "
+         << "(Scientific + SSAO) passes every mid-range limit, the statically cheapest within "
+         << fmt(kNoise, 3) << " RMSE of the least error"
+         << (p.onFront ? " (it is on the measured front)" : "") << ".\n\n";
+      // What the JCF ships when a config sets nothing (docs/jcf.md), against the pick.
+      for (const auto& shipped : points)
+        if (shipped.effect == "ssao" && shipped.label == "16 samples, blur 4, full")
+          md << "**Shipped default: " << shipped.label << "** (the paper's 16 samples and 4 x 4 "
+             << "blur): RMSE " << fmt(shipped.error.rmse, 4) << ", "
+             << fmt(shipped.effectCyclesPerPixel, 1) << " cycles/px, time x"
+             << fmt(shipped.timeRatio, 2) << ", against the pick's " << fmt(p.error.rmse, 4) << ", "
+             << fmt(p.effectCyclesPerPixel, 1) << " cycles/px, x" << fmt(p.timeRatio, 2)
+             << ". Why it stays: docs/accuracy.md, \"Chosen defaults\".\n\n";
+    } else {
+      md << "**No SSAO point fits the mid-range budget.**\n\n";
+    }
   }
-  md << "## Depth of field\n\n![DoF](quality_dof.png)\n\n" << plotDof << "\n\n";
-  for (const auto& line : bench.noDofErrors) md << "- " << line << "\n";
-  md << "\n" << markdownTable(points, "dof") << "\n";
-  if (dofDefault >= 0) {
-    const auto& p = points[static_cast<std::size_t>(dofDefault)];
-    md << "**Pick and shipped default for the layer resolution: " << p.resolution << "** ("
-       << p.label
-       << "): at the paper's layers and the default sigma 4, the statically cheapest point within "
-       << fmt(kNoise, 3) << " RMSE of the least error that passes every mid-range limit"
-       << (p.onFront ? " (on the measured front)" : "") << ".\n\n";
+  if (o.runs("dof")) {
+    md << "## Depth of field\n\n![DoF](quality_dof.png)\n\n" << plotDof << "\n\n";
+    for (const auto& line : bench.noDofErrors) md << "- " << line << "\n";
+    md << "\n" << markdownTable(points, "dof") << "\n";
+    if (dofDefault >= 0) {
+      const auto& p = points[static_cast<std::size_t>(dofDefault)];
+      md << "**Pick and shipped default for the layer resolution: " << p.resolution << "** ("
+         << p.label
+         << "): at the paper's layers and the default sigma 4, the statically cheapest point "
+            "within "
+         << fmt(kNoise, 3) << " RMSE of the least error that passes every mid-range limit"
+         << (p.onFront ? " (on the measured front)" : "") << ".\n\n";
+    }
   }
-  md << "## Impostors against exact spheres and cylinders\n\n"
-     << "Error = angle between the impostor's normal (read back from `scene.normal`, RGBA8) "
-        "and the analytic normal, degrees, on pixels both cover; tolerance "
-     << fmt(kNormalToleranceDegrees, 0) << " deg.\n\n";
-  for (const auto& line : bench.silhouette) md << "- " << line << "\n";
-  md << "\n" << markdownTable(points, "impostor") << "\n";
-  std::ofstream(out + "/quality.md") << md.str();
-  std::printf("quality_bench: %zu points in %.0f s, summary %s/quality.md\n", points.size(),
-              seconds, out.c_str());
+  if (o.runs("impostor")) {
+    md << "## Impostors against exact spheres and cylinders\n\n"
+       << "Error = angle between the impostor's normal (read back from `scene.normal`, RGBA8) "
+          "and the analytic normal, degrees, on pixels both cover; tolerance "
+       << fmt(kNormalToleranceDegrees, 0) << " deg.\n\n";
+    for (const auto& line : bench.silhouette) md << "- " << line << "\n";
+    md << "\n" << markdownTable(points, "impostor") << "\n";
+  }
+  if (o.runs("shadow"))
+    md << shadowSection(points, shadows, hardDefault, softDefault, kShadowNoise, plotShadow);
+  // --only writes its section beside the whole run's summary, never over it.
+  std::string summary = out + (o.only.empty() ? "/quality.md" : "/quality_" + o.only + ".md");
+  std::ofstream(summary) << md.str();
+  std::printf("quality_bench: %zu points in %.0f s, summary %s\n", points.size(), seconds,
+              summary.c_str());
   return 0;
 }
 

@@ -85,6 +85,16 @@ void writeJson(const std::string& path, const std::vector<QualityPoint>& points,
     } else if (effect == "dof") {
       j["sigma"] = p.sigma;
       j["layers"] = p.layers;
+    } else if (effect == "shadow") {
+      j["shadow"] = p.shadow;
+      j["shadow_map"] = p.mapSize;
+      if (p.shadow == "soft") j["shadow_taps"] = p.taps;
+      j["static_cost"]["frame_texture_samples_per_pixel"] = p.frameSamplesPerPixel;
+      j["error"]["unit"] = "1/255 display steps, every channel of every pixel";
+      j["test_scene_error"] = {{"rmse", p.secondError.rmse},
+                               {"max", p.secondError.maxError},
+                               {"share_over_tolerance", p.secondError.shareOver},
+                               {"pixels", p.secondError.pixels}};
     }
     out["points"].push_back(j);
   }
@@ -101,7 +111,8 @@ std::string writePlot(const std::string& dir, const std::vector<QualityPoint>& p
     if (p.effect != effect) continue;
     series[p.series] +=
         fixed(p.timeRatio, 4) + " " + fixed(p.error.rmse, 5) + " \"" +
-        (p.effect != "ssao"                                 ? fixed(p.sigma, 0)
+        (!p.tag.empty()                                     ? p.tag
+         : p.effect != "ssao"                               ? fixed(p.sigma, 0)
          : p.series.find("blur 2/6/8") != std::string::npos ? "B" + std::to_string(p.blur)
                                                             : std::to_string(p.samples)) +
         "\"\n";
@@ -150,6 +161,7 @@ std::string writePlot(const std::string& dir, const std::vector<QualityPoint>& p
 }
 
 std::string markdownTable(const std::vector<QualityPoint>& points, const std::string& effect) {
+  if (effect == "shadow") return shadowTable(points);
   std::ostringstream md;
   md << "| point | time ratio | effect cycles/px | frame cycles/px | fits mid-range | RMSE | max | "
         "share > tol | front |\n|---|---|---|---|---|---|---|---|---|\n";
@@ -160,6 +172,24 @@ std::string markdownTable(const std::vector<QualityPoint>& points, const std::st
        << fixed(p.frameCyclesPerPixel, 1) << " | " << (p.fitsBudget ? "yes" : "no: " + p.overLimits)
        << " | " << fixed(p.error.rmse, 4) << " | " << fixed(p.error.maxError, 3) << " | "
        << fixed(p.error.shareOver, 3) << " | " << (p.onFront ? "yes" : "") << " |\n";
+  }
+  return md.str();
+}
+
+std::string shadowTable(const std::vector<QualityPoint>& points) {
+  std::ostringstream md;
+  md << "| point | time ratio | shadow cycles/px | frame cycles/px | frame texture samples/px | "
+        "fits mid-range | RMSE molecule | max | share > tol | RMSE test scene | max | front |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& p : points) {
+    if (p.effect != "shadow") continue;
+    md << "| " << (p.chosen ? "**" + p.label + "** (pick)" : p.label) << " | "
+       << fixed(p.timeRatio, 2) << " | " << fixed(p.effectCyclesPerPixel, 2) << " | "
+       << fixed(p.frameCyclesPerPixel, 1) << " | " << fixed(p.frameSamplesPerPixel, 1) << " | "
+       << (p.fitsBudget ? "yes" : "no: " + p.overLimits) << " | " << fixed(p.error.rmse, 3) << " | "
+       << fixed(p.error.maxError, 0) << " | " << fixed(p.error.shareOver, 4) << " | "
+       << fixed(p.secondError.rmse, 3) << " | " << fixed(p.secondError.maxError, 0) << " | "
+       << (p.onFront ? "yes" : "") << " |\n";
   }
   return md.str();
 }

@@ -27,5 +27,7 @@ std::string writePlot(const std::string& dir, const std::vector<QualityPoint>& p
                       const std::string& errorLabel);
 // A Markdown table of `effect`'s points.
 std::string markdownTable(const std::vector<QualityPoint>& points, const std::string& effect);
+// The shadow points' table: texture samples and the second scene's error as well.
+std::string shadowTable(const std::vector<QualityPoint>& points);
 
 }  // namespace jcf::quality

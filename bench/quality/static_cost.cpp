@@ -44,6 +44,7 @@ StaticCost staticCost(const pipeline::CompileOutput& compiled, const std::string
       out.programCycles = std::max(out.programCycles, row.programCycles);
     }
   out.frameCyclesPerPixel = frame.cyclesPerPixel;
+  out.frameSamplesPerPixel = frame.samplesPerPixel;
   for (const auto& limit : budget::checkFrame("frame", frame, profile).exceeded())
     over.push_back(limit);
   out.fits = over.empty();

@@ -11,8 +11,9 @@ namespace jcf::quality {
 struct StaticCost {
   double effectCyclesPerPixel = 0;  // passes whose program belongs to `effectPrefix`
   double frameCyclesPerPixel = 0;
-  double programCycles = 0;  // the effect's dearest program, fragment longest path
-  bool fits = false;         // every program and frame limit of the profile passes
+  double programCycles = 0;         // the effect's dearest program, fragment longest path
+  double frameSamplesPerPixel = 0;  // texture samples per output pixel, the whole frame
+  bool fits = false;                // every program and frame limit of the profile passes
   std::string overLimits;
 };
 
