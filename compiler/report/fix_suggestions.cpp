@@ -62,10 +62,19 @@ std::vector<Candidate> candidateFixes(const Config& config, const std::string& s
                [](ShaderProperties& q) { std::get<ToonProperties>(q).outline_bias = 0.0; });
     }
   }
-  // Lights cost every surface program: soften shadows first, then drop them.
+  // Lights cost every surface program: fewer soft taps (back to the measured default), harden
+  // shadows, then drop them.
   for (std::size_t i = 0; i < config.lights.size(); ++i) {
     const Light& l = config.lights[i];
     std::string pointer = "/lights/" + std::to_string(i) + "/shadow";
+    if (l.shadow == ShadowType::Soft && l.shadow_taps > kDefaultShadowTaps) {
+      Config c = config;
+      c.lights[i].shadow_taps = kDefaultShadowTaps;
+      out.push_back({"light " + std::to_string(i) + " shadow_taps " +
+                         std::to_string(l.shadow_taps) + " -> " +
+                         std::to_string(kDefaultShadowTaps),
+                     pointer + "_taps", std::move(c)});
+    }
     if (l.shadow == ShadowType::Soft) {
       Config c = config;
       c.lights[i].shadow = ShadowType::Hard;

@@ -151,6 +151,33 @@ TEST(BudgetHeavy, SsaoWith256SamplesAndFourSoftShadowsExceedsLowEnd) {
   std::printf("heavy exceeds low-end: %s\n", ::testing::PrintToString(over).c_str());
 }
 
+// The shadow's knobs are priced: each soft tap is one texture sample per shaded fragment, and
+// the map pass costs its shadow_map^2 fragments (docs/budget.md "Shadow").
+TEST(BudgetShadow, TapsAreTextureSamplesAndTheMapPassItsSize) {
+  auto frameOf = [](int mapSize, int taps) {
+    const std::string text =
+        R"({"mapping": {"atom": "s", "connector": "s"}, "shaders": [{"name": "s",
+        "shader": "basic"}], "lights": [{"type": "directional", "position": [1, 1, 1],
+        "shadow": "soft", "shadow_map": )" +
+        std::to_string(mapSize) + R"(, "shadow_taps": )" + std::to_string(taps) + "}]}";
+    const auto out = compileText(text, "shadow.json");
+    return frameCost(out.bundle, costAll(out), profileNamed("mid-range"));
+  };
+  const Profile mid = profileNamed("mid-range");
+  const FrameCost few = frameOf(512, 2), many = frameOf(2048, 10);
+  // Two surface passes (atoms, connectors) at the profile's overdraw: 8 taps more each.
+  EXPECT_DOUBLE_EQ(many.samplesPerPixel - few.samplesPerPixel, 8 * 2 * mid.frame.surfaceOverdraw);
+  const double outputPixels =
+      static_cast<double>(mid.frame.referenceWidth) * mid.frame.referenceHeight;
+  for (const auto& [frame, size] : {std::pair{&few, 512.0}, std::pair{&many, 2048.0}})
+    for (const auto& row : frame->rows)
+      if (row.kind == bundle::PassKind::Shadow) {
+        EXPECT_DOUBLE_EQ(row.scale, size * size / outputPixels * mid.frame.surfaceOverdraw)
+            << row.pass;
+      }
+  EXPECT_GT(many.cyclesPerPixel, few.cyclesPerPixel);
+}
+
 TEST(BudgetProfiles, AllProfilesLoad) {
   for (const char* n : {"low-end", "mid-range", "es3-minimum"}) {
     const Profile p = profileNamed(n);
