@@ -325,7 +325,10 @@ int run(int argc, char** argv) {
     bench.points.insert(bench.points.end(), shadows.points.begin(), shadows.points.end());
   }
   auto& points = bench.points;
-  for (const char* effect : {"ssao", "dof", "impostor", "shadow"}) markFront(points, effect);
+  for (const char* effect : {"ssao", "dof", "impostor"}) markFront(points, effect);
+  // A hard and a soft shadow are held against different references (a point and a disc light).
+  markFront(points, "shadow",
+            [](const QualityPoint& a, const QualityPoint& b) { return a.shadow == b.shadow; });
   // RMSE differences below kNoise are within the run-to-run spread of the estimates.
   constexpr double kNoise = 0.002;
   int ssaoDefault = chooseDefault(points, "ssao", kNoise, [](const QualityPoint&) { return true; });
@@ -334,8 +337,10 @@ int run(int argc, char** argv) {
   int dofDefault = chooseDefault(points, "dof", kNoise, [](const QualityPoint& p) {
     return p.layers.rfind("paper", 0) == 0 && p.sigma == 4;
   });
-  // Shadows: RMSE in 1/255 steps; a hard and a soft pick (the JCF's defaults per mode).
-  constexpr double kShadowNoise = 0.02;
+  // Shadows: RMSE in 1/255 steps; a hard and a soft pick (the JCF's defaults per mode). The
+  // noise is how much the error wiggles between neighbouring soft tap counts (the fixed Vogel
+  // pattern against the scene, up to 0.15 steps in the sweep): no reason to pay more.
+  constexpr double kShadowNoise = 0.15;
   int hardDefault = chooseDefault(points, "shadow", kShadowNoise,
                                   [](const QualityPoint& p) { return p.shadow == "hard"; });
   int softDefault = chooseDefault(points, "shadow", kShadowNoise,

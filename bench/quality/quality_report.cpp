@@ -19,12 +19,13 @@ std::string fixed(double v, int digits) {
 
 }  // namespace
 
-void markFront(std::vector<QualityPoint>& points, const std::string& effect) {
+void markFront(std::vector<QualityPoint>& points, const std::string& effect,
+               const std::function<bool(const QualityPoint&, const QualityPoint&)>& comparable) {
   for (auto& p : points) {
     if (p.effect != effect) continue;
     p.onFront = true;
     for (const auto& q : points) {
-      if (q.effect != effect || &q == &p) continue;
+      if (q.effect != effect || &q == &p || !comparable(p, q)) continue;
       bool noWorse = q.timeRatio <= p.timeRatio && q.error.rmse <= p.error.rmse;
       bool better = q.timeRatio < p.timeRatio || q.error.rmse < p.error.rmse;
       if (noWorse && better) {
@@ -118,8 +119,9 @@ std::string writePlot(const std::string& dir, const std::vector<QualityPoint>& p
         "\"\n";
     if (p.onFront) front.push_back(&p);
   }
+  // One step line per front (shadows: one per type); a single blank line breaks a gnuplot line.
   std::sort(front.begin(), front.end(), [](const QualityPoint* a, const QualityPoint* b) {
-    return a->timeRatio < b->timeRatio;
+    return a->shadow != b->shadow ? a->shadow < b->shadow : a->timeRatio < b->timeRatio;
   });
   std::ofstream dat(base + ".dat");
   std::vector<std::string> names;
@@ -128,8 +130,10 @@ std::string writePlot(const std::string& dir, const std::vector<QualityPoint>& p
     names.push_back(name);
   }
   dat << "# front\n";
-  for (const auto* p : front)
-    dat << fixed(p->timeRatio, 4) << " " << fixed(p->error.rmse, 5) << "\n";
+  for (std::size_t i = 0; i < front.size(); ++i) {
+    if (i > 0 && front[i]->shadow != front[i - 1]->shadow) dat << "\n";
+    dat << fixed(front[i]->timeRatio, 4) << " " << fixed(front[i]->error.rmse, 5) << "\n";
+  }
   dat << "\n\n# chosen\n";
   for (const auto& p : points)
     if (p.effect == effect && p.chosen)

@@ -10,8 +10,12 @@
 
 namespace jcf::quality {
 
-// Marks the points of `effect` that no other point of it beats in both time ratio and RMSE.
-void markFront(std::vector<QualityPoint>& points, const std::string& effect);
+// Marks the points of `effect` that no other point of it beats in both time ratio and RMSE;
+// `comparable` limits the rivals (points held against different references).
+void markFront(
+    std::vector<QualityPoint>& points, const std::string& effect,
+    const std::function<bool(const QualityPoint&, const QualityPoint&)>& comparable =
+        [](const QualityPoint&, const QualityPoint&) { return true; });
 // The default among the points of `effect` that `eligible` admits and that fit the budget: the
 // statically cheapest point whose RMSE is within `noise` of the least RMSE that fits (RMSE
 // differences below the noise are not a reason to pay more). Marks it; -1 when none fits.

@@ -164,7 +164,9 @@ std::string shadowSection(const std::vector<QualityPoint>& points, const ShadowS
         "filter stands for), on the molecule (the plot, the front, the picks) and on the "
         "accuracy tests' small scene (`tests/accuracy/shadow_test.cpp`, 192 x 160). "
         "Shadow cycles/px = the frame's budget cycles over plain Scientific's (the map pass "
-        "at its size plus the lookups in the surface passes).\n\n";
+        "at its size plus the lookups in the surface passes). The front is per shadow type "
+        "(each has its own reference); the time ratio is taken at 384 x 384, where a 2048 map "
+        "has 28 times the frame's pixels (at the budget's 1920 x 1080, twice).\n\n";
   for (const auto& n : sweep.notes) md << "- " << n << "\n";
   md << "\n" << shadowTable(points) << "\n";
   for (auto [pick, mode] : {std::pair{hardPick, "hard"}, std::pair{softPick, "soft"}}) {
