@@ -19,12 +19,13 @@ std::string fixed(double v, int digits) {
 
 }  // namespace
 
-void markFront(std::vector<QualityPoint>& points, const std::string& effect) {
+void markFront(std::vector<QualityPoint>& points, const std::string& effect,
+               const std::function<bool(const QualityPoint&, const QualityPoint&)>& comparable) {
   for (auto& p : points) {
     if (p.effect != effect) continue;
     p.onFront = true;
     for (const auto& q : points) {
-      if (q.effect != effect || &q == &p) continue;
+      if (q.effect != effect || &q == &p || !comparable(p, q)) continue;
       bool noWorse = q.timeRatio <= p.timeRatio && q.error.rmse <= p.error.rmse;
       bool better = q.timeRatio < p.timeRatio || q.error.rmse < p.error.rmse;
       if (noWorse && better) {
@@ -90,6 +91,16 @@ void writeJson(const std::string& path, const std::vector<QualityPoint>& points,
                                      {"max", p.bandError.maxError},
                                      {"share_over_tolerance", p.bandError.shareOver},
                                      {"pixels", p.bandError.pixels}};
+    } else if (effect == "shadow") {
+      j["shadow"] = p.shadow;
+      j["shadow_map"] = p.mapSize;
+      if (p.shadow == "soft") j["shadow_taps"] = p.taps;
+      j["static_cost"]["frame_texture_samples_per_pixel"] = p.frameSamplesPerPixel;
+      j["error"]["unit"] = "1/255 display steps, every channel of every pixel";
+      j["test_scene_error"] = {{"rmse", p.secondError.rmse},
+                               {"max", p.secondError.maxError},
+                               {"share_over_tolerance", p.secondError.shareOver},
+                               {"pixels", p.secondError.pixels}};
     }
     out["points"].push_back(j);
   }
@@ -106,14 +117,16 @@ std::string writePlot(const std::string& dir, const std::vector<QualityPoint>& p
     if (p.effect != effect) continue;
     series[p.series] +=
         fixed(p.timeRatio, 4) + " " + fixed(p.error.rmse, 5) + " \"" +
-        (p.effect != "ssao"                                 ? fixed(p.sigma, 0)
+        (!p.tag.empty()                                     ? p.tag
+         : p.effect != "ssao"                               ? fixed(p.sigma, 0)
          : p.series.find("blur 2/6/8") != std::string::npos ? "B" + std::to_string(p.blur)
                                                             : std::to_string(p.samples)) +
         "\"\n";
     if (p.onFront) front.push_back(&p);
   }
+  // One step line per front (shadows: one per type); a single blank line breaks a gnuplot line.
   std::sort(front.begin(), front.end(), [](const QualityPoint* a, const QualityPoint* b) {
-    return a->timeRatio < b->timeRatio;
+    return a->shadow != b->shadow ? a->shadow < b->shadow : a->timeRatio < b->timeRatio;
   });
   std::ofstream dat(base + ".dat");
   std::vector<std::string> names;
@@ -122,8 +135,10 @@ std::string writePlot(const std::string& dir, const std::vector<QualityPoint>& p
     names.push_back(name);
   }
   dat << "# front\n";
-  for (const auto* p : front)
-    dat << fixed(p->timeRatio, 4) << " " << fixed(p->error.rmse, 5) << "\n";
+  for (std::size_t i = 0; i < front.size(); ++i) {
+    if (i > 0 && front[i]->shadow != front[i - 1]->shadow) dat << "\n";
+    dat << fixed(front[i]->timeRatio, 4) << " " << fixed(front[i]->error.rmse, 5) << "\n";
+  }
   dat << "\n\n# chosen\n";
   for (const auto& p : points)
     if (p.effect == effect && p.chosen)
@@ -155,6 +170,7 @@ std::string writePlot(const std::string& dir, const std::vector<QualityPoint>& p
 }
 
 std::string markdownTable(const std::vector<QualityPoint>& points, const std::string& effect) {
+  if (effect == "shadow") return shadowTable(points);
   std::ostringstream md;
   // DoF adds the near silhouette band's RMSE (blank for layers without a near layer).
   bool band = effect == "dof";
@@ -170,6 +186,24 @@ std::string markdownTable(const std::vector<QualityPoint>& points, const std::st
        << " | " << fixed(p.error.rmse, 4) << " | " << fixed(p.error.maxError, 3) << " | "
        << fixed(p.error.shareOver, 3) << " | "
        << (band ? (p.hasBand ? fixed(p.bandError.rmse, 4) : std::string()) + " | " : "")
+       << (p.onFront ? "yes" : "") << " |\n";
+  }
+  return md.str();
+}
+
+std::string shadowTable(const std::vector<QualityPoint>& points) {
+  std::ostringstream md;
+  md << "| point | time ratio | shadow cycles/px | frame cycles/px | frame texture samples/px | "
+        "fits mid-range | RMSE molecule | max | share > tol | RMSE test scene | max | front |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& p : points) {
+    if (p.effect != "shadow") continue;
+    md << "| " << (p.chosen ? "**" + p.label + "** (pick)" : p.label) << " | "
+       << fixed(p.timeRatio, 2) << " | " << fixed(p.effectCyclesPerPixel, 2) << " | "
+       << fixed(p.frameCyclesPerPixel, 1) << " | " << fixed(p.frameSamplesPerPixel, 1) << " | "
+       << (p.fitsBudget ? "yes" : "no: " + p.overLimits) << " | " << fixed(p.error.rmse, 3) << " | "
+       << fixed(p.error.maxError, 0) << " | " << fixed(p.error.shareOver, 4) << " | "
+       << fixed(p.secondError.rmse, 3) << " | " << fixed(p.secondError.maxError, 0) << " | "
        << (p.onFront ? "yes" : "") << " |\n";
   }
   return md.str();
