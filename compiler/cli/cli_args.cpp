@@ -20,7 +20,7 @@ std::string usageText() {
 Usage:
   jcfc check [--json] [--summary] [--warnings-as-errors] FILE...
   jcfc compile CONFIG -o OUT.bundle [--profile NAME|FILE] [--report FILE.json|FILE.md]... [-j N]
-               [--cache-dir DIR | --no-cache] [--cache-size MB] [--verbose]
+               [--cache-dir DIR | --no-cache] [--cache-size MB] [--verbose] [--warnings-as-errors]
                [--backend mesa-valhall[=PATH]] [--backend-timeout S]
   jcfc compile CONFIG... -o DIR [options as above]
   jcfc inspect [--json] [--source PROGRAM] BUNDLE
@@ -55,6 +55,7 @@ Commands:
                                    (configs/budgets/NAME.json) or a profile file
             --report FILE.json|.md also write the budget report there (repeatable)
             --quiet                print only the budget table
+            --warnings-as-errors   a JCF with warnings is an error: no bundle (exit 1)
             -j N, --jobs N         compile on N threads (default: one per hardware thread);
                                    the bundle and reports are byte-identical for every N
             --cache-dir DIR        the variant cache (default $XDG_CACHE_HOME/jcfc, else
@@ -211,6 +212,8 @@ ArgsResult parseArgs(const std::vector<std::string>& argv) {
         args.compile.backendTimeoutSeconds = std::stoi(value);
       } else if (a == "--quiet") {
         args.compile.quiet = true;
+      } else if (a == "--warnings-as-errors") {
+        args.compile.warningsAsErrors = true;
       } else if (a == "--verbose") {
         args.compile.verbose = true;
       } else if (a == "--no-cache") {

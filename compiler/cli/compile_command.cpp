@@ -95,6 +95,11 @@ int compileOne(const CompileJob& job, const Session& session, std::ostream& out,
   CompileStep step = compileFile(job.config, session.context);
   err << formatText(step.diagnostics);
   if (!step.config) return 1;
+  if (session.options.warningsAsErrors && step.diagnostics.count(Severity::Warning) > 0) {
+    err << job.config << ": error: " << step.diagnostics.count(Severity::Warning)
+        << " warning(s) with --warnings-as-errors: " << job.output << " not written\n";
+    return 1;
+  }
   if (!step.compiled->ok()) {
     err << spirv::formatDiagnostics(step.compiled->diagnostics);
     err << job.config << ": error: compilation failed (a compiler bug: please report it "

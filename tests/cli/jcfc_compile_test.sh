@@ -41,6 +41,13 @@ PY
 "$jcfc" compile "$work/dark.json" -o "$work/dark.bundle" >"$work/dark.out" 2>&1
 check "it compiles" "[[ $? -eq 0 && -s '$work/dark.bundle' ]]"
 check "compile prints it" "grep -qF '$dark_warning' '$work/dark.out'"
+"$jcfc" compile --warnings-as-errors "$work/dark.json" -o "$work/dark-strict.bundle" \
+  >"$work/dark-strict.out" 2>&1
+check "compile --warnings-as-errors fails on it" "[[ $? -eq 1 && ! -e '$work/dark-strict.bundle' ]]"
+check "and says why" "grep -qF '1 warning(s) with --warnings-as-errors' '$work/dark-strict.out'"
+"$jcfc" compile --warnings-as-errors "$root/configs/future.json" -o "$work/future-strict.bundle" \
+  >/dev/null 2>&1
+check "a config without warnings still compiles with it" "[[ $? -eq 0 && -s '$work/future-strict.bundle' ]]"
 
 "$jcfc" compile "$root/configs/future.json" >/dev/null 2>&1
 check "compile without -o is a usage error" "[[ $? -eq 2 ]]"
@@ -58,7 +65,11 @@ assert {"name", "program", "programName", "colorTargets", "depthTarget", "inputs
 prog = d["programs"][0]
 assert prog["vertexSource"].startswith("#version 300 es") and prog["fragmentSource"].startswith("#version 300 es")
 names = [p["name"] for p in d["programs"]]
-assert all(names[p["program"]] == p["programName"] for p in d["passes"])
+assert all(names[p["program"]] == p["programName"] for p in d["passes"] if p["kind"] != "resolve")
+# MSAA (the profile's 4x): one resolve pass, no program, naming what it averages into what.
+[r] = [p for p in d["passes"] if p["kind"] == "resolve"]
+assert "programName" not in r and r["resolves"], r
+assert {x["destinationName"] for x in r["resolves"]} == {"scene.color", "scene.normal", "scene.depth"}, r
 assert sum(t["role"] == "output" for t in d["targets"]) == 1
 for prog in d["programs"]:
     for u in prog["uniforms"]:
