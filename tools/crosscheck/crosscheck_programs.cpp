@@ -39,11 +39,18 @@ budget::StageCycles sum(const budget::StageCycles& a, const budget::StageCycles&
 
 }  // namespace
 
+// The paper configs as written, and at 4x MSAA as the shipped profiles compile them (their
+// surface programs then carry the edge-coverage code).
 std::vector<NamedConfig> paperConfigs(const std::string& sourceDir) {
   std::vector<NamedConfig> configs;
-  for (const char* name : {"advertisement", "education", "future", "scientific"})
-    configs.push_back(
-        {std::string(name) + ".json", readText(sourceDir + "/configs/" + name + ".json")});
+  for (const char* name : {"advertisement", "education", "future", "scientific"}) {
+    const std::string text = readText(sourceDir + "/configs/" + name + ".json");
+    configs.push_back({std::string(name) + ".json", text});
+    std::string multisampled = text;
+    const std::string camera = "\"camera\": {";
+    multisampled.insert(multisampled.find(camera) + camera.size(), " \"msaa\": 4,");
+    configs.push_back({std::string(name) + "-msaa4.json", multisampled});
+  }
   return configs;
 }
 
