@@ -24,8 +24,10 @@
 namespace jcf::style_cost {
 namespace {
 
-// The four paper styles, and Advertisement with the cheaper SSAO path the JCF can ask for
-// ("resolution": "half"; docs/runtime.md "Frame cost of the styles").
+// The four paper styles single-sampled (like for like with the figures before MSAA),
+// Advertisement with the cheaper SSAO path the JCF can ask for ("resolution": "half";
+// docs/runtime.md "Frame cost of the styles"), and Advertisement and Scientific at the 4x MSAA
+// the mid-range profile ships them with.
 struct Style {
   const char* name;
   const char* path;  // under the source directory
@@ -33,6 +35,8 @@ struct Style {
 constexpr Style kStyles[] = {
     {"advertisement", "configs/advertisement.json"},
     {"advertisement-ssao-half", "bench/style_cost/advertisement_ssao_half.json"},
+    {"advertisement-msaa4", "bench/style_cost/advertisement_msaa4.json"},
+    {"scientific-msaa4", "bench/style_cost/scientific_msaa4.json"},
     {"education", "configs/education.json"},
     {"future", "configs/future.json"},
     {"scientific", "configs/scientific.json"}};
