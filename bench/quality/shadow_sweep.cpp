@@ -9,6 +9,7 @@
 #include "config_variants.h"
 #include "frame_timing.h"
 #include "jcf/model.h"
+#include "jcf/reference/small_scene.h"
 #include "jcf/validate.h"
 #include "quality_report.h"
 #include "shadow_error.h"
@@ -47,18 +48,7 @@ struct References {
 
 }  // namespace
 
-render::Scene shadowTestScene() {
-  render::Scene s;
-  const std::array<std::uint8_t, 4> red{230, 60, 50, 255}, blue{60, 90, 220, 255},
-      white{250, 250, 250, 255}, grey{144, 144, 144, 255};
-  s.atoms.push_back({-1.6f, 0.0f, 0.0f, 0.9f, red});
-  s.atoms.push_back({1.4f, 0.3f, -0.5f, 1.1f, blue});
-  s.atoms.push_back({0.0f, 1.6f, 0.6f, 0.6f, white});
-  s.atoms.push_back({0.3f, -1.2f, 0.9f, 0.7f, grey});
-  s.connectors.push_back({-1.6f, 0, 0, 0.3f, 1.4f, 0.3f, -0.5f, red, blue});
-  s.radius = 2.65f;
-  return s;
-}
+render::Scene shadowTestScene() { return reference::smallScene(true); }
 
 ShadowSweep shadowSweep(const ShadowSweepInput& in) {
   ShadowSweep out;

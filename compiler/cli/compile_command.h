@@ -23,12 +23,12 @@ struct CompileOptions {
   // --report FILE.json / FILE.md (checked by parseArgs); with several configs only the
   // extension counts: each config's report is DIR/STEM.report.json or .md.
   std::vector<std::string> reports;
-  bool quiet = false;    // no pass list (the budget table is still printed)
-  bool verbose = false;  // say which programs came from the variant cache
+  bool quiet = false;             // no pass list (the budget table is still printed)
+  bool verbose = false;           // say which programs came from the variant cache
   bool warningsAsErrors = false;  // a JCF with warnings gets no bundle (as jcfc check)
-  int jobs = 0;          // threads (-j); 0 = one per hardware thread
-  std::string cacheDir;  // --cache-dir; "" = the default (XDG cache directory)
-  bool noCache = false;  // --no-cache
+  int jobs = 0;                   // threads (-j); 0 = one per hardware thread
+  std::string cacheDir;           // --cache-dir; "" = the default (XDG cache directory)
+  bool noCache = false;           // --no-cache
   std::uint64_t cacheMaxMegabytes = 512;
   // --backend mesa-valhall[=PATH]: Mesa's figures beside the model's (docs/budget.md).
   std::string backend;             // "" or "mesa-valhall"

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "jcf/reference/small_scene.h"
 #include "jcf/render/renderer.h"
 #include "jcf/validate.h"
 #include "pipeline/compile_config.h"
@@ -38,17 +39,6 @@ std::string oneShaderJcf(const std::string& shader, const std::string& lights, b
          lights + "}";
 }
 
-render::Scene smallScene(bool withConnector) {
-  render::Scene s;
-  const std::array<std::uint8_t, 4> red{230, 60, 50, 255}, blue{60, 90, 220, 255},
-      white{250, 250, 250, 255}, grey{144, 144, 144, 255};
-  s.atoms.push_back({-1.6f, 0.0f, 0.0f, 0.9f, red});
-  s.atoms.push_back({1.4f, 0.3f, -0.5f, 1.1f, blue});
-  s.atoms.push_back({0.0f, 1.6f, 0.6f, 0.6f, white});
-  s.atoms.push_back({0.3f, -1.2f, 0.9f, 0.7f, grey});  // partly in front of the blue one
-  if (withConnector) s.connectors.push_back({-1.6f, 0, 0, 0.3f, 1.4f, 0.3f, -0.5f, red, blue});
-  s.radius = 2.65f;
-  return s;
-}
+render::Scene smallScene(bool withConnector) { return reference::smallScene(withConnector); }
 
 }  // namespace jcf::accuracy
