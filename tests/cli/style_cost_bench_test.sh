@@ -18,7 +18,12 @@ work = sys.argv[1]
 r = json.load(open(f"{work}/style_cost.json"))
 assert (r["width"], r["height"], r["rounds"]) == (48, 32, 1), r
 names = [s["name"] for s in r["styles"]]
-assert names == ["advertisement", "advertisement-ssao-half", "education", "future", "scientific"], names
+assert names == ["advertisement", "advertisement-ssao-half", "advertisement-msaa4",
+                 "scientific-msaa4", "education", "future", "scientific"], names
+# The 4x rows carry the resolve pass and its budget price.
+for name in ("advertisement-msaa4", "scientific-msaa4"):
+    s = next(s for s in r["styles"] if s["name"] == name)
+    assert any(p["pass"] == "msaa.resolve" and p["cyclesPerPixel"] > 0 for p in s["passes"]), s
 for s in r["styles"]:
     assert s["passes"], s
     assert s["medianMs"] > 0 and s["cyclesPerPixel"] > 0, s
