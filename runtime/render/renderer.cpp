@@ -571,6 +571,8 @@ std::string Renderer::render(const Scene& scene, bool timePasses) {
     finishTiming(pass, start, timePasses);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  // An app may draw its own GL after the frame: leave no pass's coverage state behind.
+  glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
   return gles::checkGlError("rendering");
 }
 

@@ -112,6 +112,15 @@ TEST_F(MsaaAccuracy, BasicSilhouettesAndIntersections) {
 
 TEST_F(MsaaAccuracy, ToonWithHullAndOutlines) { expectAntiAliased(toonLattice(), 0.12, 0.75); }
 
+// The last draw of a 4x frame without post effects is a multisampled surface pass: the frame
+// still ends with alpha to coverage off, for whatever the app draws next.
+TEST_F(MsaaAccuracy, AFrameLeavesAlphaToCoverageOff) {
+  auto renderer = rendererFor(withMsaa(basicLattice(), 4));
+  ASSERT_NE(renderer, nullptr);
+  ASSERT_EQ(renderer->render(scene_), "");
+  EXPECT_EQ(glIsEnabled(GL_SAMPLE_ALPHA_TO_COVERAGE), GL_FALSE);
+}
+
 // What the runtime gets for each count the JCF allows (ES 3.0: at least 4 for RGBA8 and depth).
 TEST_F(MsaaAccuracy, TheDeviceOffersFourSamples) {
   GLint counts = 0;
