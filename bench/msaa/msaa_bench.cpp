@@ -72,11 +72,14 @@ std::unique_ptr<render::Renderer> rendererFor(bundle::Bundle b, const Point& p, 
   return r;
 }
 
-ordered_json measure(const Point& p, const render::Scene& scene, const budget::Profile& profile,
+// `text`: the style's JCF; `single`: it compiled single-sampled (the baseline, and the 1x point).
+ordered_json measure(const Point& p, const std::string& text, const pipeline::CompileOutput& single,
+                     const render::Scene& scene, const budget::Profile& profile,
                      const reference::SupersampledImage& ref, int frames) {
-  const std::string text = readText(std::string(JCF_SOURCE_DIR) + "/configs/" + p.style + ".json");
-  pipeline::CompileOutput compiled = quality::compileJcf(withMsaa(text, p.samples), p.style);
-  pipeline::CompileOutput single = quality::compileJcf(withMsaa(text, 1), p.style);
+  const pipeline::CompileOutput multi =
+      p.samples == 1 ? pipeline::CompileOutput{}
+                     : quality::compileJcf(withMsaa(text, p.samples), p.style);
+  const pipeline::CompileOutput& compiled = p.samples == 1 ? single : multi;
   auto renderer = rendererFor(compiled.bundle, p, kErrorSize, single.bundle);
   if (std::string e = renderer->render(scene); !e.empty()) throw std::runtime_error(e);
   reference::ColorImage image = reference::colorImageOf(renderer->readOutputImage());
@@ -137,13 +140,13 @@ int run(const Options& o) {
   ordered_json results = ordered_json::array();
   for (const char* style : {"scientific", "education", "future", "advertisement"}) {
     const std::string text = readText(std::string(JCF_SOURCE_DIR) + "/configs/" + style + ".json");
-    const reference::SupersampledImage ref =
-        reference::renderSupersampled(quality::compileJcf(withMsaa(text, 1), style).bundle, scene,
-                                      kErrorSize, kErrorSize, kFactor, kEdgeThreshold, error);
+    const pipeline::CompileOutput single = quality::compileJcf(withMsaa(text, 1), style);
+    const reference::SupersampledImage ref = reference::renderSupersampled(
+        single.bundle, scene, kErrorSize, kErrorSize, kFactor, kEdgeThreshold, error);
     if (!error.empty()) throw std::runtime_error(error);
     for (const Point& p : {Point{style, 1, true}, Point{style, 2, true}, Point{style, 4, false},
                            Point{style, 4, true}}) {
-      results.push_back(measure(p, scene, profile.profile(), ref, o.frames));
+      results.push_back(measure(p, text, single, scene, profile.profile(), ref, o.frames));
       std::cerr << style << " " << p.label() << ": edge RMSE " << results.back()["edgeRmse"]
                 << ", time x" << results.back()["timeRatio"] << "\n";
     }

@@ -33,7 +33,7 @@ struct Camera {
   Vec3 direction{0.0, 0.0, -1.0};  // direction the camera looks in, world space
   Vec3 up{0.0, 1.0, 0.0};
   // Multisample anti-aliasing, samples per pixel (1, 2, 4); 0 = unset: the budget profile's
-  // default (resolveMsaa in plan/).
+  // default as far as the frame fits (report/msaa_choice.h); the planner draws 0 as 1.
   int msaa = 0;
 };
 

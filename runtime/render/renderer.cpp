@@ -373,8 +373,7 @@ void Renderer::resolve(std::size_t passIndex) {
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, depth ? GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT,
                       GL_NEAREST);
     if (r.opaque) {
-      const GLfloat opaque[4] = {0, 0, 0, 1};
-      glViewport(0, 0, w, h);
+      const GLfloat opaque[4] = {0, 0, 0, 1};  // glClearBuffer ignores the viewport
       glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
       glClearBufferfv(GL_COLOR, 0, opaque);
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
