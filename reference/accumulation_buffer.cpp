@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "jcf/bundle/srgb.h"
+
 namespace jcf::reference {
 
 ColorImage colorImageOf(const render::TargetImage& image) {
@@ -30,13 +32,14 @@ ColorImage accumulateThinLens(render::Renderer& sharp, const render::Scene& scen
       out.width = frame.width;
       out.height = frame.height;
     }
-    for (std::size_t i = 0; i < frame.rgb.size(); ++i) linear[i] += frame.rgb[i] * frame.rgb[i];
+    for (std::size_t i = 0; i < frame.rgb.size(); ++i)
+      linear[i] += bundle::srgbToLinear(frame.rgb[i]);
   }
   sharp.setLensJitter(0, 0, 0);
   if (!error.empty()) return {};
   out.rgb.resize(linear.size());
   for (std::size_t i = 0; i < linear.size(); ++i)
-    out.rgb[i] = std::sqrt(linear[i] / static_cast<double>(lensPoints.size()));
+    out.rgb[i] = bundle::linearToSrgb(linear[i] / static_cast<double>(lensPoints.size()));
   return out;
 }
 

@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "jcf/bundle/srgb.h"
+
 namespace jcf::reference {
 namespace {
 
@@ -49,15 +51,15 @@ Band toonBand(const ShadingParams& p, double nDotL) {
 std::array<std::uint8_t, 3> encodeDisplay(const glm::dvec3& linear) {
   std::array<std::uint8_t, 3> out{};
   for (int i = 0; i < 3; ++i) {
-    double v = std::clamp(std::sqrt(std::max(linear[i], 0.0)), 0.0, 1.0);
+    double v = bundle::linearToSrgb(linear[i]);
     out[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(v * 255));
   }
   return out;
 }
 
 glm::dvec3 decodeSrgb(const Srgb& c) {
-  glm::dvec3 v{c[0] / 255.0, c[1] / 255.0, c[2] / 255.0};
-  return v * v;
+  return {bundle::srgbToLinear(c[0] / 255.0), bundle::srgbToLinear(c[1] / 255.0),
+          bundle::srgbToLinear(c[2] / 255.0)};
 }
 
 ShadedSample shadeHit(const ShadingParams& p, const Hit& hit, const glm::dvec3& viewDir,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "jcf/bundle/srgb.h"
 #include "plan/frame_plan.h"
 
 namespace jcf::plan {
@@ -67,8 +68,8 @@ bool castsShadow(const Light& light) {
 }
 
 float toLinear(std::uint8_t c) {
-  float v = static_cast<float>(c) / 255.0f;
-  return v * v;
+  // In double, then rounded once: the same float on every libm that rounds pow within an ulp.
+  return static_cast<float>(bundle::srgbToLinear(static_cast<double>(c) / 255.0));
 }
 
 Constants surfaceConstants(const Config& config, std::string_view object, const ShaderDef& shader,

@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "jcf/bundle/executable.h"
+#include "jcf/bundle/srgb.h"
 #include "jcf/bundle/vertex_layout.h"
 #include "jcf/gles/gl_error.h"
 #include "jcf/gles/program_builder.h"
@@ -473,8 +474,9 @@ void Renderer::draw(const bundle::Pass& pass) {
 
 void Renderer::clearAttachments(const bundle::Pass& pass) {
   const auto& bg = bundle_.camera.background;
-  // Display-encoded (gamma 2) like the shaders' output.
-  const GLfloat background[4] = {std::sqrt(bg[0]), std::sqrt(bg[1]), std::sqrt(bg[2]), 1};
+  // Display-encoded (exact sRGB) like the shaders' output.
+  const GLfloat background[4] = {bundle::linearToSrgb(bg[0]), bundle::linearToSrgb(bg[1]),
+                                 bundle::linearToSrgb(bg[2]), 1};
   const GLfloat transparent[4] = {0, 0, 0, 0};
   for (std::size_t a = 0; a < pass.colorTargets.size(); ++a) {
     bundle::ColorClear clear = pass.colorTargets[a].clear;

@@ -18,6 +18,14 @@ layout(location = 0) out highp vec3 vViewPos;     // quad point in view space: t
 layout(location = 1) out highp vec4 vPrimitiveA;  // sphere centre (view space), radius
 layout(location = 3) out mediump vec3 vColorA;    // linear albedo
 
+// --- shared srgb decode (identical text in atom.vert, connector.vert) ---
+// Per-instance sRGB bytes / 255 -> linear albedo, the exact transfer function (IEC 61966-2-1,
+// jcf/bundle/srgb.h): c / 12.92 up to 0.04045, ((c + 0.055) / 1.055)^2.4 above.
+highp vec3 srgbToLinear(highp vec3 c) {
+  return mix(pow((c + 0.055) / 1.055, vec3(2.4)), c / 12.92, lessThanEqual(c, vec3(0.04045)));
+}
+// --- end shared srgb decode ---
+
 void main() {
   highp vec3 centre = (uModelView * vec4(aSphere.xyz, 1.0)).xyz;
   highp float radius = aSphere.w * (PASS_MODE == 1 ? 1.0 + HULL_SIZE : 1.0);
@@ -37,6 +45,6 @@ void main() {
   }
   vViewPos = position;
   vPrimitiveA = vec4(centre, radius);
-  vColorA = aColor.rgb * aColor.rgb;  // sRGB -> linear (gamma 2 approximation)
+  vColorA = srgbToLinear(aColor.rgb);
   gl_Position = uProj * vec4(position, 1.0);
 }

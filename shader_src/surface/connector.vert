@@ -21,6 +21,14 @@ layout(location = 2) out highp vec3 vPrimitiveB;  // end B (view space)
 layout(location = 3) out mediump vec3 vColorA;
 layout(location = 4) out mediump vec3 vColorB;
 
+// --- shared srgb decode (identical text in atom.vert, connector.vert) ---
+// Per-instance sRGB bytes / 255 -> linear albedo, the exact transfer function (IEC 61966-2-1,
+// jcf/bundle/srgb.h): c / 12.92 up to 0.04045, ((c + 0.055) / 1.055)^2.4 above.
+highp vec3 srgbToLinear(highp vec3 c) {
+  return mix(pow((c + 0.055) / 1.055, vec3(2.4)), c / 12.92, lessThanEqual(c, vec3(0.04045)));
+}
+// --- end shared srgb decode ---
+
 void main() {
   highp vec3 a = (uModelView * vec4(aEndA.xyz, 1.0)).xyz;
   highp vec3 b = (uModelView * vec4(aEndB, 1.0)).xyz;
@@ -37,7 +45,7 @@ void main() {
   vViewPos = position;
   vPrimitiveA = vec4(a - u * grow, radius);
   vPrimitiveB = b + u * grow;
-  vColorA = aColor.rgb * aColor.rgb;
-  vColorB = aColorB.rgb * aColorB.rgb;
+  vColorA = srgbToLinear(aColor.rgb);
+  vColorB = srgbToLinear(aColorB.rgb);
   gl_Position = uProj * vec4(position, 1.0);
 }

@@ -306,6 +306,15 @@ mediump vec3 lightSlot(int source, int type, highp vec3 baked, mediump vec3 bake
   return lit;
 }
 
+// Linear -> the display value an RGBA8 target stores (no sRGB decode on it), the exact transfer
+// function (IEC 61966-2-1, jcf/bundle/srgb.h): 12.92 c below 0.0031308, 1.055 c^(1/2.4) - 0.055
+// above; clamped first, as the target clamps. A select, not a blend: pow's value below the
+// knee never reaches the result.
+mediump vec3 linearToSrgb(mediump vec3 c) {
+  mediump vec3 x = clamp(c, 0.0, 1.0);
+  return mix(1.055 * pow(x, vec3(1.0 / 2.4)) - 0.055, x * 12.92, lessThan(x, vec3(0.0031308)));
+}
+
 void main() {
   highp vec3 ro = vViewPos;
   highp vec3 rd = ORTHOGRAPHIC ? vec3(0.0, 0.0, -1.0) : normalize(vViewPos);
@@ -323,7 +332,7 @@ void main() {
   if (PASS_MODE == 2) {
     oColor = vec4(0.0);
   } else if (PASS_MODE == 1) {
-    oColor = vec4(sqrt(vec3(OUTLINE_R, OUTLINE_G, OUTLINE_B)), coverage);
+    oColor = vec4(linearToSrgb(vec3(OUTLINE_R, OUTLINE_G, OUTLINE_B)), coverage);
   } else {
     highp vec3 n = normalize(hit.normal);
     highp vec3 v = -rd;
@@ -349,7 +358,7 @@ void main() {
                        uShadowMatrix3, albedo, p, n, v);
     if (SHADING == 1 && OUTLINE_BIAS > 0.0 && dot(n, v) < OUTLINE_BIAS)
       color = vec3(OUTLINE_R, OUTLINE_G, OUTLINE_B);
-    oColor = vec4(sqrt(max(color, vec3(0.0))), coverage);  // linear -> display (gamma 2)
+    oColor = vec4(linearToSrgb(color), coverage);
     if (WRITE_NORMAL) oNormal = vec4(n * 0.5 + 0.5, 1.0);
   }
 }

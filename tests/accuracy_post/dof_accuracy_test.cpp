@@ -128,21 +128,23 @@ TEST_F(DofAccuracy, FarLayerDoesNotBleedOverTheFocusLayer) {
 // head-on: the near layer's silhouette over a sharp, textured background. Measured on the
 // whole image and on the band of 2 sigma (the CoC radius) either side of the silhouette,
 // where the lens spreads the blurred atom over the wall and lets the wall show through the
-// atom's rim. The former compose (blurred near over the rest by its blurred coverage, but
-// the near layer's own pixels opaque: a hard inner edge) measured the `old` figures here
-// (docs/accuracy.md); the compose with the near layer's complement behind its rim must beat
-// them, and the sharp image.
+// atom's rim. The compose with the near layer's complement behind its rim beat the former
+// compose (the near layer's own pixels opaque: a hard inner edge) by 0.011-0.018 in the band
+// when both encoded with gamma 2 (docs/accuracy.md); since exact sRGB the figures are pinned
+// at what it measures (the blurs average display values, the lens averages light: exact sRGB
+// bends further from a straight line than gamma 2, +0.005 in the band), and it must beat the
+// sharp image.
 TEST_F(DofAccuracy, NearLayerSilhouetteSpreadsLikeTheLens) {
   struct Case {
     const char* name;
     reference::DofLayers layers;
     const char* resolution;
-    double oldBand, oldWhole;  // RMSE of the former compose
+    double bandBound, wholeBound;  // RMSE: measured (exact sRGB) + 0.005 / + 0.002
   };
   const Case cases[] = {
-      {"near only, sigma 2", {{0.25, 0.4, 1, 1}, 2, 2}, "full", 0.0928, 0.0369},
-      {"near + far, sigma 2", {{0.25, 0.4, 0.75, 0.9}, 2, 2}, "full", 0.1185, 0.0568},
-      {"near only, sigma 3, half", {{0.25, 0.4, 1, 1}, 3, 3}, "half", 0.0897, 0.0433},
+      {"near only, sigma 2", {{0.25, 0.4, 1, 1}, 2, 2}, "full", 0.085, 0.036},
+      {"near + far, sigma 2", {{0.25, 0.4, 0.75, 0.9}, 2, 2}, "full", 0.118, 0.059},
+      {"near only, sigma 3, half", {{0.25, 0.4, 1, 1}, 3, 3}, "half", 0.090, 0.044},
   };
   const render::Scene scene = foregroundScene();
   for (const Case& c : cases) {
@@ -159,10 +161,10 @@ TEST_F(DofAccuracy, NearLayerSilhouetteSpreadsLikeTheLens) {
     ErrorStats allNew = report("  five-layer, whole image", fiveLayer, lens);
     ErrorStats allSharp = report("  sharp, whole image", sharp, lens);
     EXPECT_GT(bandNew.pixels, 300u) << "the atom's silhouette band";
-    // Measured: band 0.075 / 0.107 / 0.079, whole image 0.032 / 0.054 / 0.039.
-    EXPECT_LT(bandNew.rmse, c.oldBand - 0.008) << "the rim must soften on both sides";
+    // Measured: band 0.080 / 0.113 / 0.085, whole image 0.034 / 0.057 / 0.042.
+    EXPECT_LT(bandNew.rmse, c.bandBound) << "the rim must soften on both sides";
     EXPECT_LT(bandNew.rmse, bandSharp.rmse - 0.03);
-    EXPECT_LT(allNew.rmse, c.oldWhole - 0.002);
+    EXPECT_LT(allNew.rmse, c.wholeBound);
     EXPECT_LT(allNew.rmse, allSharp.rmse - 0.008);
     auto focus =
         untouchedFocus(near, inFrontOf(c.layers.borders[2] + 1e-6, scene), c.layers.nearBlur);

@@ -12,7 +12,8 @@ if(COMMAND jcf_project_warnings)
   jcf_project_warnings(bundle_test_support)
 endif()
 
-add_executable(bundle_tests checksum_test.cpp codec_test.cpp corruption_test.cpp fields_test.cpp)
+add_executable(bundle_tests checksum_test.cpp codec_test.cpp corruption_test.cpp fields_test.cpp
+                            srgb_test.cpp)
 target_link_libraries(bundle_tests PRIVATE bundle_test_support GTest::gtest_main)
 # The version-refusal tests expect the jcfc version the library names.
 target_compile_definitions(bundle_tests PRIVATE JCF_VERSION="${PROJECT_VERSION}")

@@ -106,6 +106,14 @@ TEST(SharedHelpers, IdenticalInEveryDepthShader) {
   }
 }
 
+// The vertex stages decode the per-instance colours with one text.
+TEST(SharedHelpers, SrgbDecodeIdenticalInBothVertexShaders) {
+  const std::string ref = sharedHelpers(readShader("../surface/atom.vert"), "srgb decode");
+  ASSERT_FALSE(ref.empty());
+  EXPECT_TRUE(contains(ref, "pow((c + 0.055) / 1.055, vec3(2.4))"));
+  EXPECT_EQ(sharedHelpers(readShader("../surface/connector.vert"), "srgb decode"), ref);
+}
+
 // dof_compose.frag with DOF_SSAO_APPLY darkens by the same text as ssao_apply.frag.
 TEST(SharedHelpers, SsaoApplyIdenticalInTheDofCompose) {
   const std::string ref = sharedHelpers(readShader("ssao_apply.frag"), "ssao apply");

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "jcf/bundle/codec.h"
+#include "jcf/bundle/srgb.h"
 #include "jcf/gles/headless_context.h"
 #include "jcf/render/renderer.h"
 #include "png_writer.h"
@@ -72,7 +73,7 @@ TEST_P(PaperStyles, RenderTheMoleculeOverTheBackground) {
   auto corner = pixel(2, 2);
   for (int c = 0; c < 3; ++c)
     EXPECT_NEAR(corner[static_cast<std::size_t>(c)],
-                255.0 * std::sqrt(bg[static_cast<std::size_t>(c)]), 3)
+                255.0 * bundle::linearToSrgb(bg[static_cast<std::size_t>(c)]), 0.6)
         << "corner channel " << c;
   // Carbon atoms sit 1.4 A from the centre: a ring of non-background pixels around it.
   int differing = 0;

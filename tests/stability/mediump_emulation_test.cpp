@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "half_float.h"
+#include "jcf/bundle/srgb.h"
 #include "shading_models.h"
 
 namespace jcf::stability {
@@ -16,10 +17,8 @@ namespace {
 
 constexpr float kStep = 1.0f / 255.0f;
 
-float srgbToLinear(int c) {
-  float f = static_cast<float>(c) / 255.0f;
-  return f * f;  // gamma 2, as the vertex stage decodes
-}
+// The vertex stage decodes in highp: float here.
+float srgbToLinear(int c) { return bundle::srgbToLinear(static_cast<float>(c) / 255.0f); }
 
 // Display values clamp to [0, 1] in the RGBA8 target; a non-finite fp16 value is an error.
 float displayError(float fp16, float fp32) {
@@ -119,9 +118,10 @@ TEST(MediumpEmulation, BasicShadingStaysWithinOneStep) {
   }
 }
 
-TEST(MediumpEmulation, FlushedSubnormalsCostTheDarkestColours) {
-  // ESSL lets mediump flush magnitudes below 2^-14: a linear colour under 6.1e-5 becomes 0,
-  // sqrt(6.1e-5) = 2 steps on screen. Measured and bounded, not within one step.
+TEST(MediumpEmulation, FlushedSubnormalsStayWithinOneStep) {
+  // ESSL lets mediump flush magnitudes below 2^-14: a linear colour under 6.1e-5 becomes 0.
+  // sRGB's linear toe makes that 12.92 x 6.1e-5 = 0.2 steps on screen (gamma 2 made it
+  // sqrt(6.1e-5) = 2 steps).
   SubnormalMode flush(Subnormals::Flush);
   ToonConstants t = toonConstants(0.5, 0.5, 1, 4);
   float worst = 0;
@@ -134,8 +134,7 @@ TEST(MediumpEmulation, FlushedSubnormalsCostTheDarkestColours) {
     }
   std::printf("toon with flushed fp16 subnormals: max error %.5f (%.2f steps)\n", worst,
               worst * 255);
-  EXPECT_GT(worst, kStep);         // the effect is real ...
-  EXPECT_LT(worst, 2.5f * kStep);  // ... and limited to sqrt(2^-14)
+  EXPECT_LT(worst, kStep);
 }
 
 TEST(MediumpEmulation, SsaoApplyStaysWithinOneStep) {

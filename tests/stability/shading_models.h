@@ -2,7 +2,7 @@
 // The colour arithmetic of the shaders, written once as templates over the precision of
 // what the shader declares mediump (M = float: the fp32 reference; M = Half: fp16). Variables
 // the shaders declare highp are plain float here. Mirrors shader_src/surface/surface.frag
-// (toonBand, basicBrdf, the light sum and the gamma-2 encode), post/ssao_apply.frag,
+// (toonBand, basicBrdf, the light sum and linearToSrgb), post/ssao_apply.frag,
 // post/dof_blur.frag and post/dof_compose.frag; keep the precisions in step with them.
 
 #include <array>
@@ -45,12 +45,18 @@ inline float toonBand(const ToonConstants& t, float nDotL) {
 }
 
 // The light slot and main(): lit = shade * colour (mediump), summed onto the ambient term,
-// encoded with sqrt (gamma 2). One channel; albedo and light colour linear.
+// encoded by linearToSrgb (exact sRGB, mediump). One channel; albedo and light colour linear.
+template <class M>
+M linearToSrgb(M c) {
+  M x = fclamp01(c);
+  return x < M(0.0031308f) ? x * M(12.92f) : M(1.055f) * fpow(x, M(1.0f / 2.4f)) - M(0.055f);
+}
+
 template <class M>
 float encodeLit(M albedo, M shade, float lightColor) {
   M lit = shade * M(lightColor);
   M color = M(kAmbient) * albedo + lit;
-  return toFloat(fsqrt(fmax(color, M(0.0f))));
+  return toFloat(linearToSrgb(color));
 }
 
 template <class M>

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "compile_test_support.h"
+#include "jcf/bundle/srgb.h"
 #include "jcf/gles/headless_context.h"
 #include "jcf/number_text.h"
 #include "jcf/render/renderer.h"
@@ -99,7 +100,7 @@ TEST_F(Stability, TheProbeFindsInjectedNaN) {
   EXPECT_EQ(clean.nonFinite(), 0u) << clean.describe();
 }
 
-// Toon output with a white albedo and a white light: only the band values sqrt(0.15 + B_k),
+// Toon output with a white albedo and a white light: only the band values sRGB(0.15 + B_k),
 // B_k = k (scale+bias)^exponent / steps, capped at 128, plus the background.
 void expectOnlyBands(const std::vector<std::uint8_t>& rgba, double scale, double bias,
                      double exponent, int steps) {
@@ -107,7 +108,7 @@ void expectOnlyBands(const std::vector<std::uint8_t>& rgba, double scale, double
   double norm = std::pow(scale + bias, exponent);
   for (int k = 0; k <= 4 * steps; ++k) {
     double b = std::min(norm * k / steps, 128.0);
-    allowed.insert(static_cast<int>(std::lround(255 * std::min(1.0, std::sqrt(0.15 + b)))));
+    allowed.insert(static_cast<int>(std::lround(255 * bundle::linearToSrgb(0.15 + b))));
   }
   std::size_t off = 0;
   for (std::size_t i = 0; i < rgba.size(); i += 4) {

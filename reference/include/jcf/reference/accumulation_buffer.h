@@ -3,7 +3,7 @@
 // rendered by the GPU once per aperture sample with the pinhole camera moved across the thin
 // lens (Renderer::setLensJitter, render::jitterLens: the eye shifts, the projection is sheared
 // so the focus plane stays put), and the frames are averaged in linear light (the outputs are
-// display-encoded with gamma 2, as surface.frag writes them; averaging light is what a lens
+// display-encoded with exact sRGB, as surface.frag writes them; averaging light is what a lens
 // does). The GPU draws the exact ray-cast impostors, so every frame is the exact scene for its
 // pinhole; what remains is the aperture sampling (apertureSamples) and 8-bit frames.
 

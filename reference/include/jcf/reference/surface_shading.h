@@ -2,7 +2,7 @@
 // The exact value surface.frag computes for a pixel, in double precision on the exact hit:
 // basic (metallic/smoothness GGX) or toon (Equation 2 with the base clamped at 0, `steps`
 // bands normalized by (scale + bias)^exponent, the n.v outline), ambient, up to four lights in
-// view space, the gamma-2 colour conversions (sRGB byte b -> (b/255)^2 in, sqrt out) and the
+// view space, the exact sRGB colour conversions (jcf/bundle/srgb.h, in double) and the
 // 8-bit quantization of the RGBA8 target. Shadows are ray-traced (shadow_rays.h), not mapped:
 // the reference is what a shadow map approximates.
 
@@ -48,9 +48,10 @@ struct ShadedSample {
   double nDotV = 0;
 };
 
-// sqrt, clamp to [0, 1], round to the nearest of 256 levels (what an RGBA8 target stores).
+// Exact sRGB encoding, clamp to [0, 1], round to the nearest of 256 levels (what an RGBA8
+// target stores).
 std::array<std::uint8_t, 3> encodeDisplay(const glm::dvec3& linear);
-// The shaders' sRGB -> linear: (byte / 255)^2.
+// The shaders' sRGB -> linear: the exact transfer function of byte / 255.
 glm::dvec3 decodeSrgb(const Srgb& c);
 
 // Shading of one surface point; `viewDir` points from the surface towards the eye. Shadows
