@@ -306,13 +306,18 @@ mediump vec3 lightSlot(int source, int type, highp vec3 baked, mediump vec3 bake
   return lit;
 }
 
-// Linear -> the display value an RGBA8 target stores (no sRGB decode on it), the exact transfer
-// function (IEC 61966-2-1, jcf/bundle/srgb.h): 12.92 c below 0.0031308, 1.055 c^(1/2.4) - 0.055
-// above; clamped first, as the target clamps. A select, not a blend: pow's value below the
-// knee never reaches the result.
-mediump vec3 linearToSrgb(mediump vec3 c) {
-  mediump vec3 x = clamp(c, 0.0, 1.0);
-  return mix(1.055 * pow(x, vec3(1.0 / 2.4)) - 0.055, x * 12.92, lessThan(x, vec3(0.0031308)));
+// Linear -> the display value an RGBA8 target stores (no sRGB decode on it): the sRGB transfer
+// function (IEC 61966-2-1, jcf/bundle/srgb.h), 12.92 c below 0.0031308 and above it
+// 1.055 c^(1/2.4) - 0.055 as a degree-4 polynomial in t = c^(1/4), within 0.011 of an 8-bit
+// level everywhere (fitted in double, tests/stability). Two inversesqrt and four FMA instead of
+// pow, which costs three conversions more on Mali and a long polynomial on llvmpipe. highp:
+// fp16 would round t to 5e-4. Clamped first, as the target clamps; a select, not a blend.
+highp vec3 linearToSrgb(highp vec3 c) {
+  highp vec3 x = clamp(c, 0.0, 1.0);
+  highp vec3 t = inversesqrt(inversesqrt(max(x, 0.0031308)));
+  highp vec3 curve = -0.0648437802 + t * (0.198040778 + t * (1.117347 + t * (-0.32937187 +
+                                                                             t * 0.0788557995)));
+  return mix(curve, x * 12.92, lessThan(x, vec3(0.0031308)));
 }
 
 void main() {

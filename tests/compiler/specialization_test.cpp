@@ -21,9 +21,9 @@ const std::string& atomFragment(const pipeline::CompileOutput& out) {
 
 TEST(Specialization, ExponentOneHasNoPow) {
   auto one = compileText(singleShaderConfig(toonShader(R"("exponent": 1)")));
-  EXPECT_EQ(countOf(atomFragment(one), "pow("), 1u);  // the sRGB encode's only
+  EXPECT_EQ(countOf(atomFragment(one), "pow("), 0u);
   auto two = compileText(singleShaderConfig(toonShader(R"("exponent": 2)")));
-  EXPECT_EQ(countOf(atomFragment(two), "pow("), 2u);  // one light: one band evaluation more
+  EXPECT_EQ(countOf(atomFragment(two), "pow("), 1u);  // one light: one band evaluation
 }
 
 TEST(Specialization, StepsAreFoldedIntoConstants) {

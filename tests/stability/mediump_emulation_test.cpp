@@ -49,6 +49,17 @@ TEST(HalfFloat, RoundsLikeIeeeBinary16) {
 #endif
 }
 
+// surface.frag's polynomial sRGB encode against the exact transfer function, in float.
+TEST(SrgbEncode, PolynomialWithinAHundredthOfALevel) {
+  float worst = 0;
+  for (int i = 0; i <= 1 << 20; ++i) {
+    float x = static_cast<float>(i) / (1 << 20);
+    worst = std::fmax(worst, std::fabs(linearToSrgb(x) - bundle::linearToSrgb(x)));
+  }
+  std::printf("polynomial sRGB encode: max error %.6f (%.4f steps)\n", worst, worst * 255);
+  EXPECT_LT(worst * 255, 0.015f);
+}
+
 struct ToonCase {
   double scale, bias, exponent;
   int steps;

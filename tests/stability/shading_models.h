@@ -45,18 +45,20 @@ inline float toonBand(const ToonConstants& t, float nDotL) {
 }
 
 // The light slot and main(): lit = shade * colour (mediump), summed onto the ambient term,
-// encoded by linearToSrgb (exact sRGB, mediump). One channel; albedo and light colour linear.
-template <class M>
-M linearToSrgb(M c) {
-  M x = fclamp01(c);
-  return x < M(0.0031308f) ? x * M(12.92f) : M(1.055f) * fpow(x, M(1.0f / 2.4f)) - M(0.055f);
+// encoded by linearToSrgb (highp: float). One channel; albedo and light colour linear.
+inline float linearToSrgb(float c) {
+  float x = fclamp01(c);
+  float t = 1.0f / std::sqrt(1.0f / std::sqrt(std::fmax(x, 0.0031308f)));
+  float curve = -0.0648437802f +
+                t * (0.198040778f + t * (1.117347f + t * (-0.32937187f + t * 0.0788557995f)));
+  return x < 0.0031308f ? x * 12.92f : curve;
 }
 
 template <class M>
 float encodeLit(M albedo, M shade, float lightColor) {
   M lit = shade * M(lightColor);
   M color = M(kAmbient) * albedo + lit;
-  return toFloat(linearToSrgb(color));
+  return linearToSrgb(toFloat(color));
 }
 
 template <class M>
