@@ -72,6 +72,8 @@ std::set<std::string> featuresOf(const json& c) {
     if (!used.count(s["name"])) f.insert("unused " + s["shader"].get<std::string>());
   if (!c.contains("camera")) f.insert("camera omitted");
   bool ortho = c.contains("camera") && c["camera"].value("orthographic", false);
+  if (c.contains("camera") && c["camera"].contains("msaa"))
+    f.insert("msaa " + std::to_string(c["camera"]["msaa"].get<int>()));
   f.insert(ortho ? "orthographic" : "perspective");
   if (!c.contains("lights")) f.insert("lights omitted");
   json lights = c.value("lights", json::array());
@@ -82,6 +84,8 @@ std::set<std::string> featuresOf(const json& c) {
     if (l.contains("strength") && l["strength"] == 0 && l.value("shadow", "none") != "none")
       f.insert("shadow strength 0");
     if (l.contains("movable")) f.insert(l["movable"] ? "movable" : "not movable");
+    if (l.contains("shadow_map")) f.insert("shadow_map");
+    if (l.contains("shadow_taps")) f.insert("shadow_taps");
   }
   return f;
 }
@@ -122,7 +126,12 @@ TEST(JcfGenerator, ReachesEveryPartOfTheSchema) {
                                     "ssao intensity 0",
                                     "layers paper",
                                     "layers 0 0 1 1",
-                                    "layers nested"};
+                                    "layers nested",
+                                    "msaa 1",
+                                    "msaa 2",
+                                    "msaa 4",
+                                    "shadow_map",
+                                    "shadow_taps"};
   for (const char* type : {"point", "directional"})
     for (const char* shadow : {"none", "hard", "soft", "omitted"})
       expected.push_back(std::string(type) + " shadow " + shadow);

@@ -109,6 +109,8 @@ class Generator {
     if (present()) c["bgcolor"] = colour();
     if (present()) c["fov"] = number({1e-3, 179.999, 40, 1, 90}, {0, 180, true, true});
     if (present()) c["margin"] = number({1, 10, 1.1}, {1, 10});
+    // Unset: the profile's count (4 in every shipped profile), halved while over budget.
+    if (present()) c["msaa"] = random_.pick(std::vector<int>{1, 2, 4});
     const std::vector<std::array<double, 3>> axes{{0, 0, -1}, {0, 0, 1},  {1, 0, 0},
                                                   {0, 1, 0},  {0, -1, 0}, {1e-3, 0, 0}};
     const std::array<double, 3> defaultDirection{0, 0, -1}, defaultUp{0, 1, 0};
@@ -286,6 +288,9 @@ class Generator {
     if (present()) l["intensity"] = number({0, 100, 1}, {0, 100});
     if (present()) l["strength"] = number({0, 1, 0.5}, {0, 1});  // a warning without shadow
     if (random_.chance(0.5)) l["movable"] = random_.chance(0.5);
+    if (shadow != "none" && present())
+      l["shadow_map"] = random_.pick(std::vector<int>{256, 512, 1024, 2048});
+    if (shadow == "soft" && present()) l["shadow_taps"] = integer({1, 16}, 1, 16);
     return l;
   }
 
