@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "jcf/bundle/srgb.h"
 #include "jcf/render/readback.h"
 
 namespace jcf::reference {
@@ -23,8 +24,10 @@ AppliedOcclusion appliedOcclusion(const render::Renderer& renderer, const std::s
       if (colour.rgba[i * 4 + c] > colour.rgba[brightest]) brightest = i * 4 + c;
     if (colour.rgba[brightest] < minColor) continue;
     out.valid[i] = 1;
-    out.occlusion[i] = std::clamp(
-        1.0 - static_cast<double>(output.rgba[brightest]) / colour.rgba[brightest], 0.0, 1.0);
+    // The apply multiplies light (the scene colour is sRGB storage): compare decoded values.
+    out.occlusion[i] = std::clamp(1.0 - bundle::srgbToLinear(output.rgba[brightest] / 255.0) /
+                                            bundle::srgbToLinear(colour.rgba[brightest] / 255.0),
+                                  0.0, 1.0);
   }
   return out;
 }

@@ -4,10 +4,13 @@
 #include <array>
 #include <memory>
 
+#include "jcf/bundle/srgb.h"
+
 namespace jcf::reference {
 namespace {
 
-// The block's mean in [0, 1] per channel, and whether any channel spans more than threshold.
+// The block's mean in [0, 1] per channel (display-encoded: the mean of its light, as a pixel's
+// area integrates it), and whether any channel spans more than threshold.
 struct Block {
   std::array<double, 3> mean{};
   bool edge = false;
@@ -24,13 +27,13 @@ Block averageBlock(const render::TargetImage& big, int x, int y, int factor, int
           4;
       for (int c = 0; c < 3; ++c) {
         const int v = big.rgba[at + static_cast<std::size_t>(c)];
-        out.mean[static_cast<std::size_t>(c)] += v;
+        out.mean[static_cast<std::size_t>(c)] += bundle::srgbToLinear(v / 255.0);
         lo[static_cast<std::size_t>(c)] = std::min(lo[static_cast<std::size_t>(c)], v);
         hi[static_cast<std::size_t>(c)] = std::max(hi[static_cast<std::size_t>(c)], v);
       }
     }
   for (std::size_t c = 0; c < 3; ++c) {
-    out.mean[c] /= 255.0 * factor * factor;
+    out.mean[c] = bundle::linearToSrgb(out.mean[c] / (factor * factor));
     out.edge = out.edge || hi[c] - lo[c] > threshold;
   }
   return out;

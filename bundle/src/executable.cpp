@@ -78,7 +78,8 @@ class Checker {
     if (t.samples > kEs3MaxSamples)
       return n(t.samples) + " samples, ES 3.0 guarantees " + n(kEs3MaxSamples);
     if (t.samples > 1 && (t.role != TargetRole::Rendered || t.format == TargetFormat::Rgba16F))
-      return "only rendered RGBA8, R8 and depth targets can be multisampled in core ES 3.0";
+      return "only rendered RGBA8, sRGB8_ALPHA8, R8 and depth targets can be multisampled in "
+             "core ES 3.0";
     return {};
   }
 

@@ -122,16 +122,23 @@ class Planner {
 
   // Where the surfaces draw and what the post effects (or the output) then read. Without
   // MSAA they are the same targets; with it the surfaces draw into multisampled ones that a
-  // resolve pass averages into the textures the post effects sample.
+  // resolve pass averages into the textures the post effects sample. Every colour target but
+  // the output is sRGB storage, so the resolve, the blurs and the darkening average and
+  // multiply light; the output is RGBA8 holding display values (what an app reads or blits):
+  // single-sampled surfaces without post effects encode into it themselves, a multisampled
+  // frame without post effects ends with a present pass that does (docs/accuracy.md "Colour
+  // encoding").
   void planSceneTargets(bool post, bool normals) {
     const std::uint32_t samples = msaaSamples(config_);
     auto add = [&](const std::string& name, TargetFormat format, std::uint32_t n) {
       plan_.targets.push_back({name, format, TargetRole::Rendered, 1, 0, n});
     };
-    if (post) {
+    if (post || samples > 1) {
       sceneColor_ = "scene.color";
+      add(sceneColor_, TargetFormat::Srgba8, 1);
+    }
+    if (post) {
       sceneDepth_ = "scene.depth";
-      add(sceneColor_, TargetFormat::Rgba8, 1);
       add(sceneDepth_, TargetFormat::Depth24, 1);
       if (normals) {
         normalTarget_ = "scene.normal";
@@ -139,11 +146,15 @@ class Planner {
       } else {
         plan_.skipped.push_back("no post effect reads normals: no normal buffer");
       }
-    } else {
+    } else if (samples == 1) {
       sceneColor_ = kOutputTarget;
       plan_.skipped.push_back(
           "no post effect changes the picture: surfaces draw straight into the output, no extra "
           "render targets");
+    } else {
+      plan_.skipped.push_back(
+          "no post effect changes the picture: the resolve averages light into scene.color and "
+          "one present pass encodes it into the output");
     }
     drawColor_ = sceneColor_;
     drawNormal_ = normalTarget_;
@@ -155,7 +166,7 @@ class Planner {
     }
     drawColor_ = "msaa.color";
     drawDepth_ = "msaa.depth";
-    add(drawColor_, TargetFormat::Rgba8, samples);
+    add(drawColor_, TargetFormat::Srgba8, samples);
     add(drawDepth_, TargetFormat::Depth24, samples);
     if (normals) {
       drawNormal_ = "msaa.normal";
@@ -176,6 +187,32 @@ class Planner {
     plan_.passes.push_back(pass);
   }
 
+  // Surfaces write light into sRGB storage, or display values straight into the output.
+  bool linearScene() const { return anyPost() || msaaSamples(config_) > 1; }
+
+  // A multisampled frame without post effects: its resolved light encoded into the output.
+  void planPresent() {
+    if (anyPost() || msaaSamples(config_) == 1) return;
+    addProgram({"present",
+                "post/fullscreen.vert",
+                "post/present.frag",
+                {},
+                {},
+                {},
+                {},
+                "present (sRGB encode)",
+                ""});
+    PlanPass pass;
+    pass.name = "present";
+    pass.kind = PassKind::Fullscreen;
+    pass.program = "present";
+    pass.colorTargets = {{kOutputTarget, ColorClear::Keep}};
+    pass.inputs = {{"uColor", sceneColor_, colorSampler()}};
+    pass.depthTest = pass.depthWrite = false;
+    pass.cull = CullMode::None;
+    plan_.passes.push_back(pass);
+  }
+
   void planSurfaces() {
     bool post = anyPost();
     bool normals = post && postNeedsNormals();
@@ -187,7 +224,8 @@ class Planner {
       addProgram({program,
                   vertexShaderFor(m.object),
                   "surface/surface.frag",
-                  surfaceConstants(config_, m.object, shader, SurfacePassMode::Colour, normals),
+                  surfaceConstants(config_, m.object, shader, SurfacePassMode::Colour, normals,
+                                   linearScene()),
                   {},
                   {},
                   frameUniforms(),
@@ -214,6 +252,7 @@ class Planner {
       planHull(m.object, shader);
     }
     planResolve(post);
+    planPresent();
   }
 
   void addShadowInputs(PlanPass& pass) const {
@@ -233,16 +272,17 @@ class Planner {
       return;
     }
     std::string program = object + "." + shader.name + ".hull";
-    addProgram({program,
-                vertexShaderFor(object),
-                "surface/surface.frag",
-                surfaceConstants(config_, object, shader, SurfacePassMode::Hull, false),
-                {},
-                {},
-                cameraUniforms(),
-                object + " inverted hull, size " + shortestNumber(toon.hull_size) +
-                    (msaaSamples(config_) > 1 ? " +coverage" : ""),
-                shader.name});
+    addProgram(
+        {program,
+         vertexShaderFor(object),
+         "surface/surface.frag",
+         surfaceConstants(config_, object, shader, SurfacePassMode::Hull, false, linearScene()),
+         {},
+         {},
+         cameraUniforms(),
+         object + " inverted hull, size " + shortestNumber(toon.hull_size) +
+             (msaaSamples(config_) > 1 ? " +coverage" : "") + (linearScene() ? " linear" : ""),
+         shader.name});
     PlanPass pass;
     pass.name = object + ".hull";
     pass.kind = PassKind::Hull;
@@ -279,6 +319,7 @@ class Planner {
                       "\"" + (config_.camera.orthographic ? " ortho" : " persp");
     if (normals) key += " +normals";
     if (msaaSamples(config_) > 1) key += " +coverage";
+    if (linearScene()) key += " linear";
     return key + describeLights(config_);
   }
 

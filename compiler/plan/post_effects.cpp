@@ -108,7 +108,7 @@ class PostPlanner {
   std::string pingPong() {
     std::string name = usedA_ ? "post.b" : "post.a";
     usedA_ = !usedA_;
-    addTarget({name, TargetFormat::Rgba8, TargetRole::Rendered, 1, 0});
+    addTarget({name, TargetFormat::Srgba8, TargetRole::Rendered, 1, 0});
     return name;
   }
 
@@ -203,17 +203,30 @@ class PostPlanner {
     return {"uAoTexelSize", UniformMeaning::TexelSize, ao.texelOf, 0};
   }
 
+  // A pass that writes the colour: into the output (RGBA8, display values) it encodes; into an
+  // intermediate (sRGB storage) it writes light and the target encodes.
+  static void setOutputEncoding(const std::string& next, std::string& program,
+                                variants::Constants& constants, std::string& key) {
+    if (next == kOutputTarget) return;
+    program += ".linear";
+    constants["LINEAR_OUTPUT"] = true;
+    key += " linear";
+  }
+
   void planSsaoApply(const SsaoBuffer& ao, const std::string& next) {
-    addProgram({ao.shader + ".apply",
+    std::string program = ao.shader + ".apply", key = applyKey(ao);
+    variants::Constants constants = applyConstants(ao);
+    setOutputEncoding(next, program, constants, key);
+    addProgram({program,
                 kFullscreen,
                 "post/ssao_apply.frag",
-                applyConstants(ao),
+                constants,
                 {},
                 {},
                 {applyTexel(ao)},
-                applyKey(ao),
+                key,
                 ao.shader});
-    plan_.passes.push_back(fullscreenPass(ao.prefix + ".apply", ao.shader + ".apply", {next},
+    plan_.passes.push_back(fullscreenPass(ao.prefix + ".apply", program, {next},
                                           {{"uColor", color_, colorSampler()},
                                            {"uDepth", depth_, depthSampler()},
                                            {"uAo", ao.buffer, colorSampler()}}));
@@ -270,10 +283,11 @@ class PostPlanner {
       fromTargets.push_back({l.sampler, l.target, colorSampler()});
       fromHorizontal.push_back({l.sampler, l.horizontal, colorSampler()});
     }
+    // sRGB storage: the blurs fetch light and average it, as a lens does.
     for (const auto& t : targets)
-      addTarget({t, TargetFormat::Rgba8, TargetRole::Rendered, divisor, 0});
+      addTarget({t, TargetFormat::Srgba8, TargetRole::Rendered, divisor, 0});
     for (const auto& t : horizontal)
-      addTarget({t, TargetFormat::Rgba8, TargetRole::Rendered, divisor, 0});
+      addTarget({t, TargetFormat::Srgba8, TargetRole::Rendered, divisor, 0});
 
     const std::vector<FrameUniform> nearFar{{"uNearFar", UniformMeaning::NearFar, "", 0}};
     // Both blur directions step by the texels of the layer buffers they write.
@@ -336,6 +350,7 @@ class PostPlanner {
       uniforms.push_back(applyTexel(*ao));
       inputs.push_back({"uAo", ao->buffer, colorSampler()});
     }
+    setOutputEncoding(next, program, constants, key);
     addProgram({program,
                 kFullscreen,
                 "post/dof_compose.frag",

@@ -73,12 +73,13 @@ float toLinear(std::uint8_t c) {
 }
 
 Constants surfaceConstants(const Config& config, std::string_view object, const ShaderDef& shader,
-                           SurfacePassMode mode, bool writeNormal) {
+                           SurfacePassMode mode, bool writeNormal, bool linearOutput) {
   Constants c;
   c["ORTHOGRAPHIC"] = config.camera.orthographic;
   c["OBJECT_KIND"] = std::int32_t{object == "connector" ? 1 : 0};
   c["PASS_MODE"] = static_cast<std::int32_t>(mode);
   if (msaaSamples(config) > 1) c["EDGE_COVERAGE"] = true;
+  if (linearOutput) c["LINEAR_OUTPUT"] = true;
   if (mode == SurfacePassMode::Hull) {
     const auto& toon = std::get<ToonProperties>(shader.properties);
     c["HULL_SIZE"] = f(toon.hull_size);

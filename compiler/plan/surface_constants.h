@@ -14,8 +14,9 @@ enum class SurfacePassMode : std::int32_t { Colour = 0, Hull = 1, DepthOnly = 2 
 using variants::Constants;
 
 // Constants of one surface program: object geometry, shading model, lights, outline.
+// `linearOutput`: the colour target is sRGB storage, which encodes on write.
 Constants surfaceConstants(const Config& config, std::string_view object, const ShaderDef& shader,
-                           SurfacePassMode mode, bool writeNormal);
+                           SurfacePassMode mode, bool writeNormal, bool linearOutput);
 // Depth-only program drawing `object` into a shadow map with the given projection.
 Constants shadowConstants(std::string_view object, bool orthographic);
 
@@ -29,7 +30,7 @@ inline std::uint32_t msaaSamples(const Config& config) {
   return config.camera.msaa > 1 ? static_cast<std::uint32_t>(config.camera.msaa) : 1u;
 }
 
-// sRGB byte -> the shaders' linear space (gamma 2, matching their sqrt() encode).
+// sRGB byte -> the shaders' linear space (the exact transfer function, jcf/bundle/srgb.h).
 float toLinear(std::uint8_t c);
 
 }  // namespace jcf::plan

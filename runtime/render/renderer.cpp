@@ -30,6 +30,7 @@ GLenum internalFormat(TargetFormat format) {
   return format == TargetFormat::Depth24   ? GL_DEPTH_COMPONENT24
          : format == TargetFormat::R8      ? GL_R8
          : format == TargetFormat::Rgba16F ? GL_RGBA16F
+         : format == TargetFormat::Srgba8  ? GL_SRGB8_ALPHA8
                                            : GL_RGBA8;
 }
 
@@ -120,6 +121,7 @@ std::uint64_t bytesPerTexel(TargetFormat f) {
     case TargetFormat::R8:
       return 1;
     case TargetFormat::Rgba8:
+    case TargetFormat::Srgba8:
     case TargetFormat::Depth24:
       break;
   }
@@ -474,15 +476,19 @@ void Renderer::draw(const bundle::Pass& pass) {
 
 void Renderer::clearAttachments(const bundle::Pass& pass) {
   const auto& bg = bundle_.camera.background;
-  // Display-encoded (exact sRGB) like the shaders' output.
-  const GLfloat background[4] = {bundle::linearToSrgb(bg[0]), bundle::linearToSrgb(bg[1]),
-                                 bundle::linearToSrgb(bg[2]), 1};
+  // An RGBA8 target stores display values, so it clears to the encoded background; an sRGB
+  // target encodes what it is given (ES 3.0 clears convert like writes), so it gets it linear.
+  const GLfloat encoded[4] = {bundle::linearToSrgb(bg[0]), bundle::linearToSrgb(bg[1]),
+                              bundle::linearToSrgb(bg[2]), 1};
+  const GLfloat linear[4] = {bg[0], bg[1], bg[2], 1};
   const GLfloat transparent[4] = {0, 0, 0, 0};
   for (std::size_t a = 0; a < pass.colorTargets.size(); ++a) {
-    bundle::ColorClear clear = pass.colorTargets[a].clear;
-    if (clear == bundle::ColorClear::Keep) continue;
+    const bundle::ColorAttachment& target = pass.colorTargets[a];
+    if (target.clear == bundle::ColorClear::Keep) continue;
+    const bool srgb = bundle_.targets[target.target].format == TargetFormat::Srgba8;
+    const GLfloat* background = srgb ? linear : encoded;
     glClearBufferfv(GL_COLOR, static_cast<GLint>(a),
-                    clear == bundle::ColorClear::Background ? background : transparent);
+                    target.clear == bundle::ColorClear::Background ? background : transparent);
   }
   if (pass.clearDepth) {
     glDepthMask(GL_TRUE);

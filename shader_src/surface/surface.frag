@@ -306,6 +306,10 @@ mediump vec3 lightSlot(int source, int type, highp vec3 baked, mediump vec3 bake
   return lit;
 }
 
+// --- shared srgb encode (identical in surface.frag, ssao_apply, dof_compose, present) ---
+// LINEAR_OUTPUT: the colour target is sRGB storage (bundle target format srgba8), which
+// encodes on write; otherwise it is RGBA8 holding display values, encoded here.
+layout(constant_id = 6) const bool LINEAR_OUTPUT = false;
 // Linear -> the display value an RGBA8 target stores (no sRGB decode on it): the sRGB transfer
 // function (IEC 61966-2-1, jcf/bundle/srgb.h), 12.92 c below 0.0031308 and above it
 // 1.055 c^(1/2.4) - 0.055 as a degree-4 polynomial in t = c^(1/4), within 0.011 of an 8-bit
@@ -319,6 +323,10 @@ highp vec3 linearToSrgb(highp vec3 c) {
                                                                              t * 0.0788557995)));
   return mix(curve, x * 12.92, lessThan(x, vec3(0.0031308)));
 }
+highp vec3 outputColour(highp vec3 linear) {
+  return LINEAR_OUTPUT ? linear : linearToSrgb(linear);
+}
+// --- end shared srgb encode ---
 
 void main() {
   highp vec3 ro = vViewPos;
@@ -337,7 +345,7 @@ void main() {
   if (PASS_MODE == 2) {
     oColor = vec4(0.0);
   } else if (PASS_MODE == 1) {
-    oColor = vec4(linearToSrgb(vec3(OUTLINE_R, OUTLINE_G, OUTLINE_B)), coverage);
+    oColor = vec4(outputColour(vec3(OUTLINE_R, OUTLINE_G, OUTLINE_B)), coverage);
   } else {
     highp vec3 n = normalize(hit.normal);
     highp vec3 v = -rd;
@@ -363,7 +371,7 @@ void main() {
                        uShadowMatrix3, albedo, p, n, v);
     if (SHADING == 1 && OUTLINE_BIAS > 0.0 && dot(n, v) < OUTLINE_BIAS)
       color = vec3(OUTLINE_R, OUTLINE_G, OUTLINE_B);
-    oColor = vec4(linearToSrgb(color), coverage);
+    oColor = vec4(outputColour(color), coverage);
     if (WRITE_NORMAL) oNormal = vec4(n * 0.5 + 0.5, 1.0);
   }
 }

@@ -69,7 +69,11 @@ TEST_P(NoAcne, LitSideMatchesTheUnshadowedRender) {
   std::printf("%s: %d lit pixels, %d differ, max %d/255\n", c.name, d.pixels, d.differing,
               d.maxError);
   EXPECT_GT(d.pixels, 3000);
-  EXPECT_EQ(d.maxError, 0);
+  // Acne darkens by many levels in bands. What is allowed: the two programs' mediump light sums
+  // an ulp apart, which the highp sRGB encode shows as one level where a value lies on a
+  // rounding border (measured: 71 of 5,927 pixels for the soft GGX case, none elsewhere).
+  EXPECT_LE(d.maxError, 1);
+  EXPECT_LT(d.differing, d.pixels / 50);
 }
 
 INSTANTIATE_TEST_SUITE_P(Lights, NoAcne, ::testing::ValuesIn(kAcneCases),

@@ -130,21 +130,20 @@ TEST_F(DofAccuracy, FarLayerDoesNotBleedOverTheFocusLayer) {
 // where the lens spreads the blurred atom over the wall and lets the wall show through the
 // atom's rim. The compose with the near layer's complement behind its rim beat the former
 // compose (the near layer's own pixels opaque: a hard inner edge) by 0.011-0.018 in the band
-// when both encoded with gamma 2 (docs/accuracy.md); since exact sRGB the figures are pinned
-// at what it measures (the blurs average display values, the lens averages light: exact sRGB
-// bends further from a straight line than gamma 2, +0.005 in the band), and it must beat the
-// sharp image.
+// when both encoded with gamma 2 (docs/accuracy.md); since the layers are sRGB storage the
+// blurs average light, as the lens does, and the figures are pinned at what that measures. It
+// must also beat the sharp image.
 TEST_F(DofAccuracy, NearLayerSilhouetteSpreadsLikeTheLens) {
   struct Case {
     const char* name;
     reference::DofLayers layers;
     const char* resolution;
-    double bandBound, wholeBound;  // RMSE: measured (exact sRGB) + 0.005 / + 0.002
+    double bandBound, wholeBound;  // RMSE: measured (blurring light) + 0.005 / + 0.002
   };
   const Case cases[] = {
-      {"near only, sigma 2", {{0.25, 0.4, 1, 1}, 2, 2}, "full", 0.085, 0.036},
-      {"near + far, sigma 2", {{0.25, 0.4, 0.75, 0.9}, 2, 2}, "full", 0.118, 0.059},
-      {"near only, sigma 3, half", {{0.25, 0.4, 1, 1}, 3, 3}, "half", 0.090, 0.044},
+      {"near only, sigma 2", {{0.25, 0.4, 1, 1}, 2, 2}, "full", 0.076, 0.033},
+      {"near + far, sigma 2", {{0.25, 0.4, 0.75, 0.9}, 2, 2}, "full", 0.104, 0.055},
+      {"near only, sigma 3, half", {{0.25, 0.4, 1, 1}, 3, 3}, "half", 0.078, 0.040},
   };
   const render::Scene scene = foregroundScene();
   for (const Case& c : cases) {
@@ -161,7 +160,7 @@ TEST_F(DofAccuracy, NearLayerSilhouetteSpreadsLikeTheLens) {
     ErrorStats allNew = report("  five-layer, whole image", fiveLayer, lens);
     ErrorStats allSharp = report("  sharp, whole image", sharp, lens);
     EXPECT_GT(bandNew.pixels, 300u) << "the atom's silhouette band";
-    // Measured: band 0.080 / 0.113 / 0.085, whole image 0.034 / 0.057 / 0.042.
+    // Measured: band 0.071 / 0.099 / 0.073, whole image 0.031 / 0.053 / 0.038.
     EXPECT_LT(bandNew.rmse, c.bandBound) << "the rim must soften on both sides";
     EXPECT_LT(bandNew.rmse, bandSharp.rmse - 0.03);
     EXPECT_LT(allNew.rmse, c.wholeBound);

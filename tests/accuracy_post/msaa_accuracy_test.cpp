@@ -104,13 +104,16 @@ class MsaaAccuracy : public PostAccuracy {
   render::Scene scene_;
 };
 
-// Measured on llvmpipe: edge RMSE 0.061 -> 0.034 (basic), 0.158 -> 0.106 (toon, whose band and
-// n.v outline borders are shading edges no MSAA smooths). docs/accuracy.md "Anti-aliasing".
+// Measured on llvmpipe against the reference averaged in light, with the resolve in light
+// (sRGB storage and the present pass): edge RMSE 0.068 -> 0.033 (basic), 0.199 -> 0.134 (toon,
+// whose band and n.v outline borders are shading edges no MSAA smooths; a near-white background
+// with black outlines is where averaging light and averaging display values differ most).
+// docs/accuracy.md "Anti-aliasing".
 TEST_F(MsaaAccuracy, BasicSilhouettesAndIntersections) {
   expectAntiAliased(basicLattice(), 0.04, 0.6);
 }
 
-TEST_F(MsaaAccuracy, ToonWithHullAndOutlines) { expectAntiAliased(toonLattice(), 0.12, 0.75); }
+TEST_F(MsaaAccuracy, ToonWithHullAndOutlines) { expectAntiAliased(toonLattice(), 0.145, 0.75); }
 
 // The last draw of a 4x frame without post effects is a multisampled surface pass: the frame
 // still ends with alpha to coverage off, for whatever the app draws next.

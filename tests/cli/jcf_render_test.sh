@@ -106,10 +106,10 @@ check "the 101,614-atom lattice renders" "[[ $? -eq 0 ]] && grep -q '101614 atom
 export MESA_SHADER_CACHE_DIR=$work/mesa
 "$jcf_render" --bundle "$root/generated/education.bundle" --molecule "$c60" -o "$work/a.png" \
   --size 32x24 --stats --program-cache "$work/programs" >"$work/first.txt" 2>&1
-check "first start compiles and stores" "grep -q '0 loaded, 4 compiled' '$work/first.txt' && ls '$work/programs'/*.glbin >/dev/null"
+check "first start compiles and stores" "grep -q '0 loaded, 5 compiled' '$work/first.txt' && ls '$work/programs'/*.glbin >/dev/null"
 "$jcf_render" --bundle "$root/generated/education.bundle" --molecule "$c60" -o "$work/b.png" \
   --size 32x24 --stats --program-cache "$work/programs" >"$work/second.txt" 2>&1
-check "second start loads every program" "grep -q '4 loaded, 0 compiled' '$work/second.txt'"
+check "second start loads every program" "grep -q '5 loaded, 0 compiled' '$work/second.txt'"
 check "and draws the same picture" "cmp -s '$work/a.png' '$work/b.png'"
 
 # The PNG never replaces an input.

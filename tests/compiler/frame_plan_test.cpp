@@ -257,7 +257,7 @@ TEST(FramePlan, SoftRadiusInTexelsFollowsTheMapSize) {
         "t.json");
     EXPECT_TRUE(r.config) << formatText(r.diagnostics);
     return plan::surfaceConstants(*r.config, "atom", r.config->shaders[0],
-                                  plan::SurfacePassMode::Colour, false);
+                                  plan::SurfacePassMode::Colour, false, false);
   };
   auto value = [](const variants::Constants& c, const std::string& name) {
     return std::get<float>(c.at(name));

@@ -57,7 +57,9 @@ TEST(MsaaPlan, WithoutTheKeyNothingIsMultisampled) {
   }
 }
 
-TEST(MsaaPlan, WithoutPostEffectsTheSurfacesResolveStraightIntoTheOutput) {
+// Without post effects the surfaces draw light into sRGB storage, the resolve averages it into
+// scene.color, and the present pass encodes it into the output (RGBA8, display values).
+TEST(MsaaPlan, WithoutPostEffectsTheResolveAveragesLightAndThePresentEncodes) {
   auto out = paperWithMsaa("scientific", 4);
   ASSERT_TRUE(out.ok());
   const auto& b = out.bundle;
@@ -72,12 +74,32 @@ TEST(MsaaPlan, WithoutPostEffectsTheSurfacesResolveStraightIntoTheOutput) {
     EXPECT_TRUE(p->alphaToCoverage);
     EXPECT_EQ(colorTargetsOf(b, *p), (std::vector<std::string>{"msaa.color"}));
   }
+  EXPECT_EQ(target(b, "msaa.color")->format, bundle::TargetFormat::Srgba8);
+  EXPECT_EQ(target(b, "scene.color")->format, bundle::TargetFormat::Srgba8);
+  EXPECT_EQ(target(b, "output")->format, bundle::TargetFormat::Rgba8);
   const bundle::Pass* resolve = findPass(b, "msaa.resolve");
   ASSERT_NE(resolve, nullptr);
-  EXPECT_EQ(resolve, &b.passes.back());
-  EXPECT_EQ(resolvesOf(b, *resolve), (std::vector<std::string>{"msaa.color->output opaque"}));
+  EXPECT_EQ(resolvesOf(b, *resolve), (std::vector<std::string>{"msaa.color->scene.color opaque"}));
+  const bundle::Pass* present = findPass(b, "present");
+  ASSERT_NE(present, nullptr);
+  EXPECT_EQ(present, &b.passes.back());
+  EXPECT_EQ(colorTargetsOf(b, *present), (std::vector<std::string>{"output"}));
+  // The surfaces leave the encoding to the storage (no polynomial), the present pass encodes.
+  EXPECT_EQ(countOf(findProgram(b, "atom.science")->fragmentSource, "0.0788557"), 0u);
+  EXPECT_GT(countOf(findProgram(b, "present")->fragmentSource, "0.0788557"), 0u);
   // The coverage code is in the colour programs (derivatives of the discriminant) only.
   EXPECT_GT(countOf(findProgram(b, "atom.science")->fragmentSource, "dFdx"), 0u);
+}
+
+// Single-sampled without post effects nothing is stored in between: the surfaces encode into
+// the output themselves.
+TEST(MsaaPlan, SingleSampledWithoutPostEffectsTheSurfacesEncodeIntoTheOutput) {
+  auto out = paperWithMsaa("scientific", 1);
+  ASSERT_TRUE(out.ok());
+  const auto& b = out.bundle;
+  EXPECT_FALSE(hasTarget(b, "scene.color"));
+  EXPECT_EQ(findPass(b, "present"), nullptr);
+  EXPECT_GT(countOf(findProgram(b, "atom.science")->fragmentSource, "0.0788557"), 0u);
 }
 
 TEST(MsaaPlan, PostEffectsReadResolvedColourNormalAndDepth) {

@@ -11,6 +11,7 @@ add_executable(gles_tests
   render_test.cpp
   depth_test.cpp
   binding_mrt_test.cpp
+  srgb_storage_test.cpp
   limits_test.cpp
   gles_environment.cpp
 )

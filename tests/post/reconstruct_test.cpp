@@ -114,6 +114,17 @@ TEST(SharedHelpers, SrgbDecodeIdenticalInBothVertexShaders) {
   EXPECT_EQ(sharedHelpers(readShader("../surface/connector.vert"), "srgb decode"), ref);
 }
 
+// Every pass that can write the output encodes with one text (surface.frag, the SSAO apply, the
+// DoF compose and the present pass).
+TEST(SharedHelpers, SrgbEncodeIdenticalInEveryPassThatWritesColour) {
+  const std::string ref = sharedHelpers(readShader("../surface/surface.frag"), "srgb encode");
+  ASSERT_FALSE(ref.empty());
+  EXPECT_TRUE(contains(ref, "const bool LINEAR_OUTPUT"));
+  EXPECT_TRUE(contains(ref, "inversesqrt(inversesqrt(max(x, 0.0031308)))"));
+  for (const char* file : {"ssao_apply.frag", "dof_compose.frag", "present.frag"})
+    EXPECT_EQ(sharedHelpers(readShader(file), "srgb encode"), ref) << file;
+}
+
 // dof_compose.frag with DOF_SSAO_APPLY darkens by the same text as ssao_apply.frag.
 TEST(SharedHelpers, SsaoApplyIdenticalInTheDofCompose) {
   const std::string ref = sharedHelpers(readShader("ssao_apply.frag"), "ssao apply");

@@ -217,17 +217,21 @@ TEST_F(StylePixels, FutureDofBlursEdgesBehindTheFocusRangeOnly) {
   const double depthRange = blurred.camera.farPlane - blurred.camera.nearPlane;
   ASSERT_GT(depthRange, 0);
 
+  // Each sphere's edge on its side away from the other: blurred in linear light, the bright far
+  // sphere's halo reaches further into the dark background between them than a display-space
+  // blur's did.
   auto edges = [&](const Frame& f, float cx, float cz, float r) {
     const auto c = f.project(cx, 0, cz), rim = f.project(cx + r, 0, cz);
     const int y = static_cast<int>(c[1]);
     const int inside = static_cast<int>(c[0]);
-    const int outside = static_cast<int>(rim[0] + (rim[0] - c[0]) * 0.8 + 6);
-    return edgeWidth(f, y, std::min(outside, f.width - 1), inside);
+    const float away = rim[0] > c[0] ? 6.0f : -6.0f;
+    const int outside = static_cast<int>(rim[0] + (rim[0] - c[0]) * 0.8f + away);
+    return edgeWidth(f, y, std::clamp(outside, 0, f.width - 1), inside);
   };
   const int farSharp = edges(sharp, 4.0f, -8.8f, 1.2f),
             farBlurred = edges(blurred, 4.0f, -8.8f, 1.2f);
-  const int nearSharp = edges(sharp, -3.0f, 6.0f, 2.5f),
-            nearBlurred = edges(blurred, -3.0f, 6.0f, 2.5f);
+  const int nearSharp = edges(sharp, -3.0f, 6.0f, -2.5f),
+            nearBlurred = edges(blurred, -3.0f, 6.0f, -2.5f);
   std::printf("edge widths (px): far sphere %d sharp, %d with DoF; focus sphere %d, %d\n", farSharp,
               farBlurred, nearSharp, nearBlurred);
   EXPECT_LE(farSharp, 2) << "without DoF the far edge is crisp";

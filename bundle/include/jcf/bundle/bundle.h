@@ -16,7 +16,7 @@
 namespace jcf::bundle {
 
 inline constexpr std::array<char, 8> kMagic{'J', 'C', 'F', 'B', 'N', 'D', 'L', '\0'};
-inline constexpr std::uint32_t kFormatVersion = 4;
+inline constexpr std::uint32_t kFormatVersion = 5;
 
 // An index field that refers to nothing (a pass without a depth attachment).
 inline constexpr std::uint32_t kNoIndex = 0xFFFFFFFFu;
@@ -26,6 +26,8 @@ enum class TargetFormat : std::uint32_t {
   Rgba16F = 2,  // needs EXT_color_buffer_half_float to render to: not in core ES 3.0
   Depth24 = 3,  // depth attachment; sampled with NEAREST, or through a depth comparison
   R8 = 4,       // single-channel (e.g. ambient occlusion)
+  Srgba8 = 5,   // colour, linear values stored sRGB-encoded (SRGB8_ALPHA8): the GPU decodes on
+                // every fetch and encodes on every write and blit, so filters average light
 };
 
 enum class TargetRole : std::uint32_t {

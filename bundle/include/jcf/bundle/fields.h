@@ -48,11 +48,12 @@ struct EnumTraits;
 template <>
 struct EnumTraits<TargetFormat> {
   static constexpr std::string_view name = "TargetFormat";
-  static constexpr std::array<EnumValue<TargetFormat>, 4> values{
+  static constexpr std::array<EnumValue<TargetFormat>, 5> values{
       {{TargetFormat::Rgba8, "rgba8"},
        {TargetFormat::Rgba16F, "rgba16f"},
        {TargetFormat::Depth24, "depth24"},
-       {TargetFormat::R8, "r8"}}};
+       {TargetFormat::R8, "r8"},
+       {TargetFormat::Srgba8, "srgba8"}}};
 };
 
 template <>

@@ -1,8 +1,10 @@
 #pragma once
 // The anti-aliasing reference: the same bundle rendered single-sampled at `factor` times the
 // width and height, each factor x factor block averaged into one pixel (factor 4: 16 samples
-// on a regular grid). Averaged in display-encoded values, as an MSAA resolve of an RGBA8
-// target averages them, so the comparison measures coverage, not the encoding. The edge mask
+// on a regular grid). Averaged in light (decoded, averaged, encoded again), what a pixel's
+// area integrates: an MSAA resolve of sRGB storage (frames with post effects) averages the
+// same way, one of an RGBA8 output (no post effect) averages display values and differs from
+// it by the encoding on top of the coverage (docs/accuracy.md "Anti-aliasing"). The edge mask
 // marks the pixels whose block is not uniform: silhouettes, intersections, outlines.
 
 #include <cstdint>
