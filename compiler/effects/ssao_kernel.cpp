@@ -6,29 +6,38 @@
 #include "jcf/effects/prng.hpp"
 
 namespace jcf::effects {
+namespace {
+
+// Van der Corput radical inverse in base 2 of i (exact in double for i < 2^32).
+double radicalInverse2(uint32_t i) {
+  double out = 0.0, place = 0.5;
+  for (; i != 0; i >>= 1, place *= 0.5)
+    if (i & 1u) out += place;
+  return out;
+}
+
+}  // namespace
 
 std::vector<Vec3f> ssaoKernel(uint32_t count, uint64_t seed) {
   std::vector<Vec3f> out;
   out.reserve(count);
   Pcg32 rng(seed);
+  // The spiral's starting angle: the only thing the seed picks.
+  const double phase = rng.nextFloat01() * 6.283185307179586;
+  const double goldenAngle = 2.399963229728653;  // pi (3 - sqrt 5)
   for (uint32_t i = 0; i < count; ++i) {
-    Vec3f v;
-    float len2 = 0.0f;
-    // Rejection sampling in the unit half ball (z in [0,1)), away from the origin
-    // so the normalization below is well defined.
-    do {
-      v.x = rng.nextFloat01() * 2.0f - 1.0f;
-      v.y = rng.nextFloat01() * 2.0f - 1.0f;
-      v.z = rng.nextFloat01();
-      len2 = v.x * v.x + v.y * v.y + v.z * v.z;
-    } while (len2 > 1.0f || len2 < 1e-4f);
-    const float invLen = 1.0f / std::sqrt(len2);
-    const float t = static_cast<float>(i) / static_cast<float>(count);
-    const float scale = 0.1f + 0.9f * (t * t);  // in [0.1, 1): clustered near the centre
-    v.x = v.x * invLen * scale;
-    v.y = v.y * invLen * scale;
-    v.z = v.z * invLen * scale;
-    out.push_back(v);
+    // Cosine-weighted directions about +z, stratified: equal-area rings of the unit disc
+    // (u = r^2) on a golden-angle spiral, lifted onto the hemisphere (Malley's method).
+    const double u = (i + 0.5) / count;
+    const double r = std::sqrt(u);
+    const double z = std::sqrt(1.0 - u);
+    const double phi = phase + goldenAngle * i;
+    // Lengths lerp(0.2, 1, s) with s stratified in [0, 1) and decorrelated from the ring
+    // (the radical inverse of i).
+    const double s = radicalInverse2(i) + 0.5 / count;
+    const double len = 0.2 + 0.8 * (s < 1.0 ? s : s - 1.0);
+    out.push_back({static_cast<float>(r * std::cos(phi) * len),
+                   static_cast<float>(r * std::sin(phi) * len), static_cast<float>(z * len)});
   }
   return out;
 }

@@ -1,7 +1,8 @@
 #version 310 es
 #extension GL_EXT_control_flow_attributes : require
-// SSAO, random-vector variant of Filion & McNaughton (paper Section 4.2).
-// Writes occlusion in [0,1] to .r of an R8 target (full or half resolution).
+// SSAO, random-vector variant of Filion & McNaughton (paper Section 4.2): a hemisphere kernel
+// (cosine-weighted, from compiler/effects) turned about the normal by the per-pixel random
+// vector. Writes occlusion in [0,1] to .r of an R8 target (full or half resolution).
 // Contract: shader_src/post/README.md.
 precision highp float;
 precision highp int;
@@ -43,12 +44,6 @@ highp vec3 viewPosition(highp vec2 uv, highp float z) {
   return vec3(xy, -z);
 }
 
-// Texture coordinate of view-space point p (inverse of viewPosition).
-highp vec2 projectToUv(highp vec3 p) {
-  highp vec2 ndc = ORTHOGRAPHIC ? p.xy / uProjScale : p.xy / (uProjScale * max(-p.z, uNearFar.x));
-  return ndc * 0.5 + 0.5;
-}
-
 void main() {
   highp float d = texture(uDepth, vUv).r;
   mediump vec4 normalEnc = texture(uNormal, vUv);
@@ -61,19 +56,33 @@ void main() {
     // (2 xyz - a) / a has the direction of the surface's own encoded normal.
     highp vec3 n = normalize(normalEnc.xyz * 2.0 - normalEnc.a);
     mediump vec2 noise = texture(uNoise, gl_FragCoord.xy / float(SSAO_NOISE_SIZE)).xy * 2.0 - 1.0;
-    highp vec3 r = normalize(vec3(noise, 0.0));
+    // Tangent frame (tg, bt, n) turned about n by the random vector r (Gram-Schmidt; where r
+    // is parallel to n, a silhouette pixel now and then, tg is 0 and all samples lie along n).
+    highp vec3 r = vec3(noise, 0.0);
+    highp vec3 tg = r - n * dot(r, n);
+    tg *= inversesqrt(max(dot(tg, tg), 1e-8));
+    highp vec3 bt = cross(n, tg);
 
+    // Hoisted out of the unrolled loop (every operation in it is paid once per sample).
+    highp vec2 uvScale = 0.5 / uProjScale;
+    highp float nf = uNearFar.x * uNearFar.y;
+    highp float fn = uNearFar.y - uNearFar.x;
+    highp float rangeAt0 = 2.0 - z / SSAO_RADIUS;  // range weight = rangeAt0 + storedZ / R
     highp float occlusion = 0.0;
     [[unroll]] for (highp int i = 0; i < kSamples; ++i) {
-      // Reflect by the per-pixel random vector, flip into the normal's hemisphere
-      // (faceforward(k, -n, k) = dot(k, n) > 0 ? k : -k, one instruction, no branch).
-      highp vec3 k = faceforward(reflect(kKernel[i], r), -n, reflect(kKernel[i], r));
-      highp vec3 s = p + k * SSAO_RADIUS;
+      // The kernel in the tangent frame; the products with the radius fold into immediates.
+      highp vec3 s = p + tg * (kKernel[i].x * SSAO_RADIUS) + bt * (kKernel[i].y * SSAO_RADIUS) +
+                     n * (kKernel[i].z * SSAO_RADIUS);
       highp float sampleZ = -s.z;
-      highp float storedZ = linearViewDepth(texture(uDepth, projectToUv(s)).r);
-      highp float occluded = storedZ <= sampleZ - SSAO_BIAS ? 1.0 : 0.0;
-      highp float inRange = abs(z - storedZ) <= SSAO_RADIUS ? 1.0 : 0.0;  // range check
-      occlusion += occluded * inRange;
+      highp vec2 uv = ORTHOGRAPHIC ? s.xy * uvScale + 0.5
+                                   : s.xy * (uvScale / max(sampleZ, uNearFar.x)) + 0.5;
+      highp float sd = texture(uDepth, uv).r;
+      // linearViewDepth(sd) with the products of near and far hoisted.
+      highp float storedZ = ORTHOGRAPHIC ? uNearFar.x + sd * fn : nf / (uNearFar.y - sd * fn);
+      // Range check: full weight for an occluder up to R in front of the pixel, falling
+      // linearly to 0 at 2R (an occluder behind the sample within R is always in range).
+      highp float inRange = clamp(rangeAt0 + storedZ / SSAO_RADIUS, 0.0, 1.0);
+      occlusion += storedZ <= sampleZ - SSAO_BIAS ? inRange : 0.0;
     }
     ao = occlusion / float(kSamples);
   }

@@ -24,11 +24,12 @@ TEST(Pcg32, ReferenceSequence) {
 TEST(SsaoKernel, GoldenFirstValues) {
   const std::vector<Vec3f> k = ssaoKernel(16);
   ASSERT_EQ(k.size(), 16u);
-  // Exact bits (hex floats): any change of PRNG, order or arithmetic shows here.
-  EXPECT_EQ(k[0].x, -0x1.7f1ecap-4f);
-  EXPECT_EQ(k[0].y, -0x1.a48166p-7f);
-  EXPECT_EQ(k[0].z, 0x1.0e05f6p-5f);
-  EXPECT_EQ(k[1].x, 0x1.cfcc86p-7f);
+  // Exact bits (hex floats): any change of PRNG, order or arithmetic shows here. Measured on
+  // the stratified cosine-weighted spiral (the kernel before it was PCG rejection sampling).
+  EXPECT_EQ(k[0].x, 0x1.071544p-6f);
+  EXPECT_EQ(k[0].y, 0x1.2a1a42p-5f);
+  EXPECT_EQ(k[0].z, 0x1.c58af8p-3f);
+  EXPECT_EQ(k[1].x, -0x1.66df1p-3f);
 }
 
 TEST(SsaoKernel, DeterministicAndPrefixStable) {
@@ -44,20 +45,22 @@ TEST(SsaoKernel, DeterministicAndPrefixStable) {
   EXPECT_NE(ssaoKernel(4, 1u)[0].x, ssaoKernel(4, 2u)[0].x);
 }
 
-TEST(SsaoKernel, InsideUnitHemisphereAndClusteredNearOrigin) {
+TEST(SsaoKernel, InsideUnitHemisphereCosineWeighted) {
   for (uint32_t n : {4u, 16u, 64u, 256u}) {
     const std::vector<Vec3f> k = ssaoKernel(n);
     ASSERT_EQ(k.size(), n);
-    double meanLen = 0.0;
+    double meanLen = 0.0, meanCos = 0.0;
     for (size_t i = 0; i < k.size(); ++i) {
       const double len =
           std::sqrt(double(k[i].x) * k[i].x + double(k[i].y) * k[i].y + double(k[i].z) * k[i].z);
       EXPECT_GE(k[i].z, 0.0f) << n << " " << i;
       EXPECT_LE(len, 1.0 + 1e-6) << n << " " << i;
-      EXPECT_GE(len, 0.1 - 1e-6) << n << " " << i;
+      EXPECT_GE(len, 0.2 - 1e-6) << n << " " << i;
       meanLen += len / n;
+      meanCos += k[i].z / len / n;
     }
-    EXPECT_LT(meanLen, 0.5) << n;  // lerp(0.1, 1, t^2) has mean 0.4
+    EXPECT_NEAR(meanLen, 0.6, 1e-6) << n;        // lerp(0.2, 1, s), s stratified: mean 0.6 exactly
+    EXPECT_NEAR(meanCos, 2.0 / 3.0, 0.02) << n;  // cosine-weighted: E[cos] = 2/3
   }
 }
 
