@@ -96,6 +96,7 @@ class PostPlanner {
     std::string texelOf;         // the AO buffer whose texel size the apply steps by
     std::int32_t applyTaps = 1;  // vertical taps left to the apply (1: one LINEAR fetch)
     float intensity = 1;
+    float radius = 1;
   };
   // What the DoF layer passes leave for the compose.
   struct DofLayers {
@@ -124,19 +125,23 @@ class PostPlanner {
     plan_.programs.push_back(std::move(r));
   }
 
-  // SSAO: occlusion into an R8 buffer, then the box blur and the multiply into the colour of
-  // the pixels that have a surface (paper 4.2). The box is separable: a horizontal pass into an
-  // R8 buffer of the AO buffer's size, then the vertical taps, 2B fetches per pixel instead of
-  // B^2. At full resolution the apply takes the vertical taps; at half resolution a second
-  // half-resolution pass does (a quarter of the fetches) and the apply upsamples with one
-  // LINEAR fetch.
+  // SSAO: occlusion into the AO buffer, then the blur and the multiply into the colour of the
+  // pixels that have a surface (paper 4.2). With a blur the AO buffer is RGBA8 and carries the
+  // packed depth and normal the depth- and normal-aware blur compares (NEAREST: packed values do
+  // not filter); without one it is R8. The blur is separable: a horizontal pass into an RGBA8
+  // buffer of the AO buffer's size, then the vertical taps, 2B fetches per pixel instead of
+  // B^2. At full resolution the apply takes the vertical taps (and reads the background from
+  // the packed depth, not uDepth); at half resolution a second half-resolution pass does (a
+  // quarter of the fetches, into R8) and the apply upsamples with one LINEAR fetch.
   SsaoBuffer planSsaoOcclusion(const ShaderDef& shader) {
     const auto& s = std::get<SsaoProperties>(shader.properties);
     const std::string& n = shader.name;
     const std::uint32_t divisor = divisorOf(s.resolution);
-    SsaoBuffer out{n, passPrefix(), n + ".ao", n + ".ao", 1, f(s.intensity)};
+    SsaoBuffer out{n, passPrefix(), n + ".ao", n + ".ao", 1, f(s.intensity), f(s.radius)};
     std::string ao = n + ".ao";
-    addTarget({ao, TargetFormat::R8, TargetRole::Rendered, divisor, 0});
+    const bool blurred = s.blur > 1;
+    addTarget(
+        {ao, blurred ? TargetFormat::Rgba8 : TargetFormat::R8, TargetRole::Rendered, divisor, 0});
     addTarget({"noise", TargetFormat::Rgba8, TargetRole::NoiseData, 1,
                static_cast<std::uint32_t>(s.noise_size)});
     spirv::Defines defines{{"SSAO_KERNEL", effects::glslVec3List(effects::ssaoKernel(
@@ -164,20 +169,26 @@ class PostPlanner {
       return out;
     }
     auto blurPass = [&](bool vertical, const std::string& from, const std::string& to) {
-      addTarget({to, TargetFormat::R8, TargetRole::Rendered, divisor, 0});
+      // Along x the depth and normal codes go on to the vertical taps; the half-resolution
+      // vertical pass leaves the apply only the AO to upsample.
+      addTarget({to, vertical ? TargetFormat::R8 : TargetFormat::Rgba8, TargetRole::Rendered,
+                 divisor, 0});
       const std::string program = n + (vertical ? ".blur.v" : ".blur");
       addProgram({program,
                   kFullscreen,
                   "post/ssao_blur.frag",
-                  {{"SSAO_BLUR", std::int32_t{s.blur}}, {"SSAO_BLUR_VERTICAL", vertical}},
+                  {{"SSAO_RADIUS", f(s.radius)},
+                   {"SSAO_BLUR", std::int32_t{s.blur}},
+                   {"SSAO_BLUR_VERTICAL", vertical}},
                   {},
                   {},
-                  {{"uAoTexelSize", UniformMeaning::TexelSize, ao, 0}},
+                  {{"uAoTexelSize", UniformMeaning::TexelSize, ao, 0},
+                   {"uNearFar", UniformMeaning::NearFar, "", 0}},
                   std::string("ssao ") + (vertical ? "vertical" : "horizontal") + " blur " +
                       std::to_string(s.blur),
                   n});
       plan_.passes.push_back(fullscreenPass(passPrefix() + (vertical ? ".blur.v" : ".blur"),
-                                            program, {to}, {{"uAo", from, colorSampler()}}));
+                                            program, {to}, {{"uAo", from, depthSampler()}}));
     };
     blurPass(false, ao, n + ".ao.h");
     out.buffer = n + ".ao.h";
@@ -193,14 +204,25 @@ class PostPlanner {
   // The apply's constants, uniforms and AO input (ssao_apply.frag, or dof_compose.frag with
   // DOF_SSAO_APPLY).
   static variants::Constants applyConstants(const SsaoBuffer& ao) {
-    return {{"SSAO_BLUR", ao.applyTaps}, {"SSAO_INTENSITY", ao.intensity}};
+    return {
+        {"SSAO_RADIUS", ao.radius}, {"SSAO_BLUR", ao.applyTaps}, {"SSAO_INTENSITY", ao.intensity}};
   }
   static std::string applyKey(const SsaoBuffer& ao) {
     return ao.applyTaps > 1 ? "ssao apply, vertical blur " + std::to_string(ao.applyTaps)
                             : std::string("ssao apply");
   }
+  // The apply's vertical taps read packed depth: NEAREST; the half-resolution upsample LINEAR.
+  static bundle::SamplerState aoSampler(const SsaoBuffer& ao) {
+    return ao.applyTaps > 1 ? depthSampler() : colorSampler();
+  }
   static FrameUniform applyTexel(const SsaoBuffer& ao) {
     return {"uAoTexelSize", UniformMeaning::TexelSize, ao.texelOf, 0};
+  }
+  // ssao_apply.frag's uniforms: the texel size, and near/far for the taps' depth.
+  static std::vector<FrameUniform> applyUniforms(const SsaoBuffer& ao) {
+    std::vector<FrameUniform> u{applyTexel(ao)};
+    if (ao.applyTaps > 1) u.push_back({"uNearFar", UniformMeaning::NearFar, "", 0});
+    return u;
   }
 
   void planSsaoApply(const SsaoBuffer& ao, const std::string& next) {
@@ -210,13 +232,15 @@ class PostPlanner {
                 applyConstants(ao),
                 {},
                 {},
-                {applyTexel(ao)},
+                applyUniforms(ao),
                 applyKey(ao),
                 ao.shader});
-    plan_.passes.push_back(fullscreenPass(ao.prefix + ".apply", ao.shader + ".apply", {next},
-                                          {{"uColor", color_, colorSampler()},
-                                           {"uDepth", depth_, depthSampler()},
-                                           {"uAo", ao.buffer, colorSampler()}}));
+    // With the vertical taps the AO buffer's depth tells the background: no uDepth.
+    std::vector<PlanInput> inputs{{"uColor", color_, colorSampler()}};
+    if (ao.applyTaps <= 1) inputs.push_back({"uDepth", depth_, depthSampler()});
+    inputs.push_back({"uAo", ao.buffer, aoSampler(ao)});
+    plan_.passes.push_back(
+        fullscreenPass(ao.prefix + ".apply", ao.shader + ".apply", {next}, std::move(inputs)));
   }
 
   // DoF: separate near/far layers, separable Gaussian (two passes), compose (paper 4.3). With
@@ -334,7 +358,7 @@ class PostPlanner {
       defines.push_back({"DOF_SSAO_APPLY", "1"});
       for (const auto& [name, value] : applyConstants(*ao)) constants[name] = value;
       uniforms.push_back(applyTexel(*ao));
-      inputs.push_back({"uAo", ao->buffer, colorSampler()});
+      inputs.push_back({"uAo", ao->buffer, aoSampler(*ao)});
     }
     addProgram({program,
                 kFullscreen,

@@ -2,7 +2,8 @@
 #extension GL_EXT_control_flow_attributes : require
 // SSAO, random-vector variant of Filion & McNaughton (paper Section 4.2): a hemisphere kernel
 // (cosine-weighted, from compiler/effects) turned about the normal by the per-pixel random
-// vector. Writes occlusion in [0,1] to .r of an R8 target (full or half resolution).
+// vector. Writes occlusion in [0,1] to .r (full or half resolution); with a blur the target is
+// RGBA8 and .gba carry the depth and normal the depth-aware blur compares (else R8).
 // Contract: shader_src/post/README.md.
 precision highp float;
 precision highp int;
@@ -26,7 +27,7 @@ uniform highp vec2 uNearFar;      // near, far (view-space distances, positive)
 uniform highp vec2 uProjScale;    // persp: tan(fovY/2)*aspect, tan(fovY/2); ortho: half w, half h
 
 in highp vec2 vUv;
-layout(location = 0) out mediump vec4 oAo;
+layout(location = 0) out highp vec4 oAo;
 
 // --- shared depth helpers (identical text in ssao.frag, dof_separate.frag, dof_compose.frag) ---
 // View distance (positive) from window depth d in [0,1].
@@ -48,13 +49,17 @@ void main() {
   highp float d = texture(uDepth, vUv).r;
   mediump vec4 normalEnc = texture(uNormal, vUv);
   highp float ao = 0.0;  // background (depth 1 or normal alpha 0): no occlusion
+  highp float t = 1.0;   // normalized linear depth; background 1
+  highp vec2 nxy = vec2(0.5);  // the normal's view-space x, y as x * 0.5 + 0.5
   // No early return: it would come back as a do { ... } while (false) wrapper.
   if (d < 1.0 && normalEnc.a > 0.0) {
     highp float z = linearViewDepth(d);
+    t = (z - uNearFar.x) / (uNearFar.y - uNearFar.x);
     highp vec3 p = viewPosition(vUv, z);
     // Premultiplied by alpha where an MSAA resolve averaged surface and empty samples:
     // (2 xyz - a) / a has the direction of the surface's own encoded normal.
     highp vec3 n = normalize(normalEnc.xyz * 2.0 - normalEnc.a);
+    nxy = n.xy * 0.5 + 0.5;
     mediump vec2 noise = texture(uNoise, gl_FragCoord.xy / float(SSAO_NOISE_SIZE)).xy * 2.0 - 1.0;
     // Tangent frame (tg, bt, n) turned about n by the random vector r (Gram-Schmidt; where r
     // is parallel to n, a silhouette pixel now and then, tg is 0 and all samples lie along n).
@@ -86,5 +91,10 @@ void main() {
     }
     ao = occlusion / float(kSamples);
   }
-  oAo = vec4(ao, 0.0, 0.0, 1.0);
+  // For the depth- and normal-aware blur (an R8 target keeps .r only): .gb the normalized
+  // linear depth in 16 bits, .a the normal's view-space x and y in 4 bits each.
+  highp float q = floor(clamp(t, 0.0, 1.0) * 65535.0 + 0.5);
+  highp float hi = floor(q * (1.0 / 256.0));
+  highp vec2 nq = floor(nxy * 15.0 + 0.5);
+  oAo = vec4(ao, vec3(hi, q - hi * 256.0, nq.x * 16.0 + nq.y) * (1.0 / 255.0));
 }

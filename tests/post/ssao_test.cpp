@@ -57,8 +57,8 @@ TEST_P(SsaoVariants, UnrolledToExactlyNDepthLookups) {
   EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uDepth"), c.samples + 1) << v.fragmentEssl;
   EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uNormal"), 1u);
   EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uNoise"), 1u);
-  EXPECT_TRUE(contains(v.fragmentEssl, "layout(location = 0) out mediump vec4 oAo;"))
-      << v.fragmentEssl;
+  // highp (the default precision): the 16-bit depth must reach the RGBA8 target intact.
+  EXPECT_TRUE(contains(v.fragmentEssl, "layout(location = 0) out vec4 oAo;")) << v.fragmentEssl;
   expectNoSpecConstants(v);
   expectDepthHighp(v.fragmentEssl);
   // The kernel folds into immediates: no constant array is left.
@@ -110,8 +110,12 @@ TEST_P(SsaoApplyVariants, BlurUnrolledToBTapsPerDirection) {
   const size_t taps = blur <= 1 ? 1u : static_cast<size_t>(blur);
   EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uAo"), taps) << v.fragmentEssl;
   EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uColor"), 1u);
+  // With the vertical taps the AO buffer's packed depth tells the background: no depth fetch.
+  EXPECT_EQ(countOccurrences(v.fragmentEssl, "texture(uDepth"), blur <= 1 ? 1u : 0u)
+      << v.fragmentEssl;
   if (blur <= 1) {
     EXPECT_FALSE(contains(v.fragmentEssl, "uAoTexelSize")) << v.fragmentEssl;
+    EXPECT_FALSE(contains(v.fragmentEssl, "uNearFar")) << v.fragmentEssl;
   }
   if (blur > 1) {
     const Variant h = buildVariant("ssao_blur.frag", {}, {{103u, SpecValue{blur}}});
