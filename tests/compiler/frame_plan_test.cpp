@@ -131,6 +131,55 @@ TEST(FramePlan, HalfResolutionSsaoBlursAtHalfResolution) {
   EXPECT_EQ(countOf(findProgram(b, "ao.apply")->fragmentSource, "texture(uAo"), 1u);
 }
 
+// The blur is depth- and normal-aware: with a blur the AO buffer and the horizontal pass's
+// target are RGBA8 (AO, 16-bit depth, normal codes), read NEAREST (packed values do not
+// filter), and the full-resolution apply tells the background from the packed depth, without
+// uDepth. Without a blur the AO buffer stays R8, read LINEAR, and the apply reads uDepth.
+TEST(FramePlan, SsaoBlurReadsPackedDepthNearest) {
+  auto plan = [](const std::string& properties) {
+    auto out = compileText(singleShaderConfig(
+        R"("shader": "basic")",
+        R"(, {"name": "ao", "shader": "ssaoPost", "properties": {)" + properties + "}}",
+        R"(["ao"])"));
+    EXPECT_TRUE(out.ok());
+    return out.bundle;
+  };
+  auto format = [](const bundle::Bundle& b, const std::string& name) {
+    for (const auto& t : b.targets)
+      if (t.name == name) return t.format;
+    ADD_FAILURE() << name;
+    return bundle::TargetFormat::R8;
+  };
+  auto inputsOf = [](const bundle::Bundle& b, const std::string& pass) {
+    std::map<std::string, bundle::Filter> filters;  // target name -> filter
+    const bundle::Pass* p = findPass(b, pass);
+    EXPECT_NE(p, nullptr) << pass;
+    if (p)
+      for (const auto& in : p->inputs) filters[b.targets.at(in.target).name] = in.state.filter;
+    return filters;
+  };
+  const bundle::Bundle blurred = plan(R"("blur": 4)");
+  EXPECT_EQ(format(blurred, "ao.ao"), bundle::TargetFormat::Rgba8);
+  EXPECT_EQ(format(blurred, "ao.ao.h"), bundle::TargetFormat::Rgba8);
+  EXPECT_EQ(inputsOf(blurred, "ao.blur"),
+            (std::map<std::string, bundle::Filter>{{"ao.ao", bundle::Filter::Nearest}}));
+  const auto apply = inputsOf(blurred, "ao.apply");
+  EXPECT_EQ(apply.count("scene.depth"), 0u) << "the packed depth tells the background";
+  ASSERT_EQ(apply.count("ao.ao.h"), 1u);
+  EXPECT_EQ(apply.at("ao.ao.h"), bundle::Filter::Nearest);
+  EXPECT_EQ(countOf(findProgram(blurred, "ao.apply")->fragmentSource, "texture(uDepth"), 0u);
+
+  const bundle::Bundle half = plan(R"("blur": 4, "resolution": "half")");
+  EXPECT_EQ(format(half, "ao.ao.hv"), bundle::TargetFormat::R8);
+  EXPECT_EQ(inputsOf(half, "ao.apply").at("ao.ao.hv"), bundle::Filter::Linear);
+
+  const bundle::Bundle sharp = plan(R"("blur": 0)");
+  EXPECT_EQ(format(sharp, "ao.ao"), bundle::TargetFormat::R8);
+  const auto sharpApply = inputsOf(sharp, "ao.apply");
+  EXPECT_EQ(sharpApply.at("ao.ao"), bundle::Filter::Linear);
+  EXPECT_EQ(sharpApply.count("scene.depth"), 1u);
+}
+
 TEST(FramePlan, NormalBufferOnlyWhenAPostEffectReadsIt) {
   auto ad = compilePaperConfig("advertisement").bundle;
   EXPECT_TRUE(hasTarget(ad, "scene.normal"));
