@@ -91,8 +91,7 @@ mediump vec3 ssaoDarken(mediump vec3 colour, highp float d) {
     background = centre.x >= 0.99999;
     highp float depthTol = kSsaoDepthTolerance * SSAO_RADIUS / (uNearFar.y - uNearFar.x);
     highp float sum = 0.0, wsum = 0.0;
-    const int half_ = SSAO_BLUR / 2;
-    [[unroll]] for (highp int j = -half_; j <= (SSAO_BLUR - 1) / 2; ++j) {
+    [[unroll]] for (highp int j = -(SSAO_BLUR / 2); j <= (SSAO_BLUR - 1) / 2; ++j) {
       highp vec4 s = j == 0 ? c : texture(uAo, vUv + vec2(0.0, float(j) * uAoTexelSize.y));
       highp float w = j == 0 ? 1.0 : ssaoTapWeight(s, centre, depthTol);
       sum += w * s.r;

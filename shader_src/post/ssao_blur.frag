@@ -46,8 +46,7 @@ void main() {
   highp vec3 centre = ssaoSurfaceCode(c);
   highp float depthTol = kSsaoDepthTolerance * SSAO_RADIUS / (uNearFar.y - uNearFar.x);
   highp float sum = 0.0, wsum = 0.0;
-  const int half_ = SSAO_BLUR / 2;
-  [[unroll]] for (highp int j = -half_; j <= (SSAO_BLUR - 1) / 2; ++j) {
+  [[unroll]] for (highp int j = -(SSAO_BLUR / 2); j <= (SSAO_BLUR - 1) / 2; ++j) {
     highp vec4 s = j == 0 ? c : texture(uAo, vUv + dir * float(j));
     highp float w = j == 0 ? 1.0 : ssaoTapWeight(s, centre, depthTol);
     sum += w * s.r;
