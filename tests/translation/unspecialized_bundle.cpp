@@ -150,6 +150,7 @@ UnspecializedResult unspecializedBundle(const pipeline::CompileOutput& compiled)
   }
   // Passes index samplers of the specialized program: re-point them by name.
   for (auto& pass : b.passes) {
+    if (pass.program == bundle::kNoIndex) continue;  // a resolve: no program, no inputs
     const bundle::Program& before = compiled.bundle.programs[pass.program];
     const bundle::Program& after = b.programs[pass.program];
     for (auto& in : pass.inputs) {
@@ -159,14 +160,21 @@ UnspecializedResult unspecializedBundle(const pipeline::CompileOutput& compiled)
     }
     for (std::size_t k = 0; k < after.samplers.size(); ++k)
       if (unfed[pass.program].count(after.samplers[k].name)) {
-        if (after.samplers[k].type != "sampler2DShadow") {
-          out.error = "unfed sampler " + after.samplers[k].name + " is not a shadow map";
+        // A shadow map compares; any other sampler (the SSAO apply's uDepth, which its blurred
+        // variant no longer reads) samples the same cleared depth texture plainly.
+        const std::string& type = after.samplers[k].type;
+        if (type != "sampler2DShadow" && type != "sampler2D") {
+          out.error = "unfed sampler " + after.samplers[k].name + " of type " + type +
+                      " cannot read the cleared depth texture";
+          out.bundle = {};
           return out;
         }
-        pass.inputs.push_back({static_cast<std::uint32_t>(k),
-                               unfedIndex,
-                               {bundle::Filter::Linear, bundle::Wrap::ClampToEdge,
-                                bundle::DepthCompare::LessOrEqual}});
+        const bool shadow = type == "sampler2DShadow";
+        pass.inputs.push_back(
+            {static_cast<std::uint32_t>(k),
+             unfedIndex,
+             {shadow ? bundle::Filter::Linear : bundle::Filter::Nearest, bundle::Wrap::ClampToEdge,
+              shadow ? bundle::DepthCompare::LessOrEqual : bundle::DepthCompare::None}});
       }
   }
   if (anyUnfed) {

@@ -17,8 +17,9 @@ struct UnspecializedResult {
 };
 
 // `compiled` must be ok(). The unspecialized shaders still declare every light slot's shadow
-// sampler; those the plan does not feed read a 1x1 depth texture that a first pass clears, so
-// the bundle stays executable (the branches that would read them are off at run time).
+// sampler (and the SSAO apply its uDepth); those the plan does not feed read a 1x1 depth
+// texture that a first pass clears, so the bundle stays executable (the branches that would
+// read them are off at run time). On an error the bundle is empty.
 UnspecializedResult unspecializedBundle(const pipeline::CompileOutput& compiled);
 
 }  // namespace jcf::translation
