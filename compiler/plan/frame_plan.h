@@ -74,6 +74,14 @@ struct FramePlan {
 FramePlan planFrame(const Config& config);
 
 // The sampler states the planner gives each kind of texture it reads.
+// The vertex stage of every full-screen pass (one triangle from gl_VertexID).
+inline constexpr const char* kFullscreenVertex = "post/fullscreen.vert";
+// A full-screen pass writes every pixel of its targets, so it clears nothing; no depth, no
+// culling.
+PlanPass fullscreenPass(std::string name, std::string program,
+                        const std::vector<std::string>& colorTargets,
+                        std::vector<PlanInput> inputs);
+
 bundle::SamplerState colorSampler();   // LINEAR, CLAMP_TO_EDGE
 bundle::SamplerState depthSampler();   // NEAREST (depth is not filterable without compare)
 bundle::SamplerState shadowSampler();  // LINEAR + LEQUAL compare: hardware 2x2 PCF

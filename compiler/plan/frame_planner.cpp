@@ -133,7 +133,7 @@ class Planner {
     auto add = [&](const std::string& name, TargetFormat format, std::uint32_t n) {
       plan_.targets.push_back({name, format, TargetRole::Rendered, 1, 0, n});
     };
-    if (post || samples > 1) {
+    if (linearScene()) {
       sceneColor_ = "scene.color";
       add(sceneColor_, TargetFormat::Srgba8, 1);
     }
@@ -192,9 +192,9 @@ class Planner {
 
   // A multisampled frame without post effects: its resolved light encoded into the output.
   void planPresent() {
-    if (anyPost() || msaaSamples(config_) == 1) return;
+    if (anyPost() || !linearScene()) return;
     addProgram({"present",
-                "post/fullscreen.vert",
+                kFullscreenVertex,
                 "post/present.frag",
                 {},
                 {},
@@ -202,15 +202,8 @@ class Planner {
                 {},
                 "present (sRGB encode)",
                 ""});
-    PlanPass pass;
-    pass.name = "present";
-    pass.kind = PassKind::Fullscreen;
-    pass.program = "present";
-    pass.colorTargets = {{kOutputTarget, ColorClear::Keep}};
-    pass.inputs = {{"uColor", sceneColor_, colorSampler()}};
-    pass.depthTest = pass.depthWrite = false;
-    pass.cull = CullMode::None;
-    plan_.passes.push_back(pass);
+    plan_.passes.push_back(fullscreenPass("present", "present", {kOutputTarget},
+                                          {{"uColor", sceneColor_, colorSampler()}}));
   }
 
   void planSurfaces() {
@@ -332,6 +325,20 @@ class Planner {
 };
 
 }  // namespace
+
+PlanPass fullscreenPass(std::string name, std::string program,
+                        const std::vector<std::string>& colorTargets,
+                        std::vector<PlanInput> inputs) {
+  PlanPass p;
+  p.name = std::move(name);
+  p.kind = PassKind::Fullscreen;
+  p.program = std::move(program);
+  for (const auto& t : colorTargets) p.colorTargets.push_back({t, ColorClear::Keep});
+  p.inputs = std::move(inputs);
+  p.depthTest = p.depthWrite = false;
+  p.cull = CullMode::None;
+  return p;
+}
 
 bundle::SamplerState colorSampler() {
   return {bundle::Filter::Linear, bundle::Wrap::ClampToEdge, bundle::DepthCompare::None};

@@ -9,34 +9,15 @@
 namespace jcf::plan {
 namespace {
 
-using bundle::CullMode;
-using bundle::PassKind;
 using bundle::TargetFormat;
 using bundle::TargetRole;
 using bundle::UniformMeaning;
 using variants::FrameUniform;
 
-constexpr const char* kFullscreen = "post/fullscreen.vert";
-
 float f(double v) { return static_cast<float>(v); }
 std::uint32_t divisorOf(Resolution r) { return r == Resolution::Half ? 2u : 1u; }
 
 bool dofHasAnyLayer(const DofProperties& d) { return d.layers[1] > 0 || d.layers[2] < 1; }
-
-// A full-screen pass writes every pixel of its targets, so it clears nothing.
-PlanPass fullscreenPass(std::string name, std::string program,
-                        const std::vector<std::string>& colorTargets,
-                        std::vector<PlanInput> inputs) {
-  PlanPass p;
-  p.name = std::move(name);
-  p.kind = PassKind::Fullscreen;
-  p.program = std::move(program);
-  for (const auto& t : colorTargets) p.colorTargets.push_back({t, bundle::ColorClear::Keep});
-  p.inputs = std::move(inputs);
-  p.depthTest = p.depthWrite = false;
-  p.cull = CullMode::None;
-  return p;
-}
 
 class PostPlanner {
  public:
@@ -147,7 +128,7 @@ class PostPlanner {
     spirv::Defines defines{{"SSAO_KERNEL", effects::glslVec3List(effects::ssaoKernel(
                                                static_cast<std::uint32_t>(s.samples)))}};
     addProgram({n + ".occlusion",
-                kFullscreen,
+                kFullscreenVertex,
                 "post/ssao.frag",
                 {{"ORTHOGRAPHIC", config_.camera.orthographic},
                  {"SSAO_RADIUS", f(s.radius)},
@@ -175,7 +156,7 @@ class PostPlanner {
                  divisor, 0});
       const std::string program = n + (vertical ? ".blur.v" : ".blur");
       addProgram({program,
-                  kFullscreen,
+                  kFullscreenVertex,
                   "post/ssao_blur.frag",
                   {{"SSAO_RADIUS", f(s.radius)},
                    {"SSAO_BLUR", std::int32_t{s.blur}},
@@ -240,7 +221,7 @@ class PostPlanner {
     variants::Constants constants = applyConstants(ao);
     setOutputEncoding(next, program, constants, key);
     addProgram({program,
-                kFullscreen,
+                kFullscreenVertex,
                 "post/ssao_apply.frag",
                 constants,
                 {},
@@ -252,7 +233,8 @@ class PostPlanner {
     std::vector<PlanInput> inputs{{"uColor", color_, colorSampler()}};
     if (ao.applyTaps <= 1) inputs.push_back({"uDepth", depth_, depthSampler()});
     inputs.push_back({"uAo", ao.buffer, aoSampler(ao)});
-    plan_.passes.push_back(fullscreenPass(ao.prefix + ".apply", program, {next}, std::move(inputs)));
+    plan_.passes.push_back(
+        fullscreenPass(ao.prefix + ".apply", program, {next}, std::move(inputs)));
   }
 
   // DoF: separate near/far layers, separable Gaussian (two passes), compose (paper 4.3). With
@@ -317,7 +299,7 @@ class PostPlanner {
     const std::vector<FrameUniform> texel{
         {"uTexelSize", UniformMeaning::TexelSize, horizontal.front(), 0}};
     addProgram({n + ".separate",
-                kFullscreen,
+                kFullscreenVertex,
                 "post/dof_separate.frag",
                 borders,
                 defines,
@@ -329,7 +311,7 @@ class PostPlanner {
         fullscreenPass(passPrefix() + ".separate", n + ".separate", targets,
                        {{"uColor", color_, colorSampler()}, {"uDepth", depth_, depthSampler()}}));
     addProgram({n + ".blur.h",
-                kFullscreen,
+                kFullscreenVertex,
                 "post/dof_blur.frag",
                 {{"DOF_VERTICAL", false}},
                 defines,
@@ -340,7 +322,7 @@ class PostPlanner {
     plan_.passes.push_back(
         fullscreenPass(passPrefix() + ".blur.h", n + ".blur.h", horizontal, fromTargets));
     addProgram({n + ".blur.v",
-                kFullscreen,
+                kFullscreenVertex,
                 "post/dof_blur.frag",
                 {{"DOF_VERTICAL", true}},
                 defines,
@@ -375,7 +357,7 @@ class PostPlanner {
     }
     setOutputEncoding(next, program, constants, key);
     addProgram({program,
-                kFullscreen,
+                kFullscreenVertex,
                 "post/dof_compose.frag",
                 constants,
                 defines,

@@ -15,7 +15,7 @@ add_executable(gles_tests
   limits_test.cpp
   gles_environment.cpp
 )
-target_link_libraries(gles_tests PRIVATE jcf_gles GTest::gtest_main)
+target_link_libraries(gles_tests PRIVATE jcf_gles jcf_bundle GTest::gtest_main)
 if(COMMAND jcf_project_warnings)
   jcf_project_warnings(gles_tests)
 endif()

@@ -10,6 +10,7 @@
 #include <cstdlib>
 
 #include "gles_fixture.h"
+#include "jcf/bundle/srgb.h"
 
 namespace jcf::gles::test {
 namespace {
@@ -54,9 +55,9 @@ std::vector<std::uint8_t> readAll(int w, int h) {
   return out;
 }
 
+// The byte an exact encode stores (jcf/bundle/srgb.h, what the compiler and runtime use).
 int encoded(double linear) {
-  return static_cast<int>(std::lround(
-      255 * (linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055)));
+  return static_cast<int>(std::lround(255 * bundle::linearToSrgb(linear)));
 }
 
 TEST_F(GlesTest, SrgbStorageEncodesOnWriteAndReadsBackEncoded) {
