@@ -19,6 +19,7 @@ const char* glslTypeOf(UniformMeaning m) {
     case UniformMeaning::ShadowMatrix:
       return "mat4";
     case UniformMeaning::MoleculeFrame:
+    case UniformMeaning::DrawnSphere:
       return "vec4";
     case UniformMeaning::NearFar:
     case UniformMeaning::ProjectionScale:
@@ -142,6 +143,12 @@ class Checker {
     return false;
   }
 
+  LightKind lightKind(std::uint32_t slot) const {
+    for (const RuntimeLight& l : b_.lights)
+      if (l.slot == slot) return l.kind;
+    return LightKind::Point;
+  }
+
   static bool sameSize(const Target& a, const Target& b) {
     return a.fixedSize == b.fixedSize && (a.fixedSize > 0 || a.sizeDivisor == b.sizeDivisor);
   }
@@ -182,9 +189,17 @@ class Checker {
 
   std::string checkGeometry(const Pass& pass, const Program& program) const {
     bool fullscreen = pass.kind == PassKind::Fullscreen;
-    if (fullscreen != (pass.object == DrawObject::FullscreenTriangle))
-      return fullscreen ? "a full-screen pass must draw the full-screen triangle"
-                        : "a draw pass must draw atoms or connectors";
+    bool screenGeometry =
+        pass.object == DrawObject::FullscreenTriangle || pass.object == DrawObject::DrawnBounds;
+    if (fullscreen != screenGeometry)
+      return fullscreen
+                 ? "a full-screen pass must draw the full-screen triangle or the drawn bounds"
+                 : "a draw pass must draw atoms or connectors";
+    if (pass.object == DrawObject::ConnectorQuads &&
+        (pass.kind != PassKind::Shadow || pass.lightSlot < 0 ||
+         !hasLight(static_cast<std::uint32_t>(pass.lightSlot), false, true) ||
+         lightKind(static_cast<std::uint32_t>(pass.lightSlot)) != LightKind::Directional))
+      return "connector quads face an orthographic viewpoint: a directional light's shadow pass";
     if (pass.kind == PassKind::Shadow &&
         (pass.lightSlot < 0 || !pass.colorTargets.empty() || pass.depthTarget == kNoIndex))
       return "a shadow pass draws depth only, from a light";

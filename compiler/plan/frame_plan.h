@@ -73,17 +73,37 @@ struct FramePlan {
 
 FramePlan planFrame(const Config& config);
 
-// The sampler states the planner gives each kind of texture it reads.
-// The vertex stage of every full-screen pass (one triangle from gl_VertexID).
-inline constexpr const char* kFullscreenVertex = "post/fullscreen.vert";
-// A full-screen pass writes every pixel of its targets, so it clears nothing; no depth, no
-// culling.
+// A full-screen pass (the full-screen triangle) writes every pixel of its targets, so it
+// clears nothing; no depth, no culling.
 PlanPass fullscreenPass(std::string name, std::string program,
                         const std::vector<std::string>& colorTargets,
                         std::vector<PlanInput> inputs);
 
-bundle::SamplerState colorSampler();   // LINEAR, CLAMP_TO_EDGE
-bundle::SamplerState depthSampler();   // NEAREST (depth is not filterable without compare)
+// The vertex stage of a pass that covers only the drawn bounds (post/bounds.vert): an octagon
+// around the projection of the sphere that holds all the frame draws.
+inline constexpr const char* kBoundsVertex = "post/bounds.vert";
+// How far every bounded pass reaches past that sphere, in output pixels: the impostors'
+// anti-aliased rims (half a pixel) and the rasterization of half-resolution texels.
+inline constexpr float kBoundsMargin = 4.0f;
+// A full-screen pass that draws only the drawn bounds (bundle::DrawObject::DrawnBounds). Each
+// attachment clears to what the pass would write where nothing is drawn, so the result is the
+// full-screen pass's everywhere.
+PlanPass boundedPass(std::string name, std::string program,
+                     std::vector<PlanAttachment> colorTargets, std::vector<PlanInput> inputs);
+// Turns a full-screen program into one for boundedPass: the bounds vertex stage, grown by
+// `growth` output pixels past the drawn sphere (kBoundsMargin included by the caller). The
+// program draws `target` (every pass running it draws a target of that size), whose pixels are
+// `divisor` output pixels wide.
+void makeBounded(variants::ProgramRequest& program, float growth, bool orthographic,
+                 const std::string& target, std::uint32_t divisor);
+
+// The sampler states the planner gives each kind of texture it reads.
+bundle::SamplerState colorSampler();  // LINEAR, CLAMP_TO_EDGE
+bundle::SamplerState depthSampler();  // NEAREST (depth is not filterable without compare)
+// NEAREST, CLAMP_TO_EDGE: a read at the texel's own centre, where filtering would change nothing
+// but the cost (llvmpipe decodes four sRGB texels for a LINEAR fetch), or of packed codes that
+// must not be blended.
+bundle::SamplerState pixelSampler();
 bundle::SamplerState shadowSampler();  // LINEAR + LEQUAL compare: hardware 2x2 PCF
 bundle::SamplerState noiseSampler();   // NEAREST, REPEAT: tiled over the screen
 

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 
 #include "plan/frame_plan.h"
 #include "plan/hull_reach.h"
@@ -94,11 +95,16 @@ class Planner {
       bool first = true;
       for (const auto& m : config_.mapping.objects) {
         std::string program = m.object + (orthographic ? ".shadow.ortho" : ".shadow.persp");
+        // From an orthographic light a bond's outline is a rectangle: one quad covers it, two
+        // triangles where the box sets up twelve (the pass is geometry-bound on llvmpipe).
+        const bool quads = orthographic && m.object == "connector";
+        spirv::Defines defines;
+        if (quads) defines.push_back({"CONNECTOR_QUAD", "1"});
         addProgram({program,
                     vertexShaderFor(m.object),
                     "surface/surface.frag",
                     shadowConstants(m.object, orthographic),
-                    {},
+                    defines,
                     {},
                     cameraUniforms(),
                     m.object + " depth only, " + (orthographic ? "orthographic" : "perspective") +
@@ -108,10 +114,10 @@ class Planner {
         pass.name = target + "." + m.object;
         pass.kind = PassKind::Shadow;
         pass.program = program;
-        pass.object = drawObject(m.object);
+        pass.object = quads ? DrawObject::ConnectorQuads : drawObject(m.object);
         pass.depthTarget = target;
         pass.clearDepth = first;
-        pass.cull = m.object == "connector" ? CullMode::Back : CullMode::None;
+        pass.cull = m.object == "connector" && !quads ? CullMode::Back : CullMode::None;
         pass.lightSlot = static_cast<std::int32_t>(slot);
         plan_.passes.push_back(pass);
         first = false;
@@ -193,17 +199,14 @@ class Planner {
   // A multisampled frame without post effects: its resolved light encoded into the output.
   void planPresent() {
     if (anyPost() || !linearScene()) return;
-    addProgram({"present",
-                kFullscreenVertex,
-                "post/present.frag",
-                {},
-                {},
-                {},
-                {},
-                "present (sRGB encode)",
-                ""});
-    plan_.passes.push_back(fullscreenPass("present", "present", {kOutputTarget},
-                                          {{"uColor", sceneColor_, colorSampler()}}));
+    variants::ProgramRequest present{
+        "present", kBoundsVertex, "post/present.frag", {}, {}, {}, {}, "present (sRGB encode)", ""};
+    // Past the drawn sphere the resolved light is the background, which the clear encodes.
+    makeBounded(present, kBoundsMargin, config_.camera.orthographic, kOutputTarget, 1);
+    addProgram(std::move(present));
+    plan_.passes.push_back(boundedPass("present", "present",
+                                       {{kOutputTarget, bundle::ColorClear::Background}},
+                                       {{"uColor", sceneColor_, pixelSampler()}}));
   }
 
   void planSurfaces() {
@@ -340,10 +343,34 @@ PlanPass fullscreenPass(std::string name, std::string program,
   return p;
 }
 
+PlanPass boundedPass(std::string name, std::string program,
+                     std::vector<PlanAttachment> colorTargets, std::vector<PlanInput> inputs) {
+  PlanPass p = fullscreenPass(std::move(name), std::move(program), {}, std::move(inputs));
+  p.object = bundle::DrawObject::DrawnBounds;
+  p.colorTargets = std::move(colorTargets);
+  return p;
+}
+
+void makeBounded(variants::ProgramRequest& program, float growth, bool orthographic,
+                 const std::string& target, std::uint32_t divisor) {
+  // In the target's own pixels, rounded up.
+  const float texels = std::ceil(growth / static_cast<float>(divisor));
+  program.vertexShader = kBoundsVertex;
+  program.constants["BOUNDS_GROWTH"] = texels;
+  program.constants["ORTHOGRAPHIC"] = orthographic;
+  program.frameUniforms.push_back({"uDrawnSphere", bundle::UniformMeaning::DrawnSphere, "", 0});
+  program.frameUniforms.push_back({"uProj", bundle::UniformMeaning::Projection, "", 0});
+  program.frameUniforms.push_back({"uTargetTexel", bundle::UniformMeaning::TexelSize, target, 0});
+  program.variantKey += ", drawn bounds + " + shortestNumber(texels) + " texels";
+}
+
 bundle::SamplerState colorSampler() {
   return {bundle::Filter::Linear, bundle::Wrap::ClampToEdge, bundle::DepthCompare::None};
 }
 bundle::SamplerState depthSampler() {
+  return {bundle::Filter::Nearest, bundle::Wrap::ClampToEdge, bundle::DepthCompare::None};
+}
+bundle::SamplerState pixelSampler() {
   return {bundle::Filter::Nearest, bundle::Wrap::ClampToEdge, bundle::DepthCompare::None};
 }
 bundle::SamplerState shadowSampler() {

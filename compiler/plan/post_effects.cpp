@@ -1,6 +1,8 @@
 #include "plan/post_effects.h"
 
+#include <algorithm>
 #include <map>
+#include <set>
 
 #include "jcf/effects/gaussian.hpp"
 #include "jcf/effects/glsl_format.hpp"
@@ -31,6 +33,7 @@ class PostPlanner {
         plan_(plan) {}
 
   void run() {
+    measureReach();
     for (std::size_t i = 0; i < active_.size(); ++i) {
       const ShaderDef& effect = *active_[i];
       begin(effect);
@@ -85,6 +88,7 @@ class PostPlanner {
     variants::Constants borders;
     spirv::Defines defines;
     std::vector<PlanInput> blurred;  // uNear, uBehind (with a near layer), uFar
+    float reach = 0;                 // output pixels past the drawn sphere the layers spread
   };
 
   std::string pingPong() {
@@ -94,16 +98,76 @@ class PostPlanner {
     return name;
   }
 
+  // The first planned target of `target`'s size: the one whose texel size a bounded program
+  // snaps to, so that programs alike but for the target they draw stay one program.
+  std::string sizeTarget(const std::string& target) const {
+    const PlanTarget* of = nullptr;
+    for (const auto& t : plan_.targets)
+      if (t.name == target) of = &t;
+    if (!of || (of->sizeDivisor == 1 && of->fixedSize == 0)) return kOutputTarget;
+    for (const auto& t : plan_.targets)
+      if (t.sizeDivisor == of->sizeDivisor && t.fixedSize == of->fixedSize &&
+          t.samples == of->samples)
+        return t.name;
+    return target;
+  }
+
   void addTarget(PlanTarget t) {
     for (const auto& existing : plan_.targets)
       if (existing.name == t.name) return;
     plan_.targets.push_back(std::move(t));
   }
 
-  void addProgram(variants::ProgramRequest r) {
+  // Every post program covers the drawn bounds, `growth` output pixels past them: how far its
+  // result can differ from the background there (plan/frame_plan.h boundedPass).
+  void addProgram(variants::ProgramRequest r, float growth, const std::string& target,
+                  std::uint32_t divisor) {
     for (const auto& p : plan_.programs)
       if (p.name == r.name) return;
+    makeBounded(r, kBoundsMargin + growth, config_.camera.orthographic, sizeTarget(target),
+                divisor);
     plan_.programs.push_back(std::move(r));
+  }
+
+  // How far past the drawn sphere, in output pixels, one direction of a DoF's blur moves a
+  // colour: its Gaussian's radius in layer texels, plus the texel the half-resolution layers'
+  // sampling adds.
+  static float dofBlurReach(const DofProperties& d) {
+    const std::uint32_t divisor = divisorOf(d.resolution);
+    float texels = 0;
+    auto reach = [&](double sigma) {
+      auto w = effects::gaussianWeights(static_cast<float>(sigma / divisor));
+      texels = std::max(texels, static_cast<float>(w.size()));  // radius + 1
+    };
+    if (d.layers[1] > 0) reach(d.near_blur);
+    if (d.layers[2] < 1) reach(d.far_blur);
+    return texels * static_cast<float>(divisor);
+  }
+  // The reach of the colour each effect reads: what the DoFs before it in the chain spread
+  // (an effect listed twice shares its programs, so it takes the larger).
+  void measureReach() {
+    float reach = 0;
+    for (const ShaderDef* effect : active_) {
+      float& in = incomingReach_[effect->name];
+      in = std::max(in, reach);
+      if (effect->kind == ShaderKind::DofPost)
+        reach += 2 * dofBlurReach(std::get<DofProperties>(effect->properties));
+    }
+  }
+
+  // What each colour target holds where a bounded pass draws nothing: an AO buffer no surface
+  // (packed depth 0, the far plane; no occlusion), a near layer nothing, the colours and the
+  // other layers the background.
+  bundle::ColorClear emptyValue(const std::string& target) const {
+    return transparentWhenEmpty_.count(target) ? bundle::ColorClear::Transparent
+                                               : bundle::ColorClear::Background;
+  }
+  PlanPass bounded(std::string name, std::string program, const std::vector<std::string>& targets,
+                   std::vector<PlanInput> inputs) const {
+    std::vector<PlanAttachment> attachments;
+    for (const auto& t : targets) attachments.push_back({t, emptyValue(t)});
+    return boundedPass(std::move(name), std::move(program), std::move(attachments),
+                       std::move(inputs));
   }
 
   // SSAO: occlusion into the AO buffer, then the blur and the multiply into the colour of the
@@ -120,6 +184,7 @@ class PostPlanner {
     const std::uint32_t divisor = divisorOf(s.resolution);
     SsaoBuffer out{n, passPrefix(), n + ".ao", n + ".ao", 1, f(s.intensity), f(s.radius)};
     std::string ao = n + ".ao";
+    transparentWhenEmpty_.insert({ao, n + ".ao.h", n + ".ao.hv"});
     const bool blurred = s.blur > 1;
     addTarget(
         {ao, blurred ? TargetFormat::Rgba8 : TargetFormat::R8, TargetRole::Rendered, divisor, 0});
@@ -128,7 +193,7 @@ class PostPlanner {
     spirv::Defines defines{{"SSAO_KERNEL", effects::glslVec3List(effects::ssaoKernel(
                                                static_cast<std::uint32_t>(s.samples)))}};
     addProgram({n + ".occlusion",
-                kFullscreenVertex,
+                kBoundsVertex,
                 "post/ssao.frag",
                 {{"ORTHOGRAPHIC", config_.camera.orthographic},
                  {"SSAO_RADIUS", f(s.radius)},
@@ -140,11 +205,12 @@ class PostPlanner {
                  {"uProjScale", UniformMeaning::ProjectionScale, "", 0}},
                 "ssao " + std::to_string(s.samples) + " samples" +
                     (config_.camera.orthographic ? " ortho" : " persp"),
-                n});
-    plan_.passes.push_back(fullscreenPass(passPrefix() + ".occlusion", n + ".occlusion", {ao},
-                                          {{"uDepth", depth_, depthSampler()},
-                                           {"uNormal", normals_, colorSampler()},
-                                           {"uNoise", "noise", noiseSampler()}}));
+                n},
+               0, ao, divisor);
+    plan_.passes.push_back(bounded(passPrefix() + ".occlusion", n + ".occlusion", {ao},
+                                   {{"uDepth", depth_, depthSampler()},
+                                    {"uNormal", normals_, colorSampler()},
+                                    {"uNoise", "noise", noiseSampler()}}));
     if (s.blur <= 1) {
       plan_.skipped.push_back("\"" + n + "\" blur " + std::to_string(s.blur) + ": no AO blur taps");
       return out;
@@ -156,7 +222,7 @@ class PostPlanner {
                  divisor, 0});
       const std::string program = n + (vertical ? ".blur.v" : ".blur");
       addProgram({program,
-                  kFullscreenVertex,
+                  kBoundsVertex,
                   "post/ssao_blur.frag",
                   {{"SSAO_RADIUS", f(s.radius)},
                    {"SSAO_BLUR", std::int32_t{s.blur}},
@@ -167,9 +233,10 @@ class PostPlanner {
                    {"uNearFar", UniformMeaning::NearFar, "", 0}},
                   std::string("ssao ") + (vertical ? "vertical" : "horizontal") + " blur " +
                       std::to_string(s.blur),
-                  n});
-      plan_.passes.push_back(fullscreenPass(passPrefix() + (vertical ? ".blur.v" : ".blur"),
-                                            program, {to}, {{"uAo", from, depthSampler()}}));
+                  n},
+                 0, to, divisor);
+      plan_.passes.push_back(bounded(passPrefix() + (vertical ? ".blur.v" : ".blur"), program, {to},
+                                     {{"uAo", from, pixelSampler()}}));
     };
     blurPass(false, ao, n + ".ao.h");
     out.buffer = n + ".ao.h";
@@ -194,7 +261,7 @@ class PostPlanner {
   }
   // The apply's vertical taps read packed depth: NEAREST; the half-resolution upsample LINEAR.
   static bundle::SamplerState aoSampler(const SsaoBuffer& ao) {
-    return ao.applyTaps > 1 ? depthSampler() : colorSampler();
+    return ao.applyTaps > 1 ? pixelSampler() : colorSampler();
   }
   static FrameUniform applyTexel(const SsaoBuffer& ao) {
     return {"uAoTexelSize", UniformMeaning::TexelSize, ao.texelOf, 0};
@@ -221,20 +288,20 @@ class PostPlanner {
     variants::Constants constants = applyConstants(ao);
     setOutputEncoding(next, program, constants, key);
     addProgram({program,
-                kFullscreenVertex,
+                kBoundsVertex,
                 "post/ssao_apply.frag",
                 constants,
                 {},
                 {},
                 applyUniforms(ao),
                 key,
-                ao.shader});
+                ao.shader},
+               incomingReach_.at(ao.shader), next, 1);
     // With the vertical taps the AO buffer's depth tells the background: no uDepth.
-    std::vector<PlanInput> inputs{{"uColor", color_, colorSampler()}};
+    std::vector<PlanInput> inputs{{"uColor", color_, pixelSampler()}};
     if (ao.applyTaps <= 1) inputs.push_back({"uDepth", depth_, depthSampler()});
     inputs.push_back({"uAo", ao.buffer, aoSampler(ao)});
-    plan_.passes.push_back(
-        fullscreenPass(ao.prefix + ".apply", program, {next}, std::move(inputs)));
+    plan_.passes.push_back(bounded(ao.prefix + ".apply", program, {next}, std::move(inputs)));
   }
 
   // DoF: separate near/far layers, separable Gaussian (two passes), compose (paper 4.3). With
@@ -247,6 +314,8 @@ class PostPlanner {
     bool hasNear = d.layers[1] > 0;
     bool hasFar = d.layers[2] < 1;
     std::uint32_t divisor = divisorOf(d.resolution);
+    const float reach = dofBlurReach(d);  // each blur direction's
+    transparentWhenEmpty_.insert({n + ".near", n + ".near.h"});
     spirv::Defines defines{{"DOF_HAS_NEAR", hasNear ? "1" : "0"},
                            {"DOF_HAS_FAR", hasFar ? "1" : "0"}};
     variants::Constants borders{{"ORTHOGRAPHIC", config_.camera.orthographic}};
@@ -299,45 +368,48 @@ class PostPlanner {
     const std::vector<FrameUniform> texel{
         {"uTexelSize", UniformMeaning::TexelSize, horizontal.front(), 0}};
     addProgram({n + ".separate",
-                kFullscreenVertex,
+                kBoundsVertex,
                 "post/dof_separate.frag",
                 borders,
                 defines,
                 {},
                 nearFar,
                 key + " separate",
-                n});
+                n},
+               incomingReach_.at(n), targets.front(), divisor);
     plan_.passes.push_back(
-        fullscreenPass(passPrefix() + ".separate", n + ".separate", targets,
-                       {{"uColor", color_, colorSampler()}, {"uDepth", depth_, depthSampler()}}));
+        bounded(passPrefix() + ".separate", n + ".separate", targets,
+                {{"uColor", color_, colorSampler()}, {"uDepth", depth_, depthSampler()}}));
     addProgram({n + ".blur.h",
-                kFullscreenVertex,
+                kBoundsVertex,
                 "post/dof_blur.frag",
                 {{"DOF_VERTICAL", false}},
                 defines,
                 {},
                 texel,
                 key + " horizontal blur",
-                n});
+                n},
+               incomingReach_.at(n) + reach, horizontal.front(), divisor);
     plan_.passes.push_back(
-        fullscreenPass(passPrefix() + ".blur.h", n + ".blur.h", horizontal, fromTargets));
+        bounded(passPrefix() + ".blur.h", n + ".blur.h", horizontal, fromTargets));
     addProgram({n + ".blur.v",
-                kFullscreenVertex,
+                kBoundsVertex,
                 "post/dof_blur.frag",
                 {{"DOF_VERTICAL", true}},
                 defines,
                 {},
                 texel,
                 key + " vertical blur",
-                n});
+                n},
+               incomingReach_.at(n) + 2 * reach, targets.front(), divisor);
     plan_.passes.push_back(
-        fullscreenPass(passPrefix() + ".blur.v", n + ".blur.v", targets, fromHorizontal));
-    return {n, passPrefix(), key, borders, defines, fromTargets};
+        bounded(passPrefix() + ".blur.v", n + ".blur.v", targets, fromHorizontal));
+    return {n, passPrefix(), key, borders, defines, fromTargets, incomingReach_.at(n) + 2 * reach};
   }
 
   // The compose (dof_compose.frag) writes the frame colour; with `ao` it also darkens it.
   void planDofCompose(const DofLayers& dof, const SsaoBuffer* ao, const std::string& next) {
-    std::vector<PlanInput> inputs{{"uColor", color_, colorSampler()},
+    std::vector<PlanInput> inputs{{"uColor", color_, pixelSampler()},
                                   {"uDepth", depth_, depthSampler()}};
     for (const auto& in : dof.blurred) inputs.push_back(in);
     std::vector<FrameUniform> uniforms{{"uNearFar", UniformMeaning::NearFar, "", 0}};
@@ -345,6 +417,7 @@ class PostPlanner {
     spirv::Defines defines = dof.defines;
     std::string program = dof.shader + ".compose", pass = dof.prefix + ".compose";
     std::string key = dof.key + " compose", owner = dof.shader;
+    const float growth = dof.reach;
     if (ao) {
       program += "+" + ao->shader + ".apply";
       pass += "+" + ao->prefix + ".apply";
@@ -357,15 +430,16 @@ class PostPlanner {
     }
     setOutputEncoding(next, program, constants, key);
     addProgram({program,
-                kFullscreenVertex,
+                kBoundsVertex,
                 "post/dof_compose.frag",
                 constants,
                 defines,
                 {},
                 uniforms,
                 key,
-                owner});
-    plan_.passes.push_back(fullscreenPass(pass, program, {next}, inputs));
+                owner},
+               growth, next, 1);
+    plan_.passes.push_back(bounded(pass, program, {next}, inputs));
   }
 
   const Config& config_;
@@ -375,6 +449,8 @@ class PostPlanner {
   bool usedA_ = false;
   std::string current_;
   std::map<std::string, int> uses_;
+  std::map<std::string, float> incomingReach_;  // by effect name (measureReach)
+  std::set<std::string> transparentWhenEmpty_;  // targets whose empty value is (0, 0, 0, 0)
 };
 
 }  // namespace

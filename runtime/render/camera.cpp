@@ -99,6 +99,7 @@ FrameCamera frameScene(const bundle::CameraData& camera, const Scene& scene, flo
     out.projScale = {tanHalf * aspect, tanHalf};
   }
   out.frame = {0, 0, -distance, r};
+  out.drawnRadius = drawn;
   return out;
 }
 

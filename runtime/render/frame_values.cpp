@@ -80,6 +80,9 @@ UniformValue uniformValue(const bundle::UniformSlot& uniform, const bundle::Pass
       return valueOf(viewpoint ? viewpoint->projection : camera.projection);
     case UniformMeaning::MoleculeFrame:
       return valueOf(camera.frame);
+    case UniformMeaning::DrawnSphere:
+      return valueOf(std::array<float, 4>{camera.frame[0], camera.frame[1], camera.frame[2],
+                                          camera.drawnRadius});
     case UniformMeaning::NearFar:
       return valueOf(camera.nearPlane, camera.farPlane);
     case UniformMeaning::ProjectionScale:

@@ -401,7 +401,8 @@ void Renderer::buildGeometry() {
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(box.size() * sizeof(float)), box.data(),
                GL_STATIC_DRAW);
   for (auto object : {bundle::DrawObject::FullscreenTriangle, bundle::DrawObject::Atoms,
-                      bundle::DrawObject::Connectors}) {
+                      bundle::DrawObject::Connectors, bundle::DrawObject::DrawnBounds,
+                      bundle::DrawObject::ConnectorQuads}) {
     GLuint vao = 0;
     glGenVertexArrays(1, &vao);
     vaos_[object] = vao;
@@ -409,6 +410,9 @@ void Renderer::buildGeometry() {
   glBindVertexArray(vaos_[bundle::DrawObject::Atoms]);
   bindLayout(bundle::DrawObject::Atoms, quadBuffer, atomInstances_,
              static_cast<GLsizei>(sizeof(AtomInstance)));
+  glBindVertexArray(vaos_[bundle::DrawObject::ConnectorQuads]);
+  bindLayout(bundle::DrawObject::ConnectorQuads, quadBuffer, connectorInstances_,
+             static_cast<GLsizei>(sizeof(ConnectorInstance)));
   glBindVertexArray(vaos_[bundle::DrawObject::Connectors]);
   bindLayout(bundle::DrawObject::Connectors, boxBuffer, connectorInstances_,
              static_cast<GLsizei>(sizeof(ConnectorInstance)));
@@ -461,9 +465,16 @@ void Renderer::draw(const bundle::Pass& pass) {
     case bundle::DrawObject::FullscreenTriangle:
       glDrawArrays(GL_TRIANGLES, 0, 3);
       break;
+    case bundle::DrawObject::DrawnBounds:
+      glDrawArrays(GL_TRIANGLES, 0, bundle::kDrawnBoundsVertices);
+      break;
     case bundle::DrawObject::Atoms:
       if (atomCount_)
         glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(atomCount_));
+      break;
+    case bundle::DrawObject::ConnectorQuads:
+      if (connectorCount_)
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(connectorCount_));
       break;
     case bundle::DrawObject::Connectors:
       if (connectorCount_)

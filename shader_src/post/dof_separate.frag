@@ -27,7 +27,7 @@ layout(constant_id = 112) const float DOF_TR2 = 0.7;
 layout(constant_id = 113) const float DOF_TR3 = 0.9;
 #endif
 
-uniform highp sampler2D uColor;  // RGBA8 scene colour
+uniform highp sampler2D uColor;  // scene colour, sRGB storage, LINEAR (half resolution: 4)
 uniform highp sampler2D uDepth;  // DEPTH_COMPONENT24, NEAREST
 uniform highp vec2 uNearFar;     // near, far (view-space distances, positive)
 
@@ -52,7 +52,10 @@ highp float linearViewDepth(highp float d) {
 // --- end shared depth helpers ---
 
 void main() {
-  highp float d = texture(uDepth, vUv).r;
+  // At half resolution vUv lies on the corner of four depth texels, where NEAREST breaks the tie
+  // by rounding (an ulp of vUv picks another one); a quarter texel up and right picks the one the
+  // exact corner rounds to, every time. At full resolution it stays in the pixel's own texel.
+  highp float d = texture(uDepth, vUv + 0.25 / vec2(textureSize(uDepth, 0))).r;
   highp float t = (linearViewDepth(d) - uNearFar.x) / (uNearFar.y - uNearFar.x);
   mediump vec3 colour = texture(uColor, vUv).rgb;
 #if DOF_HAS_NEAR

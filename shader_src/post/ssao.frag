@@ -46,7 +46,10 @@ highp vec3 viewPosition(highp vec2 uv, highp float z) {
 }
 
 void main() {
-  highp float d = texture(uDepth, vUv).r;
+  // At half resolution vUv lies on the corner of four depth texels, where NEAREST breaks the tie
+  // by rounding (an ulp of vUv picks another one); a quarter texel up and right picks the one the
+  // exact corner rounds to, every time. At full resolution it stays in the pixel's own texel.
+  highp float d = texture(uDepth, vUv + 0.25 / vec2(textureSize(uDepth, 0))).r;
   mediump vec4 normalEnc = texture(uNormal, vUv);
   highp float ao = 0.0;  // background (depth 1 or normal alpha 0): no occlusion
   highp float t = 1.0;   // normalized linear depth; background 1
@@ -91,9 +94,10 @@ void main() {
     }
     ao = occlusion / float(kSamples);
   }
-  // For the depth- and normal-aware blur (an R8 target keeps .r only): .gb the normalized
-  // linear depth in 16 bits, .a the normal's view-space x and y in 4 bits each.
-  highp float q = floor(clamp(t, 0.0, 1.0) * 65535.0 + 0.5);
+  // For the depth- and normal-aware blur (an R8 target keeps .r only): .gb 1 - the normalized
+  // linear depth in 16 bits (0 the far plane: what a pass that leaves the pixel out clears it
+  // to, shader_src/post/README.md), .a the normal's view-space x and y in 4 bits each.
+  highp float q = floor(clamp(1.0 - t, 0.0, 1.0) * 65535.0 + 0.5);
   highp float hi = floor(q * (1.0 / 256.0));
   highp vec2 nq = floor(nxy * 15.0 + 0.5);
   oAo = vec4(ao, vec3(hi, q - hi * 256.0, nq.x * 16.0 + nq.y) * (1.0 / 255.0));

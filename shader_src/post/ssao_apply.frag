@@ -30,13 +30,14 @@ uniform highp vec2 uAoTexelSize;  // 1 / size of the AO buffer
 // depth discontinuity or a crease (normalized linear depth further than depthTol, or the
 // normals' 4-bit x, y codes more than sqrt(kSsaoNormalTolerance) steps apart, about 25 degrees
 // near the view axis), so neither a nearer nor a farther surface lends a pixel its occlusion.
-// The AO buffer holds the depth in .gb (16 bits) and the normal's x, y in .a (4 bits each).
+// The AO buffer holds 1 - the depth in .gb (16 bits; 0 the far plane, as a pass that leaves a
+// texel out clears it) and the normal's x, y in .a (4 bits each).
 const float kSsaoDepthTolerance = 0.25;  // in SSAO radii
 const float kSsaoNormalTolerance = 11.25;  // squared 4-bit code steps
 highp vec3 ssaoSurfaceCode(highp vec4 texel) {  // (normalized depth, normal x code, y code)
   highp float code = texel.a * 255.0;
   highp float nx = floor(code * (1.0 / 16.0) + (1.0 / 32.0));
-  return vec3(dot(texel.gb, vec2(65280.0, 255.0) / 65535.0), nx, code - 16.0 * nx);
+  return vec3(1.0 - dot(texel.gb, vec2(65280.0, 255.0) / 65535.0), nx, code - 16.0 * nx);
 }
 highp float ssaoTapWeight(highp vec4 texel, highp vec3 centre, highp float depthTol) {
   highp vec3 d = ssaoSurfaceCode(texel) - centre;

@@ -6,7 +6,17 @@
 layout(constant_id = 3) const int PASS_MODE = 0;  // 0 colour, 1 hull outline, 2 depth only
 layout(constant_id = 28) const float HULL_SIZE = 0.0;
 
+// CONNECTOR_QUAD (define, 0/1, default 0): depth passes from an orthographic viewpoint (a
+// directional light's shadow map) draw one quad per bond instead of the box (bundle draw object
+// connector-quads): two triangles to set up instead of twelve.
+#ifndef CONNECTOR_QUAD
+#define CONNECTOR_QUAD 0
+#endif
+#if CONNECTOR_QUAD
+layout(location = 0) in highp vec2 aCorner;   // per vertex: quad corner in [-1, 1]^2
+#else
 layout(location = 0) in highp vec3 aCorner;   // per vertex: box corner in [-1, 1]^3
+#endif
 layout(location = 1) in highp vec4 aEndA;     // per instance: end A (model space), radius
 layout(location = 2) in highp vec3 aEndB;     // per instance: end B (model space)
 layout(location = 3) in mediump vec4 aColor;  // per instance: sRGB colour of end A
@@ -40,8 +50,22 @@ void main() {
   highp vec3 helper = abs(u.y) < 0.99 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
   highp vec3 v = normalize(cross(helper, u));
   highp vec3 w = cross(u, v);
+#if CONNECTOR_QUAD
+  // Looking down -z, the capped cylinder lies inside the rectangle from a - r to b + r along
+  // its projected axis and r either side of it (each cap projects to an ellipse of semi-axes r
+  // and r |cos|). The quad lies in front of the cylinder, inside the near plane, from where
+  // surface.frag casts the ray along -z.
+  highp vec2 d = b.xy - a.xy;
+  highp float dLen = length(d);
+  highp vec2 along = dLen > 1e-6 * len ? d / dLen : vec2(1.0, 0.0);
+  highp vec2 xy = 0.5 * (a.xy + b.xy) + along * (aCorner.x * (0.5 * dLen + radius)) +
+                  vec2(-along.y, along.x) * (aCorner.y * radius);
+  highp float zNear = (-1.0 - uProj[3][2]) / uProj[2][2];
+  highp vec3 position = vec3(xy, min(max(a.z, b.z) + radius, zNear - 1e-4 * abs(zNear)));
+#else
   highp vec3 position = 0.5 * (a + b) + u * (aCorner.x * (0.5 * len + grow)) +
                         (v * aCorner.y + w * aCorner.z) * radius;
+#endif
   vViewPos = position;
   vPrimitiveA = vec4(a - u * grow, radius);
   vPrimitiveB = b + u * grow;

@@ -119,12 +119,12 @@ TEST(BundleCodec, DeterministicBytes) {
 }
 
 TEST(BundleCodec, GoldenHeader) {
-  // magic | version 5 | header size 72 | 7 sections | flags 0 | version length 8 | "jcfc 1.0"
+  // magic | version 6 | header size 72 | 7 sections | flags 0 | version length 8 | "jcfc 1.0"
   // | first 28 bytes of SHA-256("abc").
   std::vector<std::uint8_t> bytes = writeBundle(smallBundle());
   EXPECT_EQ(jcf::bundle::testing::hex(bytes, 64),
             "4a4346424e444c00"
-            "05000000"
+            "06000000"
             "48000000"
             "07000000"
             "00000000"

@@ -119,7 +119,7 @@ TEST(BundleFields, SectionsInTheOrderTheFormatLists) {
 TEST(BundleFields, EnumTraitsSpellAndRejectValues) {
   EXPECT_EQ(spelling(TargetFormat::Rgba16F), "rgba16f");
   EXPECT_EQ(spelling(static_cast<TargetFormat>(0)), "");
-  EXPECT_FALSE(isValid(static_cast<UniformMeaning>(10)));
+  EXPECT_FALSE(isValid(static_cast<UniformMeaning>(11)));
   EXPECT_TRUE(isValid(UniformMeaning::ShadowMatrix));
   EXPECT_EQ(validValues<Wrap>(), "0 clamp-to-edge, 1 repeat");
 }

@@ -94,7 +94,8 @@ TEST(Contract, EveryUniformOfThePaperBundlesHasTheMeaningOfItsName) {
             {"uModelView", M::ModelView},       {"uProj", M::Projection},
             {"uFrame", M::MoleculeFrame},       {"uNearFar", M::NearFar},
             {"uProjScale", M::ProjectionScale}, {"uTexelSize", M::TexelSize},
-            {"uAoTexelSize", M::TexelSize}};
+            {"uAoTexelSize", M::TexelSize},     {"uTargetTexel", M::TexelSize},
+            {"uDrawnSphere", M::DrawnSphere}};
         auto it = byName.find(u.name);
         if (it != byName.end()) {
           EXPECT_EQ(u.meaning, it->second) << name << " " << p.name << " " << u.name;
@@ -130,14 +131,21 @@ TEST(Contract, TexelSizesNameTheTargetTheyMeasure) {
   auto b = compilePaperConfig("advertisement").bundle;
   const bundle::Program* apply = testing::findProgram(b, "dof.compose+ssao.apply");
   ASSERT_NE(apply, nullptr);
-  const bundle::UniformSlot* texel = nullptr;
-  for (const auto& u : apply->uniforms)
-    if (u.meaning == bundle::UniformMeaning::TexelSize) texel = &u;
-  ASSERT_NE(texel, nullptr);
-  EXPECT_EQ(b.targets.at(texel->argument).name, "ssao.ao");
+  auto texelTarget = [&](const bundle::Program& p, const std::string& uniform) -> std::string {
+    for (const auto& u : p.uniforms)
+      if (u.name == uniform && u.meaning == bundle::UniformMeaning::TexelSize)
+        return b.targets.at(u.argument).name;
+    return "(none)";
+  };
+  EXPECT_EQ(texelTarget(*apply, "uAoTexelSize"), "ssao.ao");
   const bundle::Program* blur = testing::findProgram(b, "dof.blur.h");
   ASSERT_NE(blur, nullptr);
-  EXPECT_EQ(b.targets.at(blur->uniforms.at(0).argument).name, "dof.far.h");
+  EXPECT_EQ(texelTarget(*blur, "uTexelSize"), "dof.far.h");
+  // The drawn bounds snap to the pixels of a target of the pass's size: the output at full
+  // resolution, the first half-resolution target at half (one program for every target of
+  // the size).
+  EXPECT_EQ(texelTarget(*apply, "uTargetTexel"), "output");
+  EXPECT_EQ(texelTarget(*blur, "uTargetTexel"), "dof.far");
 }
 
 // A name is one id and an id one name across every uber-shader, so the planner's names (which

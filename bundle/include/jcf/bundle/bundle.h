@@ -16,7 +16,7 @@
 namespace jcf::bundle {
 
 inline constexpr std::array<char, 8> kMagic{'J', 'C', 'F', 'B', 'N', 'D', 'L', '\0'};
-inline constexpr std::uint32_t kFormatVersion = 5;
+inline constexpr std::uint32_t kFormatVersion = 6;
 
 // An index field that refers to nothing (a pass without a depth attachment).
 inline constexpr std::uint32_t kNoIndex = 0xFFFFFFFFu;
@@ -52,16 +52,26 @@ enum class PassKind : std::uint32_t {
   Shadow = 1,      // depth-only draw of one scene object from a light
   Surface = 2,     // draw of one scene object (instanced impostors)
   Hull = 3,        // inverted-hull outline draw of one scene object
-  Fullscreen = 4,  // one full-screen triangle (post effects)
+  Fullscreen = 4,  // a full-screen triangle, or the drawn bounds (post effects)
   Resolve = 5,     // no draw, no program: each of `resolves` averages a multisampled target
 };
 
-// What a pass draws: the runtime's instance data for it (vertex_layout.h), or one triangle.
+// What a pass draws: the runtime's instance data for it (vertex_layout.h), or vertices the
+// program's vertex stage places from gl_VertexID.
 enum class DrawObject : std::uint32_t {
   FullscreenTriangle = 0,  // three vertices, no attributes
   Atoms = 1,               // one impostor quad per atom
   Connectors = 2,          // one box per bond
+  // 18 vertices (six triangles), no attributes: an octagon the vertex stage puts around the
+  // projection of the DrawnSphere (post/bounds.vert). A full-screen pass whose result differs
+  // from the cleared value only near what the frame draws covers no more than that.
+  DrawnBounds = 3,
+  // One quad per bond (a four-vertex strip, the atoms' corners), which the vertex stage lays
+  // over the bond's outline as an orthographic viewpoint sees it: two triangles where the box
+  // has twelve (depth passes from a directional light, connector.vert CONNECTOR_QUAD).
+  ConnectorQuads = 4,
 };
+inline constexpr std::uint32_t kDrawnBoundsVertices = 18;
 
 enum class CullMode : std::uint32_t { None = 0, Back = 1, Front = 2 };
 
@@ -164,6 +174,8 @@ enum class UniformMeaning : std::uint32_t {
   LightPosition = 7,    // vec3: movable light `argument` (slot), view space, bounding radii
   LightColor = 8,       // vec3: movable light `argument` (slot), linear RGB times intensity
   ShadowMatrix = 9,     // mat4: camera view space -> shadow map of light `argument` (slot)
+  DrawnSphere = 10,     // vec4: molecule centre in camera view space, radius of all drawn
+                        // (MoleculeFrame's grown by the passes' hull reach)
 };
 
 // A uniform the runtime feeds each frame.

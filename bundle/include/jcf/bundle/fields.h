@@ -77,10 +77,12 @@ struct EnumTraits<PassKind> {
 template <>
 struct EnumTraits<DrawObject> {
   static constexpr std::string_view name = "DrawObject";
-  static constexpr std::array<EnumValue<DrawObject>, 3> values{
+  static constexpr std::array<EnumValue<DrawObject>, 5> values{
       {{DrawObject::FullscreenTriangle, "fullscreen-triangle"},
        {DrawObject::Atoms, "atoms"},
-       {DrawObject::Connectors, "connectors"}}};
+       {DrawObject::Connectors, "connectors"},
+       {DrawObject::DrawnBounds, "drawn-bounds"},
+       {DrawObject::ConnectorQuads, "connector-quads"}}};
 };
 
 template <>
@@ -134,7 +136,7 @@ struct EnumTraits<ValueType> {
 template <>
 struct EnumTraits<UniformMeaning> {
   static constexpr std::string_view name = "UniformMeaning";
-  static constexpr std::array<EnumValue<UniformMeaning>, 9> values{
+  static constexpr std::array<EnumValue<UniformMeaning>, 10> values{
       {{UniformMeaning::ModelView, "model-view"},
        {UniformMeaning::Projection, "projection"},
        {UniformMeaning::MoleculeFrame, "molecule-frame"},
@@ -143,7 +145,8 @@ struct EnumTraits<UniformMeaning> {
        {UniformMeaning::TexelSize, "texel-size"},
        {UniformMeaning::LightPosition, "light-position"},
        {UniformMeaning::LightColor, "light-color"},
-       {UniformMeaning::ShadowMatrix, "shadow-matrix"}}};
+       {UniformMeaning::ShadowMatrix, "shadow-matrix"},
+       {UniformMeaning::DrawnSphere, "drawn-sphere"}}};
 };
 
 template <>

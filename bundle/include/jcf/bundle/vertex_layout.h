@@ -43,14 +43,27 @@ inline constexpr VertexAttribute kConnectorLayout[] = {
     {4, "vec4", 4, AttributeSource::NormalizedU8, true, 32},  // sRGB colour of end B
 };
 
-// The attributes the runtime feeds for `object` (none for the fullscreen triangle).
+// The connectors' instances on the atoms' quad corners.
+inline constexpr VertexAttribute kConnectorQuadLayout[] = {
+    {0, "vec2", 2, AttributeSource::Float, false, 0},         // quad corner in [-1, 1]^2
+    {1, "vec4", 4, AttributeSource::Float, true, 0},          // end A, radius
+    {2, "vec3", 3, AttributeSource::Float, true, 16},         // end B
+    {3, "vec4", 4, AttributeSource::NormalizedU8, true, 28},  // sRGB colour of end A
+    {4, "vec4", 4, AttributeSource::NormalizedU8, true, 32},  // sRGB colour of end B
+};
+
+// The attributes the runtime feeds for `object` (none for the full-screen triangle and the
+// drawn bounds).
 inline std::span<const VertexAttribute> vertexLayout(DrawObject object) {
   switch (object) {
     case DrawObject::Atoms:
       return kAtomLayout;
     case DrawObject::Connectors:
       return kConnectorLayout;
+    case DrawObject::ConnectorQuads:
+      return kConnectorQuadLayout;
     case DrawObject::FullscreenTriangle:
+    case DrawObject::DrawnBounds:
       break;
   }
   return {};

@@ -18,6 +18,7 @@ struct FrameCamera {
   std::array<float, 2>
       projScale{};               // perspective: tan(fov/2)*aspect, tan(fov/2); ortho: half extents
   std::array<float, 4> frame{};  // molecule centre in view space, bounding radius
+  float drawnRadius = 0;         // of the sphere about the same centre holding all drawn
 };
 
 // The radius of a sphere about the scene's centre that holds everything drawn: the scene's own
