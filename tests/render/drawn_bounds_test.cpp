@@ -63,9 +63,13 @@ std::string configFile(const std::string& style) {
   return text;
 }
 
-// A toon hull (drawn past the atoms' own sphere) under a chain of post effects.
-std::string chainConfig(const std::string& chain) {
-  return R"({"camera": {"bgcolor": [40, 50, 60], "fov": 40},
+// A toon hull (drawn past the atoms' own sphere) under a chain of post effects; "CHAIN ortho"
+// with an orthographic camera.
+std::string chainConfig(std::string chain) {
+  const bool ortho = chain.ends_with(" ortho");
+  if (ortho) chain.resize(chain.size() - 6);
+  return std::string(R"({"camera": {"bgcolor": [40, 50, 60], "fov": 40, "orthographic": )") +
+         (ortho ? "true" : "false") + R"(},
   "mapping": {"atom": "t", "connector": "t", "post_effects": )" +
          chain + R"(},
   "shaders": [{"name": "t", "shader": "toon", "properties": {"hull_size": 0.6, "steps": 4}},
@@ -136,7 +140,7 @@ TEST_P(DrawnBounds, GiveTheFullScreenPicture) {
 INSTANTIATE_TEST_SUITE_P(Styles, DrawnBounds,
                          ::testing::Values("advertisement", "future", "scientific", R"(["ao"])",
                                            R"(["near", "ao"])", R"(["ao", "near"])",
-                                           R"(["near", "near"])"),
+                                           R"(["near", "near"])", R"(["near", "ao"] ortho)"),
                          [](const ::testing::TestParamInfo<std::string>& i) {
                            std::string n;
                            for (char c : i.param)
