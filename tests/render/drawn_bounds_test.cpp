@@ -10,16 +10,24 @@
 #include <cstdlib>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "compile_test_support.h"
 #include "jcf/fileio/read_file.h"
 #include "jcf/molecule/molecule.hpp"
 #include "jcf/render/renderer.h"
 #include "jcf/scene/molecule_scene.h"
+#include "under_asan.h"
 #include "with_context.h"
 
 namespace jcf::render {
 namespace {
+
+#ifdef JCF_UNDER_ASAN
+constexpr bool kUnderSanitizers = true;
+#else
+constexpr bool kUnderSanitizers = false;
+#endif
 
 constexpr const char* kC60 =
     "/usr/share/avogadro2/molecules/fullerenes/C60-buckminsterfullerene.cml";
@@ -121,8 +129,12 @@ TEST_P(DrawnBounds, GiveTheFullScreenPicture) {
   ASSERT_GT(boundedPasses, 0) << "every style here has post effects or a present pass";
   const bundle::Bundle full = fullScreen(bounded);
   const Scene scene = c60();
-  for (auto [w, h, jitter] :
-       {std::tuple{200, 140, 0.0f}, std::tuple{120, 200, 0.0f}, std::tuple{160, 160, 0.8f}}) {
+  // Under the sanitizers (Mesa single-threaded) only the jittered framing: the off-axis one.
+  const std::vector<std::tuple<int, int, float>> framings =
+      kUnderSanitizers ? std::vector<std::tuple<int, int, float>>{{160, 160, 0.8f}}
+                       : std::vector<std::tuple<int, int, float>>{
+                             {200, 140, 0.0f}, {120, 200, 0.0f}, {160, 160, 0.8f}};
+  for (auto [w, h, jitter] : framings) {
     SCOPED_TRACE(name + " " + std::to_string(w) + "x" + std::to_string(h) + " jitter " +
                  std::to_string(jitter));
     const auto a = renderOnce(bounded, scene, w, h, jitter);
