@@ -73,21 +73,15 @@ struct FramePlan {
 
 FramePlan planFrame(const Config& config);
 
-// A full-screen pass (the full-screen triangle) writes every pixel of its targets, so it
-// clears nothing; no depth, no culling.
-PlanPass fullscreenPass(std::string name, std::string program,
-                        const std::vector<std::string>& colorTargets,
-                        std::vector<PlanInput> inputs);
-
 // The vertex stage of a pass that covers only the drawn bounds (post/bounds.vert): an octagon
 // around the projection of the sphere that holds all the frame draws.
 inline constexpr const char* kBoundsVertex = "post/bounds.vert";
 // How far every bounded pass reaches past that sphere, in output pixels: the impostors'
 // anti-aliased rims (half a pixel) and the rasterization of half-resolution texels.
 inline constexpr float kBoundsMargin = 4.0f;
-// A full-screen pass that draws only the drawn bounds (bundle::DrawObject::DrawnBounds). Each
-// attachment clears to what the pass would write where nothing is drawn, so the result is the
-// full-screen pass's everywhere.
+// A full-screen pass (every post pass and the present pass) that draws only the drawn bounds
+// (bundle::DrawObject::DrawnBounds); no depth, no culling. Each attachment clears to what the
+// pass would write where nothing is drawn, so the result is a full-screen pass's everywhere.
 PlanPass boundedPass(std::string name, std::string program,
                      std::vector<PlanAttachment> colorTargets, std::vector<PlanInput> inputs);
 // Turns a full-screen program into one for boundedPass: the bounds vertex stage, grown by

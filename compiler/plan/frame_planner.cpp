@@ -329,25 +329,17 @@ class Planner {
 
 }  // namespace
 
-PlanPass fullscreenPass(std::string name, std::string program,
-                        const std::vector<std::string>& colorTargets,
-                        std::vector<PlanInput> inputs) {
+PlanPass boundedPass(std::string name, std::string program,
+                     std::vector<PlanAttachment> colorTargets, std::vector<PlanInput> inputs) {
   PlanPass p;
   p.name = std::move(name);
   p.kind = PassKind::Fullscreen;
   p.program = std::move(program);
-  for (const auto& t : colorTargets) p.colorTargets.push_back({t, ColorClear::Keep});
+  p.object = bundle::DrawObject::DrawnBounds;
+  p.colorTargets = std::move(colorTargets);
   p.inputs = std::move(inputs);
   p.depthTest = p.depthWrite = false;
   p.cull = CullMode::None;
-  return p;
-}
-
-PlanPass boundedPass(std::string name, std::string program,
-                     std::vector<PlanAttachment> colorTargets, std::vector<PlanInput> inputs) {
-  PlanPass p = fullscreenPass(std::move(name), std::move(program), {}, std::move(inputs));
-  p.object = bundle::DrawObject::DrawnBounds;
-  p.colorTargets = std::move(colorTargets);
   return p;
 }
 
