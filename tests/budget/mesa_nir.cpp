@@ -1,7 +1,5 @@
 #include "mesa_nir.h"
 
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
 #include <GLES3/gl3.h>
 #include <fcntl.h>
 #include <unistd.h>
@@ -16,43 +14,11 @@
 namespace jcf::budget::testing {
 
 MesaContext::MesaContext() {
-  setenv("MESA_GLSL", "dump", 1);  // read by Mesa when the context is created
+  setenv("MESA_GLSL", "dump", 1);  // read by Mesa when each context is created
   // A shader-cache hit skips compilation and prints nothing: disable the cache.
   setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
-  auto getDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-      eglGetProcAddress("eglGetPlatformDisplayEXT"));
-  if (getDisplay == nullptr) {
-    error_ = "no eglGetPlatformDisplayEXT";
-    return;
-  }
-  EGLDisplay d = getDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-  EGLint major = 0, minor = 0;
-  if (d == EGL_NO_DISPLAY || !eglInitialize(d, &major, &minor)) {
-    error_ = "eglInitialize failed on the surfaceless platform";
-    return;
-  }
-  display_ = d;
-  eglBindAPI(EGL_OPENGL_ES_API);
-  const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT, EGL_NONE};
-  EGLConfig config = nullptr;
-  EGLint n = 0;
-  eglChooseConfig(d, configAttribs, &config, 1, &n);
-  const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_NONE};
-  EGLContext c = eglCreateContext(d, n > 0 ? config : nullptr, EGL_NO_CONTEXT, contextAttribs);
-  if (c == EGL_NO_CONTEXT) {
-    error_ = "eglCreateContext (ES 3) failed";
-    return;
-  }
-  context_ = c;
-  if (!eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, c)) error_ = "eglMakeCurrent failed";
-}
-
-MesaContext::~MesaContext() {
-  if (display_ != nullptr) {
-    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    if (context_ != nullptr) eglDestroyContext(display_, context_);
-    eglTerminate(display_);
-  }
+  context_ = gles::HeadlessContext::create(error_);
+  if (context_) error_.clear();
 }
 
 std::string MesaContext::renderer() const {

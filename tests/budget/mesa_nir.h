@@ -3,8 +3,11 @@
 // linked program (MESA_GLSL=dump), for the independent cross-check of the cost model.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "jcf/gles/headless_context.h"
 
 namespace jcf::budget::testing {
 
@@ -15,12 +18,13 @@ struct NirCounts {
   bool found = false;                 // a fragment NIR dump was found
 };
 
+// The project's one headless context (jcf::gles::HeadlessContext), created with Mesa's NIR dump
+// on. Its display is shared with the one tests/gles/gles_environment.cpp keeps initialized for
+// the whole process, so destroying this context never unloads the driver (see there for what
+// an unload mid-process leaks on an AMD CPU).
 class MesaContext {
  public:
   MesaContext();  // sets MESA_GLSL=dump before creating the context
-  ~MesaContext();
-  MesaContext(const MesaContext&) = delete;
-  MesaContext& operator=(const MesaContext&) = delete;
   bool ok() const { return error_.empty(); }
   const std::string& error() const { return error_; }
   std::string renderer() const;
@@ -30,8 +34,7 @@ class MesaContext {
                              std::string& log);
 
  private:
-  void* display_ = nullptr;
-  void* context_ = nullptr;
+  std::optional<gles::HeadlessContext> context_;
   std::string error_;
 };
 

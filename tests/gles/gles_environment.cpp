@@ -13,6 +13,19 @@
 // exit (the context stays reachable through a global pointer, so it is not itself a leak).
 // The tests still create and destroy their own contexts on the shared display.
 //
+// A second block shows the same mechanism on AMD Zen CPUs only (so it depends on the machine,
+// not on the Debian revision): "Direct leak of 128 byte(s) ... __interceptor_realloc ...
+// <unknown module>", from eglInitialize. In swrast_dri.so's mapping (base from LD_DEBUG=files)
+// the caller is at 0xbfed5: realloc(masks, (n + 1) << 7) in cpuid code under pthread_once. That
+// is Mesa 22.3.6's src/util/u_cpu_detect.c (apt-get source mesa; Debian's patches leave it
+// alone): _util_cpu_detect_once -> get_cpu_topology, which on AMD Zen grows
+// util_cpu_caps.L3_affinity_mask by one 128-byte util_affinity_mask (UTIL_MAX_CPUS = 1024 bits)
+// per L3 cache.
+// util_cpu_caps is static data of the driver, kept for the process and never freed by design;
+// only an unload makes it unreachable. budget_tests' Mesa cross-check called eglTerminate
+// itself and so failed on every AMD machine; it now uses this environment too, and with the
+// driver kept there is nothing to suppress.
+//
 // Under AddressSanitizer the process also stays single-threaded: LeakSanitizer's exit check
 // stops every thread with ptrace from a tracer task, and once in 313 tests under load that
 // tracer crashed ("Tracer caught signal 11") after a test had passed. At that moment Mesa's
