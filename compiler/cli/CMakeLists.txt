@@ -1,6 +1,6 @@
 add_library(jcf_cli STATIC cli_args.cpp check_command.cpp compile_command.cpp compile_jobs.cpp
                            compile_setup.cpp compile_step.cpp inspect_command.cpp bundle_json.cpp
-                           serve_command.cpp preview_http.cpp preview_state.cpp served_files.cpp
+                           serve_command.cpp preview_http.cpp guarded_http_server.cpp request_head.cpp preview_state.cpp served_files.cpp
                            file_watcher.cpp backend_setup.cpp)
 target_include_directories(jcf_cli PUBLIC ${PROJECT_SOURCE_DIR}/compiler)
 # Debian's cpp-httplib 0.11 is a shared library (its pkg-config file carries its defines).

@@ -5,15 +5,19 @@
 #include <atomic>
 #include <chrono>
 
+#include "cli/guarded_http_server.h"
 #include "jcf/fileio/read_file.h"
 
 namespace jcf::cli {
 
 struct PreviewServer::Impl {
+  Impl(const ServedFiles& f, PreviewState& s, std::string json)
+      : files(f), state(s), sessionJson(std::move(json)) {}
   const ServedFiles& files;
   PreviewState& state;
   std::string sessionJson;
-  httplib::Server server;
+  GuardedHttpServer server{ConnectionLimits{
+      HeadLimits{8192, kMaxRequestHeaderBytes, kMaxHeaderCount}}};
   int port = -1;
   std::atomic<int> streams{0};
 };
@@ -35,12 +39,6 @@ bool hostAllowed(const std::string& host, int port) {
   return host == "127.0.0.1" + p || host == "localhost" + p;
 }
 
-std::size_t headerBytes(const Request& req) {
-  std::size_t bytes = 0;
-  for (const auto& [name, value] : req.headers) bytes += name.size() + value.size() + 4;
-  return bytes;
-}
-
 // The announced body size; a malformed Content-Length counts as too large.
 bool bodyTooLarge(const Request& req) {
   if (!req.has_header("Content-Length")) return false;
@@ -53,18 +51,13 @@ bool bodyTooLarge(const Request& req) {
 }  // namespace
 
 PreviewServer::PreviewServer(const ServedFiles& files, PreviewState& state, std::string sessionJson)
-    : impl_(new Impl{files, state, std::move(sessionJson), {}, -1, {}}) {
+    : impl_(new Impl(files, state, std::move(sessionJson))) {
   Impl& m = *impl_;
   httplib::Server& s = m.server;
   s.set_payload_max_length(kMaxRequestBody);
-  s.set_read_timeout(10, 0);
-  s.set_write_timeout(10, 0);
   s.set_pre_routing_handler([&m](const Request& req, Response& res) {
     using R = httplib::Server::HandlerResponse;
-    if (req.headers.size() > kMaxHeaderCount || headerBytes(req) > kMaxRequestHeaderBytes) {
-      refuse(res, 431, "request headers too large");
-      return R::Handled;
-    }
+    // The head's size, its header count and its one Host header were checked as it arrived.
     // Before the method: a body is refused by its announced size, before any of it is read.
     if (bodyTooLarge(req)) {
       refuse(res, 413, "request body too large");

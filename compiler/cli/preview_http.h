@@ -10,7 +10,8 @@
 
 namespace jcf::cli {
 
-// Limits of one request (docs/compiler.md "Live preview: jcfc serve").
+// Limits of one request (docs/compiler.md "Live preview: jcfc serve"); the connection's own
+// (deadlines, connections per client) are guarded_http_server.h's.
 inline constexpr std::size_t kMaxRequestBody = 4096;          // nothing is posted: 413 beyond
 inline constexpr std::size_t kMaxRequestHeaderBytes = 16384;  // all headers: 431 beyond
 inline constexpr std::size_t kMaxHeaderCount = 64;            // 431 beyond
