@@ -1,6 +1,7 @@
 // readBundle: the container (header, section table, layout, checksums), then the section
 // payloads, then validateBundle. Checks run in file order so the first error is the earliest
 // problem; nothing is allocated from a size field before that size is checked against the file.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -52,7 +53,7 @@ std::string tagText(const format::Tag& tag) {
 }
 
 std::string truncated(const std::string& what, std::uint64_t needed, std::uint64_t at,
-                      std::size_t fileSize) {
+                      std::uint64_t fileSize) {
   return "truncated: " + what + " needs " + n(needed) + " bytes at offset " + n(at) +
          ", file has " + n(fileSize);
 }
@@ -98,10 +99,8 @@ std::string versionRefusal(Bytes file, std::uint32_t version) {
          ": update the runtime or compile with a jcfc that writes version " + n(kFormatVersion);
 }
 
-// Header and section table; on success `sections` holds the validated table.
-std::string readContainer(Bytes file, std::string& headerVersion,
-                          std::array<std::uint8_t, 32>& headerHash,
-                          std::vector<Section>& sections) {
+// Magic, fixed header, version and flags: what the first kHeaderFixedSize bytes decide alone.
+std::string checkFixedHeader(Bytes file) {
   const std::size_t size = file.size();
   if (size < kMagic.size()) return truncated("magic", kMagic.size(), 0, size);
   for (std::size_t i = 0; i < kMagic.size(); ++i) {
@@ -119,13 +118,22 @@ std::string readContainer(Bytes file, std::string& headerVersion,
   }
   const std::uint32_t version = loadU32(file, format::kHeaderFormatVersion);
   if (version != kFormatVersion) return versionRefusal(file, version);
-  const std::uint32_t headerSize = loadU32(file, format::kHeaderSize);
-  const std::uint32_t count = loadU32(file, format::kHeaderSectionCount);
   const std::uint32_t flags = loadU32(file, format::kHeaderFlags);
   if (flags != 0) {
     return "unsupported header flags " + hex32(flags) + " at offset " + n(format::kHeaderFlags) +
            " (version " + n(kFormatVersion) + " defines none)";
   }
+  return {};
+}
+
+// Header and section table; on success `sections` holds the validated table.
+std::string readContainer(Bytes file, std::string& headerVersion,
+                          std::array<std::uint8_t, 32>& headerHash,
+                          std::vector<Section>& sections) {
+  if (std::string e = checkFixedHeader(file); !e.empty()) return e;
+  const std::size_t size = file.size();
+  const std::uint32_t headerSize = loadU32(file, format::kHeaderSize);
+  const std::uint32_t count = loadU32(file, format::kHeaderSectionCount);
   const std::uint32_t versionLength = loadU32(file, format::kHeaderVersionLength);
   if (versionLength > size - format::kHeaderFixedSize) {
     return truncated("compiler version string (length field at offset 24)", versionLength,
@@ -213,6 +221,32 @@ std::string readContainer(Bytes file, std::string& headerVersion,
 }
 
 }  // namespace
+
+std::string checkBundleHead(std::span<const std::uint8_t> head, std::uint64_t fileSize,
+                            std::uint64_t& headEnd) {
+  headEnd = 0;
+  if (std::string e = checkFixedHeader(head.first(std::min(head.size(), format::kHeaderFixedSize)));
+      !e.empty())
+    return e;
+  const std::uint64_t headerSize = loadU32(head, format::kHeaderSize);
+  const std::uint64_t count = loadU32(head, format::kHeaderSectionCount);
+  headEnd = headerSize + count * format::kSectionEntrySize;
+  if (headEnd > fileSize) {
+    return truncated("section table", count * format::kSectionEntrySize, headerSize, fileSize) +
+           " (" + n(count) + " entries of 16 bytes)";
+  }
+  if (head.size() < headEnd) return {};
+  std::uint64_t end = headEnd;
+  if (count > 0) {
+    const auto last = static_cast<std::size_t>(headEnd - format::kSectionEntrySize);
+    end = format::alignUp(std::uint64_t{loadU32(head, last + 4)} + loadU32(head, last + 8));
+  }
+  if (end != fileSize) {
+    return "the section table ends the bundle at byte " + n(end) + ", but the file has " +
+           n(fileSize) + " bytes";
+  }
+  return {};
+}
 
 ReadResult readBundle(std::span<const std::uint8_t> file) {
   std::string headerVersion;

@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "jcf/bundle/fields.h"
 
@@ -187,6 +188,12 @@ std::string validatePrograms(const Bundle& b) {
     const std::string where = "program " + n(i) + " " + q(p.name);
     if (p.name.empty()) return where + ": empty name";
     if (!names.insert(p.name).second) return where + ": duplicate program name";
+    for (const auto& [stage, source] : {std::pair{"vertex", &p.vertexSource},
+                                        std::pair{"fragment", &p.fragmentSource}}) {
+      if (source->size() > kMaxStageSourceBytes)
+        return where + ": " + stage + " source is " + n(source->size()) + " bytes, more than the " +
+               n(kMaxStageSourceBytes) + " a stage may have";
+    }
     for (std::size_t k = 0; k < p.uniforms.size(); ++k) {
       const std::string uw = where + " uniform " + n(k) + " " + q(p.uniforms[k].name);
       if (std::string e = validateArgument(b, p.uniforms[k], uw); !e.empty()) return e;

@@ -124,7 +124,7 @@ std::unique_ptr<render::Renderer> makeRenderer(const render_cli::Labelled& bundl
                                                std::string& error) {
   bundle::ReadResult read = bundle::readBundleFile(bundlePath.path);
   if (!read.bundle) {
-    error = read.error;
+    error = bundlePath.path + ": " + read.error;
     return nullptr;
   }
   const gles::ProgramCacheStats before = cache ? cache->stats() : gles::ProgramCacheStats{};

@@ -2,6 +2,7 @@
 #include "jcf/bundle/codec.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstdio>
@@ -214,7 +215,41 @@ TEST(BundleCodec, ReadBundleFile) {
   ReadResult missing = readBundleFile(path.string());
   EXPECT_FALSE(missing.bundle);
   EXPECT_NE(missing.error.find("cannot open"), std::string::npos) << missing.error;
-  EXPECT_NE(missing.error.find(path.string()), std::string::npos) << missing.error;
+  EXPECT_EQ(missing.error.find(path.string()), std::string::npos) << "the caller names the path";
+}
+
+// The head is checked before the rest is read: a 3 GiB sparse file of zeros is refused for its
+// magic (it took 11 s and 3.15 GB to say so before), and a good bundle with bytes appended is
+// refused for its declared end without reading what follows.
+TEST(BundleCodec, ReadBundleFileChecksTheHeadFirst) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto zeros = dir / ("jcf_zeros_" + std::to_string(::getpid()) + ".bundle");
+  {
+    std::ofstream out(zeros, std::ios::binary);
+  }
+  std::filesystem::resize_file(zeros, std::uint64_t{3} << 30);  // sparse: no disk used
+  const ReadResult bad = readBundleFile(zeros.string());
+  EXPECT_FALSE(bad.bundle);
+  EXPECT_NE(bad.error.find("bad magic"), std::string::npos) << bad.error;
+  std::filesystem::remove(zeros);
+
+  const auto longer = dir / ("jcf_longer_" + std::to_string(::getpid()) + ".bundle");
+  std::vector<std::uint8_t> bytes = writeBundle(smallBundle());
+  const std::size_t good = bytes.size();
+  bytes.resize(good + 4096, 0);
+  {
+    std::ofstream out(longer, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
+  }
+  const ReadResult appended = readBundleFile(longer.string());
+  EXPECT_FALSE(appended.bundle);
+  EXPECT_NE(appended.error.find("the section table ends the bundle at byte " +
+                                std::to_string(good) + ", but the file has " +
+                                std::to_string(good + 4096) + " bytes"),
+            std::string::npos)
+      << appended.error;
+  std::filesystem::remove(longer);
 }
 
 }  // namespace

@@ -303,6 +303,21 @@ TEST(BundleValidation, Names) {
   EXPECT_ERROR(writeBundle(b), "pass 0 '': empty name");
 }
 
+// A hostile bundle's program could hold megabytes of GLSL that the driver compiles for minutes
+// (the campaign: 200,000 float declarations, 4.4 MB, 89 s to link on llvmpipe).
+TEST(BundleValidation, StageSourcesAreBounded) {
+  Bundle b = smallBundle();
+  b.programs[0].fragmentSource.resize(kMaxStageSourceBytes, ' ');
+  const Bytes atLimit = writeBundle(b);
+  EXPECT_TRUE(readBundle(atLimit).bundle.has_value()) << readBundle(atLimit).error;
+  b.programs[0].fragmentSource += ' ';
+  EXPECT_ERROR(writeBundle(b), "program 0 'post': fragment source is 262145 bytes, more than the "
+                               "262144 a stage may have");
+  b = smallBundle();
+  b.programs[0].vertexSource.assign(4u << 20, 'x');
+  EXPECT_ERROR(writeBundle(b), "program 0 'post': vertex source is 4194304 bytes");
+}
+
 TEST(BundleValidation, OutputAndNoiseTargets) {
   Bundle b = smallBundle();
   b.targets[1].role = TargetRole::Rendered;

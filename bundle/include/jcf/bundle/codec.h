@@ -25,7 +25,15 @@ struct ReadResult {
 // against the bytes present (before allocating), enum and bool values, and validateBundle.
 ReadResult readBundle(std::span<const std::uint8_t> bytes);
 
-// Reads the file at `path` and parses it with readBundle; I/O failures are errors too.
+// The checks readBundle makes first, on the head of a file of `fileSize` bytes: magic, format
+// version and flags (the first 28 bytes); then that the header and section table fit in the
+// file, setting `headEnd` to where the table ends; and, once `head` reaches headEnd, that the
+// table's last section ends the file. "" or the error readBundle would give first.
+std::string checkBundleHead(std::span<const std::uint8_t> head, std::uint64_t fileSize,
+                            std::uint64_t& headEnd);
+
+// Reads the file at `path` and parses it with readBundle, reading no more than checkBundleHead
+// allows; I/O failures are errors too. The error does not name the path: the caller does.
 ReadResult readBundleFile(const std::string& path);
 
 // One Program in exactly the encoding a bundle's programs section gives each element (its field

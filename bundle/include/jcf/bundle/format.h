@@ -37,7 +37,10 @@ inline constexpr Tag kNoise{'N', 'O', 'I', 'S'};
 inline constexpr std::array<Tag, 7> kRequiredSections{kMeta,     kCamera, kLights, kTargets,
                                                       kPrograms, kPasses, kNoise};
 
-constexpr std::size_t alignUp(std::size_t n) {
+// In the type it is given: std::size_t offsets in memory, std::uint64_t for a file's sizes (a
+// 32-bit size_t on WebAssembly).
+template <class Unsigned>
+constexpr Unsigned alignUp(Unsigned n) {
   return (n + kAlignment - 1) / kAlignment * kAlignment;
 }
 
