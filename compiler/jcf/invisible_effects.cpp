@@ -1,5 +1,6 @@
 #include "jcf/invisible_effects.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "jcf/number_text.h"
@@ -12,6 +13,10 @@ std::string colorText(Rgb8 c) {
 }
 
 bool isBlack(Rgb8 c) { return c == Rgb8{0, 0, 0}; }
+double maxChannel(Rgb8 c) { return std::max({c.r, c.g, c.b}); }
+
+// mediump's smallest normal number (2^-14): a phone's fp16 arithmetic flushes less to 0.
+constexpr double kMediumpSmallestNormal = 1.0 / 16384;
 
 class InvisibleEffectWarnings {
  public:
@@ -158,6 +163,13 @@ class InvisibleEffectWarnings {
     else if (isBlack(l.color))
       warn(p + "/color", "color [0, 0, 0]: this light lights nothing" + shadow,
            "use a colour that is not black, e.g. [255, 255, 255], or remove the light");
+    else if (l.intensity * maxChannel(l.color) / 255.0 < kMediumpSmallestNormal)
+      warn(p + "/intensity",
+           "intensity " + shortestNumber(l.intensity) +
+               ": this light lights nothing: its colour times its intensity is below 2^-14 "
+               "(6.1e-05), which a phone's mediump arithmetic flushes to 0" +
+               shadow,
+           "use intensity 1 (the default), or remove the light");
     else if (l.shadow != ShadowType::None && l.strength == 0)
       warn(p + "/strength",
            "strength 0 makes the shadow invisible: no surface gets darker (jcfc compiles no "

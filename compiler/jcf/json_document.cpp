@@ -324,6 +324,13 @@ bool parseJsonDocument(std::string_view text, const std::string& fileName, JsonD
                      "is this the right file? A JCF is a few kilobytes of JSON"});
     return false;
   }
+  if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
+    // nlohmann's lexer takes a NUL for the end of the input, so "{...}\0anything" would parse.
+    diagnostics.add({Severity::Error, fileName, LineIndex(text).at(nul), "",
+                     "a NUL byte; a JCF is one JSON document and nothing after it",
+                     "remove this byte and everything after the document's closing }"});
+    return false;
+  }
   const char* progress = text.data();
   PositionRecordingHandler handler(text, fileName, document, diagnostics, progress);
   CountingIterator first{text.data(), &progress};

@@ -15,6 +15,10 @@ namespace {
 
 using json = nlohmann::json;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Below this the framing distance (radius / sin(fov / 2)) is so far that 32-bit view-space
+// positions lose the molecule's depth range; 0.01 degrees still covers what an
+// orthographic camera does (tests/render/hull_framing_test.cpp NarrowestFov).
+constexpr double kMinFovDegrees = 0.01;
 
 std::string formatNumber(double v) { return shortestNumber(v); }
 
@@ -232,6 +236,16 @@ class ConfigReader {
             "the number is too large to represent");
       return false;
     }
+    if (d != 0 && std::abs(d) < std::numeric_limits<float>::min()) {
+      // Bundles store 32-bit floats: this would arrive as 0 or a subnormal whose reciprocal
+      // overflows, and the picture would silently change (a zero fov draws only background).
+      error(pointer,
+            "expected a number " + range.describe() +
+                (unit.empty() ? "" : " " + std::string(unit)) + ", got " + describeJson(v) +
+                ", which is below 32-bit floating point's smallest normal number (1.2e-38)",
+            "write 0 where the range allows it, or a value of magnitude at least 1.2e-38");
+      return false;
+    }
     if (!range.contains(d)) {
       error(pointer,
             "expected a number " + range.describe() +
@@ -413,7 +427,7 @@ class ConfigReader {
               "the camera");
     readBool(v, p, "orthographic", camera.orthographic);
     readColor(v, p, "bgcolor", camera.bgcolor);
-    if (readNumber(v, p, "fov", Range{0, 180, true, true}, camera.fov, "degrees") &&
+    if (readNumber(v, p, "fov", Range{kMinFovDegrees, 180, false, true}, camera.fov, "degrees") &&
         camera.orthographic)
       warning(child(p, "fov"), "fov has no effect with an orthographic camera",
               "remove it, or set \"orthographic\": false");

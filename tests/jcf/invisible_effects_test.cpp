@@ -167,6 +167,20 @@ TEST(InvisibleEffects, LightWithIntensityZeroLightsNothing) {
       "t.json:3:73: note: use intensity 1 (the default), or remove the light\n");
 }
 
+// Not 0, but below what mediump holds: 1e-320 was accepted in silence while 0 was warned about
+// (1e-320 itself is now refused as subnormal; 1e-7 is a normal double and float).
+TEST(InvisibleEffects, LightTooFaintForMediumpLightsNothing) {
+  EXPECT_EQ(warningsOf(config(R"({"name": "s", "shader": "toon"})",
+                              R"({"type": "point", "position": [2, 2, 2], "intensity": 1e-7})")),
+            "t.json:3:67: warning: /lights/0/intensity: intensity 1e-07: this light lights "
+            "nothing: its colour times its intensity is below 2^-14 (6.1e-05), which a phone's "
+            "mediump arithmetic flushes to 0\n"
+            "t.json:3:67: note: use intensity 1 (the default), or remove the light\n");
+  EXPECT_EQ(warningsOf(config(R"({"name": "s", "shader": "toon"})",
+                              R"({"type": "point", "position": [2, 2, 2], "intensity": 0.001})")),
+            "");
+}
+
 TEST(InvisibleEffects, BlackLightLightsNothing) {
   EXPECT_EQ(warningsOf(config(R"({"name": "s", "shader": "toon"})",
                               R"({"type": "point", "position": [2, 2, 2], "color": [0, 0, 0]})")),

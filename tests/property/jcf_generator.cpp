@@ -107,7 +107,7 @@ class Generator {
     json c = json::object();
     if (random_.chance(0.7)) c["orthographic"] = random_.chance(0.5);
     if (present()) c["bgcolor"] = colour();
-    if (present()) c["fov"] = number({1e-3, 179.999, 40, 1, 90}, {0, 180, true, true});
+    if (present()) c["fov"] = number({0.01, 179.999, 40, 1, 90}, {0.01, 180, false, true});
     if (present()) c["margin"] = number({1, 10, 1.1}, {1, 10});
     // Unset: the profile's count (4 in every shipped profile), halved while over budget.
     if (present()) c["msaa"] = random_.pick(std::vector<int>{1, 2, 4});

@@ -116,6 +116,32 @@ TEST_P(HullFraming, EveryGrownHullIsInsideTheFrustum) {
   }
 }
 
+// The narrowest fov a JCF accepts (0.01 degrees; a fov of 1e-30 drew only background) still
+// frames the molecule, with 32-bit view-space depth fine enough: the picture covers what an
+// orthographic camera's does, within 5 % of the pixels.
+class NarrowestFov : public gles::test::WithGlesContext<::testing::Test> {};
+
+TEST_F(NarrowestFov, FramesTheMoleculeLikeAnOrthographicCamera) {
+  const Scene scene = c60();
+  std::string perspective = toonConfig(false);
+  perspective.replace(perspective.find(R"("orthographic": false)"), 21,
+                      R"("orthographic": false, "fov": 0.01)");
+  int covered[2] = {0, 0};
+  for (int ortho = 0; ortho < 2; ++ortho) {
+    const bundle::Bundle b = testing::compileText(ortho ? toonConfig(true) : perspective).bundle;
+    std::string error;
+    auto renderer = Renderer::create(b, 160, 160, error);
+    ASSERT_NE(renderer, nullptr) << error;
+    ASSERT_EQ(renderer->render(scene), "");
+    const Image image{160, 160, renderer->readOutput()};
+    for (int y = 0; y < 160; ++y)
+      for (int x = 0; x < 160; ++x) covered[ortho] += !image.background(x, y);
+  }
+  EXPECT_GT(covered[1], 160 * 160 / 4);
+  EXPECT_NEAR(covered[0], covered[1], covered[1] / 20)
+      << "fov 0.01 covers " << covered[0] << " pixels, orthographic " << covered[1];
+}
+
 INSTANTIATE_TEST_SUITE_P(Projections, HullFraming, ::testing::Values(false, true),
                          [](const auto& param) {
                            return std::string(param.param ? "Orthographic" : "Perspective");

@@ -140,7 +140,7 @@ TEST_F(Stability, ToonExtremesRenderOnlyBandValues) {
       {1, 0.2, 1, 4},         // n.l below -b/a = -0.2: negative base, clamped to band 0
       {0.5, 0.5, 2, 4},       // n.l = -1 is exactly -b/a: base 0
       {0.5, 0.5, 1e-3, 4},    // exponent near 0
-      {0.5, 0.5, 1e-300, 4},  // bakes below float's range: was pow(0, 0) = NaN
+      {0.5, 0.5, 1.2e-38, 4},  // float's smallest normal (subnormals are refused): was pow(0, 0) = NaN
       {0.5, 0.5, 64, 64},     // large exponent, many steps
       {0.5, -0.4999, 1, 4},   // a + b near 0 (norm 1e-4)
       {1, 1, 1, 1},           // one step
@@ -175,6 +175,13 @@ TEST_F(Stability, UnrepresentableToonValuesAreClearErrors) {
       << tiny;
   std::string huge = validationErrors(testing::singleShaderConfig(whiteToon(100, 100, 64, 4)));
   EXPECT_NE(huge.find("is outside [1e-30, 1e30]"), std::string::npos) << huge;
+  // Below float's normal range: refused where it is written, not baked as 0.
+  std::string subnormal =
+      validationErrors(testing::singleShaderConfig(whiteToon(0.5, 0.5, 1e-300, 4)));
+  EXPECT_NE(subnormal.find("/exponent: expected a number in (0, 64], got 1e-300, which is below "
+                           "32-bit floating point's smallest normal number"),
+            std::string::npos)
+      << subnormal;
 }
 
 // Several post effects of one kind chained in one bundle: each is planned and probed on its own.
@@ -192,13 +199,14 @@ std::string chain(const std::string& kind, const std::vector<std::string>& prope
 }
 
 TEST_F(Stability, DofBordersThatCoincide) {
-  // Zero-width layers everywhere, at 0 and at 1, and widths below float's normal range.
+  // Zero-width layers everywhere, at 0 and at 1, and widths at float's smallest normal number
+  // (below it a JCF is refused).
   for (bool ortho : {false, true}) {
     std::vector<std::string> layers =
-        ortho ? std::vector<std::string>{"[0, 0.5, 0.5, 1]", "[0, 1e-40, 0.99999997, 1]",
+        ortho ? std::vector<std::string>{"[0, 0.5, 0.5, 1]", "[0, 1.2e-38, 0.99999997, 1]",
                                          "[0.3, 0.3, 0.6, 0.6]", "[0, 0, 1, 1]"}
               : std::vector<std::string>{"[0, 0, 0, 0]", "[1, 1, 1, 1]", "[0.5, 0.5, 0.5, 0.5]",
-                                         "[1e-40, 1e-40, 1, 1]"};
+                                         "[1.2e-38, 1.2e-38, 1, 1]"};
     for (auto& l : layers) l = R"("layers": )" + l;
     auto rgba = renderFinite(chain("dofPost", layers, ortho), ring());
     ASSERT_FALSE(rgba.empty());
