@@ -638,3 +638,30 @@ TEST(Geometry, ReadersReportPerceptionDoubts) {
             std::string::npos)
       << refused.error;
 }
+
+// Files that list their own bonds (CML, MOL, PDB with CONECT) skip perception but not the
+// density cap: 50,000 coincident atoms in CML ran past 60 s in jcf-render before. (A PDB file
+// with CONECT records for only some atoms still has its bonds perceived, and is refused there.)
+TEST(Geometry, DenseFilesThatListTheirBondsAreRefused) {
+  std::string cml = "<molecule><atomArray>";
+  for (int i = 0; i < 50'000; ++i)
+    cml += "<atom id=\"a" + std::to_string(i) + "\" elementType=\"C\" x3=\"1\" y3=\"1\" z3=\"1\"/>";
+  cml += "</atomArray><bondArray><bond atomRefs2=\"a0 a1\" order=\"1\"/></bondArray></molecule>";
+  const ReadResult refused = readMoleculeText(cml, Format::Cml, "c.cml");
+  EXPECT_FALSE(refused.molecule);
+  EXPECT_NE(refused.error.find("c.cml: 50000 atoms lie in one"), std::string::npos)
+      << refused.error;
+
+  std::string pdb;
+  for (int i = 1; i <= 300; ++i) {
+    char line[82];
+    std::snprintf(line, sizeof line,
+                  "HETATM%5d  C   UNL     1       1.000   1.000   1.000  1.00  0.00           C\n",
+                  i);
+    pdb += line;
+  }
+  pdb += "CONECT    1    2\nEND\n";
+  const ReadResult conect = readMoleculeText(pdb, Format::Pdb, "c.pdb");
+  EXPECT_FALSE(conect.molecule);
+  EXPECT_NE(conect.error.find("300 atoms lie in one"), std::string::npos) << conect.error;
+}

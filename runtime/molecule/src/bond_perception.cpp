@@ -170,6 +170,10 @@ bool lists(const Neighbours& neighbours, std::uint32_t atom, std::uint32_t other
 
 }  // namespace
 
+std::string denseCellError(const std::vector<Atom>& atoms) {
+  return atoms.size() < 2 ? std::string() : densityError(buildGrid(atoms));
+}
+
 PerceivedBonds perceiveBonds(const std::vector<Atom>& atoms) {
   PerceivedBonds out;
   if (atoms.size() < 2) return out;

@@ -173,11 +173,16 @@ ReadResult readMoleculeText(std::string_view text, Format format, const std::str
   Molecule& m = *result.molecule;
   if (m.name.empty()) m.name = detail::stemOf(nameForErrors);
   if (m.bondsFromFile) {
-    detail::normalizeBonds(m.bonds);
-  } else if (!detail::perceiveForFile(m.atoms, nameForErrors, m.bonds, result.warnings,
-                                      result.error)) {
-    result.molecule.reset();
+    result.error = denseCellError(m.atoms);
+    if (result.error.empty())
+      detail::normalizeBonds(m.bonds);
+    else
+      result.error = nameForErrors + ": " + result.error;
+  } else {
+    detail::perceiveForFile(m.atoms, nameForErrors, m.bonds, result.warnings, result.error);
   }
+  // Also what gcc 12 needs to see that `result` is whole on every path (maybe-uninitialized).
+  if (!result.error.empty()) result.molecule.reset();
   return result;
 }
 

@@ -87,6 +87,9 @@ struct PerceivedBonds {
   std::string error;            // set: a cell is too dense; bonds is then empty
 };
 PerceivedBonds perceiveBonds(const std::vector<Atom>& atoms);
+// The same density cap alone: "" or the error. Applied to every file, bonds listed in it or
+// not (CML, MOL, PDB with CONECT), so that no format lets a dense cell through to the renderer.
+std::string denseCellError(const std::vector<Atom>& atoms);
 
 inline constexpr std::size_t kMaxBondsPerAtom = 12;
 // 2.5 times the densest ordinary matter (about 0.2 atoms per cubic angstrom: hydrocarbons,
