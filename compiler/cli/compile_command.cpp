@@ -39,18 +39,28 @@ bool writeReports(const CompileJob& job, const report::BudgetReport& r,
   return true;
 }
 
-// Every output may be written and none is an input or another output: checked before any
-// work, so a bad name is a usage error and nothing is written.
-std::string checkOutputs(const std::vector<CompileJob>& jobs, std::span<const std::string> inputs) {
+std::filesystem::path canonicalOf(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
+  return ec ? std::filesystem::path(path) : canonical;
+}
+
+// Every output may be written and none is an input, another output or the variant cache's
+// directory (which the cache would fill before the output failed): checked before any work, so
+// a bad name is a usage error and nothing is written.
+std::string checkOutputs(const std::vector<CompileJob>& jobs, std::span<const std::string> inputs,
+                         const std::string& cacheDir) {
+  const std::filesystem::path cache = cacheDir.empty() ? std::filesystem::path() : canonicalOf(cacheDir);
   std::vector<std::filesystem::path> seen;
   for (const CompileJob& job : jobs) {
     std::vector<std::string> outputs{job.output};
     outputs.insert(outputs.end(), job.reports.begin(), job.reports.end());
     for (const auto& path : outputs) {
       if (std::string e = fileio::checkOutputPath(path, inputs); !e.empty()) return e;
-      std::error_code ec;
-      std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
-      if (ec) canonical = path;
+      const std::filesystem::path canonical = canonicalOf(path);
+      if (!cache.empty() && (canonical == cache || canonical.parent_path() == cache))
+        return path + " is in the variant cache's directory " + cacheDir +
+               ": write outputs elsewhere, or give --cache-dir another directory";
       for (const auto& other : seen)
         if (other == canonical) return path + " is named twice as an output (-o, --report)";
       seen.push_back(canonical);
@@ -149,7 +159,8 @@ int runCompile(const CompileOptions& options, std::ostream& out, std::ostream& e
       return 2;
     }
   }
-  if (std::string e = checkOutputs(planned.jobs, inputs); !e.empty()) {
+  if (std::string e = checkOutputs(planned.jobs, inputs, options.noCache ? "" : options.cacheDir);
+      !e.empty()) {
     err << "jcfc: " << e << "\n";
     return 2;
   }

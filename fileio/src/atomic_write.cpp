@@ -110,6 +110,10 @@ std::string writeFileAtomically(const std::string& path, std::span<const std::ui
   const std::string base = std::filesystem::path(path).filename().string();
   Temporary t;
   if (std::string e = openTemporary(dir, base, t); !e.empty()) return e;
+  // Replacing a file keeps its permissions (a 0600 report stays private), as an edit would.
+  struct stat existing {};
+  if (::stat(path.c_str(), &existing) == 0 && ::fchmod(t.fd, existing.st_mode & 07777) != 0)
+    return "cannot set the mode of the temporary file for " + path + ": " + reason();
   if (!writeAll(t.fd, bytes) || (flush && ::fsync(t.fd) != 0))
     return "cannot write " + path + ": " + reason();
   if (std::string e = nameTemporary(dir, base, t); !e.empty()) return e;

@@ -110,6 +110,20 @@ check "-o a directory is refused" "[[ $? -eq 2 ]] && grep -q 'is a directory' '$
 "$jcfc" compile "$work/f.json" -o /dev/null >/dev/null 2>"$work/dev.err"
 check "-o a device is refused, the device kept" \
   "[[ $? -eq 2 ]] && grep -q 'not a regular file' '$work/dev.err' && [[ -c /dev/null ]]"
+"$jcfc" compile "$work/f.json" -o "$work/vcache" --cache-dir "$work/vcache" >/dev/null 2>"$work/vc.err"
+check "-o the cache directory is refused before the cache is filled" \
+  "[[ $? -eq 2 ]] && grep -q 'variant cache' '$work/vc.err' && [[ ! -e '$work/vcache' ]]"
+"$jcfc" compile "$work/f.json" -o "$work/vcache/f.bundle" --cache-dir "$work/vcache" >/dev/null 2>&1
+check "-o inside the cache directory is refused" "[[ $? -eq 2 && ! -e '$work/vcache/f.bundle' ]]"
+"$jcfc" compile "$work/f.json" -o "$work/e.bundle" --cache-dir "" >/dev/null 2>"$work/ecache.err"
+check "--cache-dir '' is a usage error, not the default" \
+  "[[ $? -eq 2 ]] && grep -q -- \"--cache-dir needs a directory name\" '$work/ecache.err' && [[ ! -e '$work/e.bundle' ]]"
+"$jcfc" compile "$work/f.json" -o "$work/p.bundle" --quiet >/dev/null 2>&1 && chmod 600 "$work/p.bundle"
+"$jcfc" compile "$work/f.json" -o "$work/p.bundle" --quiet >/dev/null 2>&1
+check "a 0600 output stays 0600 when replaced" "[[ \$(stat -c %a '$work/p.bundle') == 600 ]]"
+printf 'JCFBNDL\0garbage' >"$work/bad.bundle"
+"$jcfc" inspect "$work/bad.bundle" >/dev/null 2>"$work/twice.txt"
+check "inspect names the bundle once" "[[ \$(grep -o 'bad.bundle' '$work/twice.txt' | wc -l) == 1 ]]"
 ln -s "$work/f.orig" "$work/g.bundle.tmp"
 "$jcfc" compile "$work/f.json" -o "$work/g.bundle" >/dev/null 2>&1
 check "a symlink at the old temporary name is not followed" \

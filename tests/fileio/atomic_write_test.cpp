@@ -59,6 +59,22 @@ TEST_F(AtomicWrite, WritesAWholeFileAndLeavesNothingElse) {
   EXPECT_EQ(st.st_mode & 0777, 0666 & ~mask);  // like any file the user creates
 }
 
+// A private file replaced stays private (it came back 0644 before).
+TEST_F(AtomicWrite, ReplacingAFileKeepsItsMode) {
+  std::string out = dir_ / "private.md";
+  ASSERT_EQ(writeFileAtomically(out, bytesOf("first")), "");
+  ASSERT_EQ(::chmod(out.c_str(), 0600), 0);
+  ASSERT_EQ(writeFileAtomically(out, bytesOf("second")), "");
+  struct stat st {};
+  ASSERT_EQ(::stat(out.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 07777, 0600u);
+  EXPECT_EQ(contents(out), "second");
+  ASSERT_EQ(::chmod(out.c_str(), 0640), 0);
+  ASSERT_EQ(writeFileAtomically(out, bytesOf("third"), {}, Durability::Unflushed), "");
+  ASSERT_EQ(::stat(out.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 07777, 0640u);
+}
+
 TEST_F(AtomicWrite, ConcurrentWritersLeaveOneOfThemWhole) {
   std::string out = dir_ / "shared.bundle";
   constexpr int kWriters = 8, kRounds = 25;
