@@ -69,3 +69,10 @@ target_link_libraries(style_cost PRIVATE jcf_pipeline jcf_budget jcf_molecule jc
                                          jcf_gles jcf_fileio nlohmann_json::nlohmann_json)
 target_compile_definitions(style_cost PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 jcf_project_warnings(style_cost)
+
+# The runtime soak: thousands of frames per style in one process, orbit and lights moving every
+# frame; flat resident memory and no GL error (scripts/bench-soak, bench/results/runtime_soak.json).
+add_executable(runtime_soak soak/runtime_soak.cpp)
+target_link_libraries(runtime_soak PRIVATE jcf_render jcf_scene jcf_molecule jcf_gles jcf_bundle
+                                           nlohmann_json::nlohmann_json)
+jcf_project_warnings(runtime_soak)

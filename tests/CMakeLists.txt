@@ -31,6 +31,10 @@ add_test(NAME jcfc_variant_cache
 add_test(NAME jcfc_serve_security
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_serve_security_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
 set_tests_properties(jcfc_serve_security PROPERTIES TIMEOUT 300)
+# jcfc serve against a header flood, slowloris and a second Host (docs/compiler.md "Live preview").
+add_test(NAME jcfc_serve_hostile_network
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_hostile_network_test.py $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(jcfc_serve_hostile_network PROPERTIES TIMEOUT 300)
 
 add_test(NAME jcfc_budget_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_budget_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
@@ -53,6 +57,19 @@ endif()
 if(TARGET style_cost)
   add_test(NAME style_cost_bench
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/style_cost_bench_test.sh $<TARGET_FILE:style_cost>)
+endif()
+
+# The runtime soak, short: 300 frames of each paper style, orbit and lights moving every frame;
+# no GL error, resident memory within 5 % after 100 frames (the 10,000-frame run: scripts/bench-soak).
+if(TARGET runtime_soak)
+  add_test(NAME runtime_soak_short
+    COMMAND runtime_soak --frames 300 --warmup 100 --size 160x120 --max-growth 5
+            --molecule /usr/share/avogadro2/molecules/fullerenes/C60-buckminsterfullerene.cml
+            ${PROJECT_SOURCE_DIR}/generated/advertisement.bundle
+            ${PROJECT_SOURCE_DIR}/generated/education.bundle
+            ${PROJECT_SOURCE_DIR}/generated/scientific.bundle
+            ${PROJECT_SOURCE_DIR}/generated/future.bundle)
+  set_tests_properties(runtime_soak_short PROPERTIES TIMEOUT 300)
 endif()
 
 add_test(NAME jcf_render_cli
@@ -88,6 +105,7 @@ file(GLOB renderer_sources ${PROJECT_SOURCE_DIR}/runtime/render/*.cpp
 add_test(NAME renderer_matches_no_names
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/renderer_matches_no_names.sh ${renderer_sources})
 
+add_subdirectory(cli)
 add_subdirectory(fuzz)
 add_subdirectory(spirv)
 add_subdirectory(post)

@@ -15,8 +15,8 @@ namespace jcf::budget::testing {
 
 MesaContext::MesaContext() {
   setenv("MESA_GLSL", "dump", 1);  // read by Mesa when each context is created
-  // A shader-cache hit skips compilation and prints nothing: disable the cache.
-  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+  // A shader-cache hit would skip compilation and print nothing: budget_tests' gles environment
+  // disables the cache before it initializes the display (JCF_GLES_ENVIRONMENT_NO_SHADER_CACHE).
   context_ = gles::HeadlessContext::create(error_);
   if (context_) error_.clear();
 }

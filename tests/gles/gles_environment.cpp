@@ -57,6 +57,11 @@ class KeepDisplayInitialized : public ::testing::Environment {
     setenv("LP_NUM_THREADS", "0", 1);
     setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
 #endif
+#ifdef JCF_GLES_ENVIRONMENT_NO_SHADER_CACHE
+    // budget_tests reads Mesa's NIR dump of each compile, which a shader-cache hit skips. The
+    // cache is opened with the display, here, so a later setenv would come too late.
+    setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+#endif
     std::string error;
     if (keeper == nullptr) {
       // No context is not fatal here: every test then fails with its own error message.
