@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "crosscheck_programs.h"
+#include "under_asan.h"
 #include "jcf/budget/crosscheck.h"
 #include "jcf/budget/profile.h"
 
@@ -29,11 +30,21 @@ Throughput lowEndThroughput() {
   return p.ok() ? p.profile().throughput : Throughput{};
 }
 
+// Under the sanitizers compiling every committed random config took 185 s; every 8th still
+// runs the whole model and pairing code, and the agreement figures are the release run's.
+#ifdef JCF_UNDER_ASAN
+constexpr std::size_t kRandomConfigStride = 8;
+#else
+constexpr std::size_t kRandomConfigStride = 1;
+#endif
+
 Pairs pairUp() {
   const std::string source = JCF_SOURCE_DIR;
   const auto mesa = crosscheck::readMesaTable(source + "/tests/budget/data/mesa_valhall.json");
   auto configs = crosscheck::paperConfigs(source);
-  for (auto& c : crosscheck::committedRandomConfigs(source)) configs.push_back(std::move(c));
+  std::size_t index = 0;
+  for (auto& c : crosscheck::committedRandomConfigs(source))
+    if (index++ % kRandomConfigStride == 0) configs.push_back(std::move(c));
   std::vector<std::string> errors;
   const auto programs = crosscheck::distinctPrograms(configs, errors);
   EXPECT_TRUE(errors.empty()) << errors.front();
@@ -98,12 +109,20 @@ TEST(ValhallCalibration, ModelFollowsMesaOnEveryCrossCheckProgram) {
       << pairs.unmatched.size() << " programs have no Mesa figures, first "
       << (pairs.unmatched.empty() ? "" : pairs.unmatched.front())
       << ": the emitted GLSL changed; regenerate the table with bench/mesa_crosscheck.sh";
-  ASSERT_GT(pairs.fragment.size(), 300u);
+  ASSERT_GT(pairs.fragment.size() * kRandomConfigStride, 300u);
   const Agreement fragment = compare(pairs.fragment);
   const Agreement vertex = compare(pairs.vertex);
   dump(pairs.fragment);
   print("fragment", fragment, pairs.fragment);
   print("vertex (position + varying shaders)", vertex, pairs.vertex);
+  // The low-end profile stands for Mali-G52, a Bifrost GPU: one arithmetic pipe, its
+  // throughput fitted by bench/mesa_crosscheck.sh. Same programs, so the same test.
+  ASSERT_EQ(pairs.lowEndFragment.size(), pairs.fragment.size());
+  const Agreement lowEnd = compare(pairs.lowEndFragment);
+  const Agreement lowEndVertex = compare(pairs.lowEndVertex);
+  print("Mali-G52 fragment, low-end profile", lowEnd, pairs.lowEndFragment);
+  print("Mali-G52 vertex, low-end profile", lowEndVertex, pairs.lowEndVertex);
+  if (kRandomConfigStride != 1) return;  // a sample: too few programs for the statistics
   // The goals of docs/budget.md, "Held against Mesa's Mali compiler".
   EXPECT_GE(fragment.spearman, 0.95);
   EXPECT_LE(fragment.boundMeanAbsolutePercent, 20.0);
@@ -112,13 +131,6 @@ TEST(ValhallCalibration, ModelFollowsMesaOnEveryCrossCheckProgram) {
   EXPECT_LE(vertex.boundMeanAbsolutePercent, 20.0);
   EXPECT_GE(vertex.boundPipeAgreement, 90.0);
 
-  // The low-end profile stands for Mali-G52, a Bifrost GPU: one arithmetic pipe, its
-  // throughput fitted by bench/mesa_crosscheck.sh. Same programs, so the same test.
-  ASSERT_EQ(pairs.lowEndFragment.size(), pairs.fragment.size());
-  const Agreement lowEnd = compare(pairs.lowEndFragment);
-  const Agreement lowEndVertex = compare(pairs.lowEndVertex);
-  print("Mali-G52 fragment, low-end profile", lowEnd, pairs.lowEndFragment);
-  print("Mali-G52 vertex, low-end profile", lowEndVertex, pairs.lowEndVertex);
   EXPECT_GE(lowEnd.spearman, 0.95);
   EXPECT_LE(lowEnd.boundMeanAbsolutePercent, 20.0);
   EXPECT_GE(lowEnd.boundPipeAgreement, 90.0);

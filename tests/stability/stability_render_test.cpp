@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <set>
 
@@ -52,9 +53,18 @@ std::string post(const std::string& kind, const std::string& properties) {
 class Stability : public gles::test::WithGlesContext<> {
  protected:
   // Renders `jcf` and (with `probe`) probes every pass; returns the output (empty on failure).
+  // One compile per distinct JCF within a test: several render one config on many scenes, and
+  // under the sanitizers each compile takes seconds.
+  const pipeline::CompileOutput& compiled(const std::string& jcf) {
+    static std::map<std::string, pipeline::CompileOutput> memo;
+    auto it = memo.find(jcf);
+    if (it == memo.end()) it = memo.emplace(jcf, testing::compileText(jcf)).first;
+    return it->second;
+  }
+
   std::vector<std::uint8_t> renderFinite(const std::string& jcf, const Scene& scene,
                                          bool probe = true) {
-    pipeline::CompileOutput out = testing::compileText(jcf);
+    const pipeline::CompileOutput& out = compiled(jcf);
     if (!out.ok()) return {};
     std::string error;
     auto renderer = render::Renderer::create(out.bundle, kSize, kSize, error);
