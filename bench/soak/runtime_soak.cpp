@@ -104,7 +104,8 @@ SoakResult soak(render::Renderer& renderer, const render::Scene& scene, const Op
       start = Clock::now();
     }
     moveEverything(renderer, f);
-    const float azimuth = 0.5f * static_cast<float>(f), elevation = 20 * std::sin(0.01f * static_cast<float>(f));
+    const float azimuth = 0.5f * static_cast<float>(f),
+                elevation = 20 * std::sin(0.01f * static_cast<float>(f));
     const render::Scene turned =
         scene::orbited(scene, camera.view, -azimuth * kRadians, -elevation * kRadians);
     std::string error = renderer.render(turned);
@@ -144,13 +145,14 @@ int main(int argc, char** argv) {
     return 1;
   }
   const render::Scene scene = scene::sceneOf(*read.molecule);
-  nlohmann::ordered_json figures = {{"frames", o.frames},
-                                    {"warmup", o.warmup},
-                                    {"size", std::to_string(o.width) + "x" + std::to_string(o.height)},
-                                    {"molecule", o.molecule.substr(o.molecule.rfind('/') + 1)},
-                                    {"renderer", context->renderer()},
-                                    {"maxGrowthPercent", o.maxGrowthPercent},
-                                    {"bundles", nlohmann::ordered_json::array()}};
+  nlohmann::ordered_json figures = {
+      {"frames", o.frames},
+      {"warmup", o.warmup},
+      {"size", std::to_string(o.width) + "x" + std::to_string(o.height)},
+      {"molecule", o.molecule.substr(o.molecule.rfind('/') + 1)},
+      {"renderer", context->renderer()},
+      {"maxGrowthPercent", o.maxGrowthPercent},
+      {"bundles", nlohmann::ordered_json::array()}};
   bool ok = true;
   for (const std::string& path : o.bundles) {
     bundle::ReadResult b = bundle::readBundleFile(path);
@@ -164,17 +166,16 @@ int main(int argc, char** argv) {
       return 1;
     }
     const SoakResult r = soak(*renderer, scene, o);
-    const double growth =
-        100.0 * static_cast<double>(r.residentMax - r.residentAfterWarmup) /
-        static_cast<double>(r.residentAfterWarmup);
+    const double growth = 100.0 * static_cast<double>(r.residentMax - r.residentAfterWarmup) /
+                          static_cast<double>(r.residentAfterWarmup);
     const bool passed = r.glErrors == 0 && growth <= o.maxGrowthPercent;
     ok = ok && passed;
     const std::string name = path.substr(path.rfind('/') + 1);
-    std::printf("%-24s %d frames, %d movable lights: %.2f ms/frame, resident %ld KiB after "
-                "warm-up, %ld max (%+.2f %%), %d GL errors%s%s\n",
-                name.c_str(), o.frames, r.movableLights, r.msPerFrame, r.residentAfterWarmup,
-                r.residentMax, growth, r.glErrors, r.firstError.empty() ? "" : ", first: ",
-                r.firstError.c_str());
+    std::printf(
+        "%-24s %d frames, %d movable lights: %.2f ms/frame, resident %ld KiB after "
+        "warm-up, %ld max (%+.2f %%), %d GL errors%s%s\n",
+        name.c_str(), o.frames, r.movableLights, r.msPerFrame, r.residentAfterWarmup, r.residentMax,
+        growth, r.glErrors, r.firstError.empty() ? "" : ", first: ", r.firstError.c_str());
     figures["bundles"].push_back({{"bundle", name},
                                   {"movableLights", r.movableLights},
                                   {"msPerFrame", std::round(r.msPerFrame * 1000) / 1000},

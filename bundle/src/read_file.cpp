@@ -48,7 +48,9 @@ ReadResult readBundleFile(const std::string& path) {
   std::vector<std::uint8_t> bytes;
   // The fixed header, then the header and section table it declares: each checked against the
   // file's size before more is read.
-  if (!readPrefix(in, bytes, static_cast<std::size_t>(std::min<std::uint64_t>(size, format::kHeaderFixedSize))))
+  if (!readPrefix(
+          in, bytes,
+          static_cast<std::size_t>(std::min<std::uint64_t>(size, format::kHeaderFixedSize))))
     return failure("read error");
   std::uint64_t headEnd = 0;
   if (std::string e = checkBundleHead(bytes, size, headEnd); !e.empty())

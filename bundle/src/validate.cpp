@@ -188,8 +188,8 @@ std::string validatePrograms(const Bundle& b) {
     const std::string where = "program " + n(i) + " " + q(p.name);
     if (p.name.empty()) return where + ": empty name";
     if (!names.insert(p.name).second) return where + ": duplicate program name";
-    for (const auto& [stage, source] : {std::pair{"vertex", &p.vertexSource},
-                                        std::pair{"fragment", &p.fragmentSource}}) {
+    for (const auto& [stage, source] :
+         {std::pair{"vertex", &p.vertexSource}, std::pair{"fragment", &p.fragmentSource}}) {
       if (source->size() > kMaxStageSourceBytes)
         return where + ": " + stage + " source is " + n(source->size()) + " bytes, more than the " +
                n(kMaxStageSourceBytes) + " a stage may have";

@@ -226,8 +226,9 @@ ArgsResult parseArgs(const std::vector<std::string>& argv) {
         const std::string& value = argv[++i];
         if (a == "--cache-dir" && value.empty()) {
           // "" is how the options say "the default": refused rather than silently meaning it.
-          result.error = "--cache-dir needs a directory name, got ''; leave the option out for "
-                         "the default cache, or give --no-cache";
+          result.error =
+              "--cache-dir needs a directory name, got ''; leave the option out for "
+              "the default cache, or give --no-cache";
           return result;
         }
         if (a == "--cache-dir") {

@@ -50,7 +50,8 @@ std::filesystem::path canonicalOf(const std::string& path) {
 // a bad name is a usage error and nothing is written.
 std::string checkOutputs(const std::vector<CompileJob>& jobs, std::span<const std::string> inputs,
                          const std::string& cacheDir) {
-  const std::filesystem::path cache = cacheDir.empty() ? std::filesystem::path() : canonicalOf(cacheDir);
+  const std::filesystem::path cache =
+      cacheDir.empty() ? std::filesystem::path() : canonicalOf(cacheDir);
   std::vector<std::filesystem::path> seen;
   for (const CompileJob& job : jobs) {
     std::vector<std::string> outputs{job.output};

@@ -32,8 +32,8 @@ bool waitFor(int sock, short events, Clock::time_point deadline) {
 std::string numericAddress(const sockaddr_storage& address, socklen_t length, int& port) {
   char host[NI_MAXHOST] = "";
   char service[NI_MAXSERV] = "";
-  if (::getnameinfo(reinterpret_cast<const sockaddr*>(&address), length, host, sizeof host,
-                    service, sizeof service, NI_NUMERICHOST | NI_NUMERICSERV) != 0)
+  if (::getnameinfo(reinterpret_cast<const sockaddr*>(&address), length, host, sizeof host, service,
+                    sizeof service, NI_NUMERICHOST | NI_NUMERICSERV) != 0)
     return {};
   port = std::atoi(service);
   return host;

@@ -16,8 +16,8 @@ struct PreviewServer::Impl {
   const ServedFiles& files;
   PreviewState& state;
   std::string sessionJson;
-  GuardedHttpServer server{ConnectionLimits{
-      HeadLimits{8192, kMaxRequestHeaderBytes, kMaxHeaderCount}}};
+  GuardedHttpServer server{
+      ConnectionLimits{HeadLimits{8192, kMaxRequestHeaderBytes, kMaxHeaderCount}}};
   int port = -1;
   std::atomic<int> streams{0};
 };

@@ -50,11 +50,11 @@ HeadVerdict RequestHeadScanner::feed(std::string_view bytes) {
     const char c = bytes[i];
     received_ += c;
     if (headerStart_ == 0 && received_.size() > limits_.requestLine)
-      return refuse(414, "request line longer than " + std::to_string(limits_.requestLine) +
-                             " bytes");
+      return refuse(414,
+                    "request line longer than " + std::to_string(limits_.requestLine) + " bytes");
     if (headerStart_ != 0 && received_.size() - headerStart_ > limits_.headerBytes)
-      return refuse(431, "request headers longer than " + std::to_string(limits_.headerBytes) +
-                             " bytes");
+      return refuse(
+          431, "request headers longer than " + std::to_string(limits_.headerBytes) + " bytes");
     if (c != '\n') continue;
     std::string_view line(received_.data() + lineStart_, received_.size() - 1 - lineStart_);
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);

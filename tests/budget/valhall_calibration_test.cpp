@@ -11,9 +11,9 @@
 #include <fstream>
 
 #include "crosscheck_programs.h"
-#include "under_asan.h"
 #include "jcf/budget/crosscheck.h"
 #include "jcf/budget/profile.h"
+#include "under_asan.h"
 
 namespace jcf::budget {
 namespace {

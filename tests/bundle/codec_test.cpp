@@ -224,9 +224,7 @@ TEST(BundleCodec, ReadBundleFile) {
 TEST(BundleCodec, ReadBundleFileChecksTheHeadFirst) {
   const auto dir = std::filesystem::temp_directory_path();
   const auto zeros = dir / ("jcf_zeros_" + std::to_string(::getpid()) + ".bundle");
-  {
-    std::ofstream out(zeros, std::ios::binary);
-  }
+  { std::ofstream out(zeros, std::ios::binary); }
   std::filesystem::resize_file(zeros, std::uint64_t{3} << 30);  // sparse: no disk used
   const ReadResult bad = readBundleFile(zeros.string());
   EXPECT_FALSE(bad.bundle);
@@ -244,10 +242,10 @@ TEST(BundleCodec, ReadBundleFileChecksTheHeadFirst) {
   }
   const ReadResult appended = readBundleFile(longer.string());
   EXPECT_FALSE(appended.bundle);
-  EXPECT_NE(appended.error.find("the section table ends the bundle at byte " +
-                                std::to_string(good) + ", but the file has " +
-                                std::to_string(good + 4096) + " bytes"),
-            std::string::npos)
+  EXPECT_NE(
+      appended.error.find("the section table ends the bundle at byte " + std::to_string(good) +
+                          ", but the file has " + std::to_string(good + 4096) + " bytes"),
+      std::string::npos)
       << appended.error;
   std::filesystem::remove(longer);
 }

@@ -311,8 +311,9 @@ TEST(BundleValidation, StageSourcesAreBounded) {
   const Bytes atLimit = writeBundle(b);
   EXPECT_TRUE(readBundle(atLimit).bundle.has_value()) << readBundle(atLimit).error;
   b.programs[0].fragmentSource += ' ';
-  EXPECT_ERROR(writeBundle(b), "program 0 'post': fragment source is 262145 bytes, more than the "
-                               "262144 a stage may have");
+  EXPECT_ERROR(writeBundle(b),
+               "program 0 'post': fragment source is 262145 bytes, more than the "
+               "262144 a stage may have");
   b = smallBundle();
   b.programs[0].vertexSource.assign(4u << 20, 'x');
   EXPECT_ERROR(writeBundle(b), "program 0 'post': vertex source is 4194304 bytes");

@@ -147,17 +147,17 @@ TEST_F(Stability, ToonExtremesRenderOnlyBandValues) {
     int steps;
   };
   const Case cases[] = {
-      {1, 0.2, 1, 4},         // n.l below -b/a = -0.2: negative base, clamped to band 0
-      {0.5, 0.5, 2, 4},       // n.l = -1 is exactly -b/a: base 0
-      {0.5, 0.5, 1e-3, 4},    // exponent near 0
-      {0.5, 0.5, 1.2e-38, 4},  // float's smallest normal (subnormals are refused): was pow(0, 0) = NaN
-      {0.5, 0.5, 64, 64},     // large exponent, many steps
-      {0.5, -0.4999, 1, 4},   // a + b near 0 (norm 1e-4)
-      {1, 1, 1, 1},           // one step
-      {0.5, 0.5, 1, 64},      // 64 steps
-      {0.75, 0.25, 1, 4},     // band borders exactly at representable n.l (0, +-0.5...)
-      {-0.5, 1, 2, 4},        // negative scale (a warning): brighter away from the light
-      {100, 100, 2, 1},       // brightness above the cap
+      {1, 0.2, 1, 4},          // n.l below -b/a = -0.2: negative base, clamped to band 0
+      {0.5, 0.5, 2, 4},        // n.l = -1 is exactly -b/a: base 0
+      {0.5, 0.5, 1e-3, 4},     // exponent near 0
+      {0.5, 0.5, 1.2e-38, 4},  // float's smallest normal: pow(0, 0) = NaN once
+      {0.5, 0.5, 64, 64},      // large exponent, many steps
+      {0.5, -0.4999, 1, 4},    // a + b near 0 (norm 1e-4)
+      {1, 1, 1, 1},            // one step
+      {0.5, 0.5, 1, 64},       // 64 steps
+      {0.75, 0.25, 1, 4},      // band borders exactly at representable n.l (0, +-0.5...)
+      {-0.5, 1, 2, 4},         // negative scale (a warning): brighter away from the light
+      {100, 100, 2, 1},        // brightness above the cap
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(shortestNumber(c.scale) + " " + shortestNumber(c.bias) + " " +

@@ -181,7 +181,6 @@ ReadResult readMoleculeText(std::string_view text, Format format, const std::str
   } else {
     detail::perceiveForFile(m.atoms, nameForErrors, m.bonds, result.warnings, result.error);
   }
-  // Also what gcc 12 needs to see that `result` is whole on every path (maybe-uninitialized).
   if (!result.error.empty()) result.molecule.reset();
   return result;
 }
