@@ -18,8 +18,14 @@ gtest_discover_tests(jcf_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME jcfc_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_cli_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
 
-add_test(NAME generated_up_to_date
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/generated_up_to_date.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
+# The committed outputs byte for byte, and the installed package: release only. They check files
+# and CMake, which the sanitizers see nothing of; the sanitized compiler compiles the paper configs
+# in Property.ThePaperConfigsHoldIt and Translation.PaperConfigsRenderTheSameUnspecialized.
+if(NOT JCF_SANITIZE)
+  add_test(NAME generated_up_to_date
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/generated_up_to_date.sh $<TARGET_FILE:jcfc>
+            ${PROJECT_SOURCE_DIR})
+endif()
 add_test(NAME jcfc_compile_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcfc_compile_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR})
 
@@ -95,9 +101,11 @@ if(NOT JCF_SANITIZE)
 endif()
 
 # The CMake package: install, find_package(jcfc), jcf_add_bundle() in a consumer (docs/cmake.md).
-add_test(NAME cmake_package
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmake_package_test.sh ${CMAKE_BINARY_DIR}
-          ${PROJECT_SOURCE_DIR})
+if(NOT JCF_SANITIZE)
+  add_test(NAME cmake_package
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmake_package_test.sh ${CMAKE_BINARY_DIR}
+            ${PROJECT_SOURCE_DIR})
+endif()
 
 # The pass executor never compares a name (the bundle is the contract; docs/runtime.md).
 file(GLOB renderer_sources ${PROJECT_SOURCE_DIR}/runtime/render/*.cpp
