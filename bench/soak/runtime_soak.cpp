@@ -176,6 +176,7 @@ int main(int argc, char** argv) {
         "warm-up, %ld max (%+.2f %%), %d GL errors%s%s\n",
         name.c_str(), o.frames, r.movableLights, r.msPerFrame, r.residentAfterWarmup, r.residentMax,
         growth, r.glErrors, r.firstError.empty() ? "" : ", first: ", r.firstError.c_str());
+    std::fflush(stdout);  // a style's line as it ends: the whole run takes minutes
     figures["bundles"].push_back({{"bundle", name},
                                   {"movableLights", r.movableLights},
                                   {"msPerFrame", std::round(r.msPerFrame * 1000) / 1000},
