@@ -15,9 +15,10 @@ target_link_libraries(jcf_property_support PUBLIC jcf_pipeline jcf_render jcf_gl
 jcf_project_warnings(jcf_property_support)
 
 # Configs per ctest run (JCF_PROPERTY_CONFIGS in the environment overrides it): sanitized
-# builds render about 10x slower.
+# builds render about 10x slower, and 12 configs were the sanitizer run's longest test (204 s,
+# last to finish); the release run's 100 configs hold the schema's reach.
 if(JCF_SANITIZE)
-  set(JCF_PROPERTY_TEST_CONFIGS 12)
+  set(JCF_PROPERTY_TEST_CONFIGS 6)
 else()
   set(JCF_PROPERTY_TEST_CONFIGS 100)
 endif()
