@@ -61,6 +61,16 @@ const char* reasonPhrase(int status) {
   }
 }
 
+// One recv once `sock` is readable by `deadline`: its count, 0 at the peer's close, -1 on an
+// error or when the deadline passes.
+ssize_t receiveBy(int sock, char* into, std::size_t size, Clock::time_point deadline) {
+  for (;;) {
+    if (!waitFor(sock, POLLIN, deadline)) return -1;
+    const ssize_t n = ::recv(sock, into, size, 0);
+    if (n >= 0 || errno != EINTR) return n;
+  }
+}
+
 void sendAll(int sock, const std::string& bytes, Clock::time_point deadline) {
   std::size_t sent = 0;
   while (sent < bytes.size() && waitFor(sock, POLLOUT, deadline)) {
@@ -83,8 +93,8 @@ void refuse(int sock, int status, const std::string& why) {
   ::shutdown(sock, SHUT_WR);
   const auto until = Clock::now() + std::chrono::milliseconds(200);
   char sink[4096];
-  for (std::size_t drained = 0; drained < (64u << 10) && waitFor(sock, POLLIN, until);) {
-    const ssize_t n = ::recv(sock, sink, sizeof sink, 0);
+  for (std::size_t drained = 0; drained < (64u << 10);) {
+    const ssize_t n = receiveBy(sock, sink, sizeof sink, until);
     if (n <= 0) break;
     drained += static_cast<std::size_t>(n);
   }
@@ -114,12 +124,7 @@ class PrereadSocketStream final : public httplib::Stream {
       offset_ += n;
       return static_cast<ssize_t>(n);
     }
-    for (;;) {
-      if (!waitFor(sock_, POLLIN, readDeadline_)) return -1;
-      const ssize_t n = ::recv(sock_, ptr, size, 0);
-      if (n < 0 && errno == EINTR) continue;
-      return n;
-    }
+    return receiveBy(sock_, ptr, size, readDeadline_);
   }
   ssize_t write(const char* ptr, size_t size) override {
     for (;;) {
@@ -174,15 +179,15 @@ bool GuardedHttpServer::serveOneRequest(socket_t sock) {
   HeadVerdict verdict;
   char chunk[4096];
   while (verdict.state == HeadVerdict::State::Incomplete) {
-    if (!waitFor(sock, POLLIN, start + limits_.headDeadline)) {
+    const ssize_t n = receiveBy(sock, chunk, sizeof chunk, start + limits_.headDeadline);
+    if (n == 0) return false;  // the client closed
+    if (n < 0) {
+      if (Clock::now() < start + limits_.headDeadline) return false;  // the connection failed
       refuse(sock, 408,
              "the request head did not arrive within " +
                  std::to_string(limits_.headDeadline.count()) + " ms");
       return false;
     }
-    const ssize_t n = ::recv(sock, chunk, sizeof chunk, 0);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;  // the client closed or the connection failed
     verdict = scanner.feed({chunk, static_cast<std::size_t>(n)});
   }
   if (verdict.state == HeadVerdict::State::Refused) {

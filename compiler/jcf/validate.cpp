@@ -231,6 +231,10 @@ class ConfigReader {
       return false;
     }
     double d = v.get<double>();
+    const auto expected = [&] {
+      return "expected a number " + range.describe() +
+             (unit.empty() ? "" : " " + std::string(unit)) + ", got " + describeJson(v);
+    };
     if (!std::isfinite(d)) {
       error(pointer, "expected a finite number " + range.describe() + ", got " + v.dump(),
             "the number is too large to represent");
@@ -239,18 +243,14 @@ class ConfigReader {
     if (d != 0 && std::abs(d) < std::numeric_limits<float>::min()) {
       // Bundles store 32-bit floats: this would arrive as 0 or a subnormal whose reciprocal
       // overflows, and the picture would silently change (a zero fov draws only background).
-      error(pointer,
-            "expected a number " + range.describe() +
-                (unit.empty() ? "" : " " + std::string(unit)) + ", got " + describeJson(v) +
-                ", which is below 32-bit floating point's smallest normal number (1.2e-38)",
-            "write 0 where the range allows it, or a value of magnitude at least 1.2e-38");
+      error(
+          pointer,
+          expected() + ", which is below 32-bit floating point's smallest normal number (1.2e-38)",
+          "write 0 where the range allows it, or a value of magnitude at least 1.2e-38");
       return false;
     }
     if (!range.contains(d)) {
-      error(pointer,
-            "expected a number " + range.describe() +
-                (unit.empty() ? "" : " " + std::string(unit)) + ", got " + describeJson(v),
-            "");
+      error(pointer, expected(), "");
       return false;
     }
     out = d;
