@@ -174,7 +174,9 @@ try:
     for t in slow:
         t.join()
     refused = [r for r in results if r and r[0] == 503]
-    timed_out = [r for r in results if r and r[0] == 408]
+    # Closed at the head deadline: the 408, or a reset when a trickled byte reaches the server
+    # after its drain and before its close (the reset can discard the unread 408).
+    timed_out = [r for r in results if r and r[0] in (408, None) and r[1] >= 1]
     check(f"at most 6 slow connections from one address admitted ({results})",
           len(refused) == 2 and len(timed_out) == 6)
     check("each admitted slow client is closed by the head deadline",
