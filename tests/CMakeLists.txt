@@ -78,6 +78,19 @@ if(TARGET runtime_soak)
   set_tests_properties(runtime_soak_short PROPERTIES TIMEOUT 300)
 endif()
 
+# DRAM traffic: the trace tool's rules on hand-written and real apitrace dumps, and the budget
+# report's bytes per frame against a traced jcf-render frame (paper configs and random ones, within
+# 15 %; release only: it checks figures, and under the sanitizers each 1080p frame takes minutes).
+add_test(NAME trace_traffic_rules
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/traffic/trace_rules_test.py)
+if(NOT JCF_SANITIZE)
+  add_test(NAME traffic_report_matches_trace
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/traffic/trace_agreement_test.py
+            $<TARGET_FILE:jcfc> $<TARGET_FILE:jcf-render> $<TARGET_FILE:jcf_generate>
+            ${PROJECT_SOURCE_DIR})
+  set_tests_properties(traffic_report_matches_trace PROPERTIES TIMEOUT 600)
+endif()
+
 add_test(NAME jcf_render_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcf_render_test.sh $<TARGET_FILE:jcf-render> ${PROJECT_SOURCE_DIR})
 

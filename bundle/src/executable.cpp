@@ -1,6 +1,7 @@
 // checkExecutable: walks the passes in order with what has been written so far.
 #include "jcf/bundle/executable.h"
 
+#include <map>
 #include <set>
 #include <string>
 
@@ -32,8 +33,6 @@ const char* glslTypeOf(UniformMeaning m) {
   return "?";
 }
 
-bool isDepth(TargetFormat f) { return f == TargetFormat::Depth24; }
-
 class Checker {
  public:
   explicit Checker(const Bundle& b) : b_(b) {}
@@ -47,19 +46,14 @@ class Checker {
         return "program " + n(i) + " " + q(b_.programs[i].name) + ": " + e;
     for (std::size_t i = 0; i < b_.targets.size(); ++i)
       if (b_.targets[i].role == TargetRole::NoiseData) written_.insert(i);
-    for (std::size_t i = 0; i < b_.passes.size(); ++i) {
-      const Pass& pass = b_.passes[i];
-      std::string where = "pass " + n(i) + " " + q(pass.name);
-      if (pass.kind == PassKind::Resolve) {
-        if (std::string e = checkResolves(pass); !e.empty()) return where + ": " + e;
-        continue;
-      }
-      if (pass.program >= b_.programs.size())
-        return where + ": names program " + n(pass.program) + ", the bundle has " +
-               n(b_.programs.size());
-      const Program& program = b_.programs[pass.program];
-      where += " (program " + q(program.name) + ")";
-      if (std::string e = checkPass(pass, program); !e.empty()) return where + ": " + e;
+    if (std::string e = checkRenderPassCover(); !e.empty()) return e;
+    for (std::size_t r = 0; r < b_.renderPasses.size(); ++r) {
+      const RenderPass& group = b_.renderPasses[r];
+      const std::string where = "render pass " + n(r);
+      if (std::string e = checkGrouping(group); !e.empty()) return where + ": " + e;
+      for (std::uint32_t i = group.firstPass; i < group.firstPass + group.passCount; ++i)
+        if (std::string e = checkOnePass(i); !e.empty()) return e;
+      if (std::string e = invalidate(group, r); !e.empty()) return where + ": " + e;
     }
     for (std::size_t i = 0; i < b_.targets.size(); ++i)
       if (b_.targets[i].role == TargetRole::Output && !written_.count(i))
@@ -68,6 +62,96 @@ class Checker {
   }
 
  private:
+  std::string checkOnePass(std::size_t i) {
+    const Pass& pass = b_.passes[i];
+    std::string where = "pass " + n(i) + " " + q(pass.name);
+    if (pass.kind == PassKind::Resolve) {
+      if (std::string e = checkResolves(pass); !e.empty()) return where + ": " + e;
+      return {};
+    }
+    if (pass.program >= b_.programs.size())
+      return where + ": names program " + n(pass.program) + ", the bundle has " +
+             n(b_.programs.size());
+    const Program& program = b_.programs[pass.program];
+    where += " (program " + q(program.name) + ")";
+    if (std::string e = checkPass(pass, program); !e.empty()) return where + ": " + e;
+    return {};
+  }
+
+  // Every pass in exactly one render pass, in order (readBundle checks this too; a bundle built
+  // in memory may not have been read).
+  std::string checkRenderPassCover() const {
+    std::uint64_t next = 0;
+    for (const RenderPass& r : b_.renderPasses) {
+      if (r.passCount == 0 || r.firstPass != next) break;
+      next += r.passCount;
+    }
+    if (next != b_.passes.size())
+      return "the render passes do not cover the passes in order, each once (pass " + n(next) +
+             " has none)";
+    return {};
+  }
+
+  static bool sameAttachments(const Pass& a, const Pass& b) {
+    if (a.depthTarget != b.depthTarget || a.colorTargets.size() != b.colorTargets.size())
+      return false;
+    for (std::size_t k = 0; k < a.colorTargets.size(); ++k)
+      if (a.colorTargets[k].target != b.colorTargets[k].target) return false;
+    return true;
+  }
+
+  // One framebuffer for the whole render pass, cleared only by its first pass (a clear later
+  // would be a load the plan does not show); a resolve is alone.
+  std::string checkGrouping(const RenderPass& group) const {
+    const Pass& first = b_.passes[group.firstPass];
+    for (std::uint32_t i = group.firstPass + 1; i < group.firstPass + group.passCount; ++i) {
+      const Pass& p = b_.passes[i];
+      const std::string where = "pass " + n(i) + " " + q(p.name) + ": ";
+      if (p.kind == PassKind::Resolve || first.kind == PassKind::Resolve)
+        return where + "a resolve is a render pass of its own";
+      if (!sameAttachments(first, p))
+        return where + "draws into other attachments than " + q(first.name) +
+               ", which opened the render pass";
+      if (p.clearDepth) return where + "clears depth after the render pass began";
+      for (const ColorAttachment& a : p.colorTargets)
+        if (a.clear != ColorClear::Keep)
+          return where + "clears " + q(b_.targets[a.target].name) + " after the render pass began";
+    }
+    return {};
+  }
+
+  // The attachments (a resolve: its sources) the render pass may discard at its end; never the
+  // output, which the app reads.
+  std::set<std::uint32_t> discardable(const RenderPass& group) const {
+    std::set<std::uint32_t> out;
+    const Pass& first = b_.passes[group.firstPass];
+    for (const ColorAttachment& a : first.colorTargets) out.insert(a.target);
+    if (first.depthTarget != kNoIndex) out.insert(first.depthTarget);
+    for (const Resolve& r : first.resolves) out.insert(r.source);
+    return out;
+  }
+
+  std::string invalidate(const RenderPass& group, std::size_t index) {
+    const std::set<std::uint32_t> allowed = discardable(group);
+    for (std::uint32_t t : group.invalidate) {
+      if (t >= b_.targets.size()) return "invalidates target " + n(t) + ", which does not exist";
+      const Target& target = b_.targets[t];
+      if (!allowed.count(t))
+        return "invalidates " + q(target.name) + ", which it does not draw into or resolve";
+      if (target.role == TargetRole::Output) return "invalidates the output";
+      written_.erase(t);
+      invalidatedBy_[t] = index;
+    }
+    return {};
+  }
+
+  // Why a target holds nothing a pass may read or draw over.
+  std::string undefined(std::uint32_t target) const {
+    auto it = invalidatedBy_.find(target);
+    return it == invalidatedBy_.end() ? "which nothing cleared or wrote"
+                                      : "which render pass " + n(it->second) + " invalidated";
+  }
+
   static std::string checkTarget(const Target& t) {
     if (t.fixedSize > kEs3MaxTextureSize)
       return "fixed size " + n(t.fixedSize) + " exceeds ES 3.0's guaranteed texture size " +
@@ -103,8 +187,7 @@ class Checker {
       if (to.role == TargetRole::NoiseData) return where + "resolves into uploaded data";
       if (from.format != to.format) return where + "formats differ";
       if (!sameSize(from, to)) return where + "sizes differ";
-      if (r.opaque && isDepth(to.format)) return where + "a depth target has no alpha";
-      if (!written_.count(r.source)) return where + "resolves a target no pass has drawn";
+      if (!written_.count(r.source)) return where + "resolves a target " + undefined(r.source);
     }
     for (const Resolve& r : pass.resolves) written_.insert(r.destination);
     return {};
@@ -253,7 +336,7 @@ class Checker {
       if (!fed.insert(in.sampler).second) return where + "the sampler is fed twice";
       if (t.role == TargetRole::Output) return where + "the output cannot be sampled";
       if (t.samples > 1) return where + "a multisampled target cannot be sampled: resolve it";
-      if (!written_.count(in.target)) return where + "read before any pass writes it";
+      if (!written_.count(in.target)) return where + "reads a target " + undefined(in.target);
       bool attached = pass.depthTarget == in.target;
       for (const ColorAttachment& a : pass.colorTargets)
         attached = attached || a.target == in.target;
@@ -271,11 +354,11 @@ class Checker {
     bool partial = pass.kind != PassKind::Fullscreen;
     for (const ColorAttachment& a : pass.colorTargets)
       if (partial && a.clear == ColorClear::Keep && !written_.count(a.target))
-        return "draws over " + q(b_.targets[a.target].name) + ", which nothing cleared or wrote";
+        return "draws over " + q(b_.targets[a.target].name) + ", " + undefined(a.target);
     if (pass.depthTarget != kNoIndex && (pass.depthTest || partial) && !pass.clearDepth &&
         !written_.count(pass.depthTarget))
-      return "depth-tests against " + q(b_.targets[pass.depthTarget].name) +
-             ", which nothing cleared or wrote";
+      return "depth-tests against " + q(b_.targets[pass.depthTarget].name) + ", " +
+             undefined(pass.depthTarget);
     return {};
   }
 
@@ -292,6 +375,7 @@ class Checker {
 
   const Bundle& b_;
   std::set<std::size_t> written_;
+  std::map<std::uint32_t, std::size_t> invalidatedBy_;  // target -> render pass
 };
 
 }  // namespace

@@ -280,6 +280,29 @@ std::string validatePasses(const Bundle& b) {
   return {};
 }
 
+// The render passes cover the passes in order, each exactly once, and invalidate targets that
+// exist (what may be invalidated where is checkExecutable's proof).
+std::string validateRenderPasses(const Bundle& b) {
+  std::uint64_t next = 0;
+  for (std::size_t i = 0; i < b.renderPasses.size(); ++i) {
+    const RenderPass& r = b.renderPasses[i];
+    const std::string where = "render pass " + n(i);
+    if (r.passCount == 0) return where + ": holds no pass";
+    if (r.firstPass != next)
+      return where + ": starts at pass " + n(r.firstPass) + ", the previous one ended before " +
+             n(next);
+    next = std::uint64_t{r.firstPass} + r.passCount;
+    if (next > b.passes.size())
+      return where + ": runs to pass " + n(next - 1) + ", the bundle has " + n(b.passes.size());
+    for (std::uint32_t t : r.invalidate)
+      if (t >= b.targets.size())
+        return where + ": invalidates target " + n(t) + ", the bundle has " + n(b.targets.size());
+  }
+  if (next != b.passes.size())
+    return "the render passes end before pass " + n(next) + ": every pass needs one";
+  return {};
+}
+
 }  // namespace
 
 std::string validateBundle(const Bundle& b) {
@@ -289,8 +312,8 @@ std::string validateBundle(const Bundle& b) {
   EnumCheck enums;
   visitSections(enums, b);
   if (!enums.error.empty()) return enums.error;
-  for (auto check :
-       {validateCamera, validateLights, validateTargets, validatePrograms, validatePasses}) {
+  for (auto check : {validateCamera, validateLights, validateTargets, validatePrograms,
+                     validatePasses, validateRenderPasses}) {
     if (std::string e = check(b); !e.empty()) return e;
   }
   return {};

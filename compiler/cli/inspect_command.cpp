@@ -81,7 +81,7 @@ int runInspect(const InspectOptions& options, std::ostream& out, std::ostream& e
       out << "  " << printable(p.name) << " [resolve]";
       for (const auto& r : p.resolves)
         out << " " << printable(b.targets[r.source].name) << " -> "
-            << printable(b.targets[r.destination].name) << (r.opaque ? " (opaque)" : "");
+            << printable(b.targets[r.destination].name);
       out << "\n";
       continue;
     }
@@ -104,6 +104,19 @@ int runInspect(const InspectOptions& options, std::ostream& out, std::ostream& e
     }
     if (p.lightSlot >= 0) out << " from light " << p.lightSlot;
     if (p.alphaToCoverage) out << " alpha-to-coverage";
+    out << "\n";
+  }
+  out << "render passes:\n";
+  for (std::size_t i = 0; i < b.renderPasses.size(); ++i) {
+    const bundle::RenderPass& r = b.renderPasses[i];  // validated on reading
+    out << "  " << i << ": " << printable(b.passes[r.firstPass].name);
+    if (r.passCount > 1)
+      out << " .. " << printable(b.passes[r.firstPass + r.passCount - 1].name) << " ("
+          << r.passCount << " passes)";
+    if (!r.invalidate.empty()) {
+      out << ", then invalidates";
+      for (std::uint32_t t : r.invalidate) out << " " << printable(b.targets[t].name);
+    }
     out << "\n";
   }
   out << "programs:\n";

@@ -1,4 +1,5 @@
-add_library(jcf_pipeline STATIC assemble_bundle.cpp compile_config.cpp parallel.cpp reconcile.cpp)
+add_library(jcf_pipeline STATIC assemble_bundle.cpp compile_config.cpp parallel.cpp reconcile.cpp
+            render_passes.cpp)
 target_include_directories(jcf_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/compiler)
 target_compile_definitions(jcf_pipeline PRIVATE JCF_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)

@@ -164,7 +164,7 @@ class Assembler {
     pass.depthWrite = false;
     pass.cull = bundle::CullMode::None;
     for (const auto& r : p.resolves)
-      pass.resolves.push_back({target(r.source), target(r.destination), r.opaque});
+      pass.resolves.push_back({target(r.source), target(r.destination)});
     out_.bundle.passes.push_back(std::move(pass));
   }
 

@@ -6,6 +6,7 @@
 #include "jcf/bundle/executable.h"
 #include "pipeline/parallel.h"
 #include "pipeline/reconcile.h"
+#include "pipeline/render_passes.h"
 #include "variants/program_builder.h"
 
 #ifndef JCF_VERSION
@@ -62,6 +63,7 @@ CompileOutput compileConfig(const Config& config, std::string_view sourceText,
   out.bundle = std::move(assembled.bundle);
   out.programs = std::move(assembled.programs);
   bundle::Bundle& b = out.bundle;
+  b.renderPasses = planRenderPasses(b);
   b.compilerVersion = std::string("jcfc ") + JCF_VERSION;
   b.sourceName = sourceName;
   b.sourceHash = bundle::sha256(

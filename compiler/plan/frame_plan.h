@@ -41,7 +41,6 @@ struct PlanAttachment {
 struct PlanResolve {
   std::string source;       // multisampled
   std::string destination;  // its single-sample texture
-  bool opaque = false;      // alpha set to 1 afterwards (it carried edge coverage)
 };
 
 struct PlanPass {

@@ -89,8 +89,11 @@ class Planner {
       if (!castsShadow(light)) continue;
       any = true;
       std::string target = "shadow" + std::to_string(slot);
+      // 16-bit depth: the map spans about 2.1 bounding radii, so one level is 2.1R / 65536, far
+      // below the receiver bias of at least a texel (2.1R / map size, surface.frag); half the
+      // bytes of 24-bit depth to store and to read back.
       plan_.targets.push_back(
-          {target, TargetFormat::Depth24, TargetRole::Rendered, 1, shadowMapSize(light)});
+          {target, TargetFormat::Depth16, TargetRole::Rendered, 1, shadowMapSize(light)});
       bool orthographic = light.type == LightType::Directional;
       bool first = true;
       for (const auto& m : config_.mapping.objects) {
@@ -174,22 +177,73 @@ class Planner {
     drawDepth_ = "msaa.depth";
     add(drawColor_, TargetFormat::Srgba8, samples);
     add(drawDepth_, TargetFormat::Depth24, samples);
-    if (normals) {
-      drawNormal_ = "msaa.normal";
-      add(drawNormal_, TargetFormat::Rgba8, samples);
+    // The post effects' depth and normals come from the single-sampled geometry prepass
+    // (planGeometry): the multisampled surfaces draw colour only.
+    drawNormal_.clear();
+  }
+
+  // Post effects under MSAA read single-sampled depth (and normals): one prepass draws them
+  // from the camera, with the surfaces' own ray casts and no lighting, where resolving them
+  // would store every sample of a multisampled depth (and normal) buffer and read it all back.
+  bool geometryPrepass() const { return anyPost() && msaaSamples(config_) > 1; }
+
+  // The geometry prepass: every surface and hull draw of the frame, in the same order, into the
+  // scene depth (and normal) textures; the first clears them.
+  void planGeometry(bool normals) {
+    bool first = true;
+    for (const auto& m : config_.mapping.objects) {
+      const ShaderDef& shader = *config_.findShader(m.shader);
+      addGeometryPass(m.object, m.object, normals, 0.0, first);
+      first = false;
+      if (shader.kind != ShaderKind::Toon) continue;
+      const double hullSize = std::get<ToonProperties>(shader.properties).hull_size;
+      if (hullSize > 0)
+        addGeometryPass(m.object, m.object + "." + shader.name, normals, hullSize, false);
     }
   }
 
+  void addGeometryPass(const std::string& object, const std::string& stem, bool normals,
+                       double hullSize, bool first) {
+    const bool hull = hullSize > 0;
+    const std::string program = stem + (hull ? ".hull" : "") + (normals ? ".geometry" : ".depth") +
+                                (config_.camera.orthographic ? ".ortho" : ".persp");
+    addProgram({program,
+                vertexShaderFor(object),
+                "surface/surface.frag",
+                geometryConstants(config_, object, normals, hullSize),
+                {},
+                {},
+                cameraUniforms(),
+                object + (hull ? " inverted hull " + shortestNumber(hullSize) : std::string()) +
+                    (normals ? " depth + normal" : " depth only") + " from the camera",
+                ""});
+    PlanPass pass;
+    pass.name = object + (hull ? ".hull" : "") + ".geometry";
+    pass.kind = hull ? PassKind::Hull : PassKind::Surface;
+    pass.program = program;
+    pass.object = drawObject(object);
+    if (normals)
+      pass.colorTargets = {{normalTarget_, first ? ColorClear::Transparent : ColorClear::Keep}};
+    pass.depthTarget = sceneDepth_;
+    pass.clearDepth = first;
+    pass.cull = object == "connector" ? (hull ? CullMode::Front : CullMode::Back) : CullMode::None;
+    if (hull) pass.outsideReach = hullReach(pass.object, hullSize);
+    plan_.passes.push_back(pass);
+  }
+
   // After the last surface draw: every multisampled target into the texture read next. Depth
-  // only where post effects read it; the picture comes out opaque (alpha was coverage).
+  // only where post effects read it. The colour's alpha is averaged coverage: every pass that
+  // reads it writes alpha 1 (present, the post effects' last pass).
   void planResolve(bool post) {
     if (msaaSamples(config_) == 1) return;
     PlanPass pass;
     pass.name = "msaa.resolve";
     pass.kind = PassKind::Resolve;
-    pass.resolves.push_back({drawColor_, sceneColor_, true});
-    if (!drawNormal_.empty()) pass.resolves.push_back({drawNormal_, normalTarget_, false});
-    if (post) pass.resolves.push_back({drawDepth_, sceneDepth_, false});
+    pass.resolves.push_back({drawColor_, sceneColor_});
+    if (!geometryPrepass()) {
+      if (!drawNormal_.empty()) pass.resolves.push_back({drawNormal_, normalTarget_});
+      if (post) pass.resolves.push_back({drawDepth_, sceneDepth_});
+    }
     plan_.passes.push_back(pass);
   }
 
@@ -213,6 +267,9 @@ class Planner {
     bool post = anyPost();
     bool normals = post && postNeedsNormals();
     planSceneTargets(post, normals);
+    if (geometryPrepass()) planGeometry(normals);
+    // Under MSAA the prepass writes the normals; single-sampled surfaces write their own.
+    const bool surfaceNormals = normals && !geometryPrepass();
     bool first = true;
     for (const auto& m : config_.mapping.objects) {
       const ShaderDef& shader = *config_.findShader(m.shader);
@@ -220,12 +277,12 @@ class Planner {
       addProgram({program,
                   vertexShaderFor(m.object),
                   "surface/surface.frag",
-                  surfaceConstants(config_, m.object, shader, SurfacePassMode::Colour, normals,
-                                   linearScene()),
+                  surfaceConstants(config_, m.object, shader, SurfacePassMode::Colour,
+                                   surfaceNormals, linearScene()),
                   {},
                   {},
                   frameUniforms(),
-                  surfaceKey(m.object, shader, normals),
+                  surfaceKey(m.object, shader, surfaceNormals),
                   shader.name});
       PlanPass pass;
       pass.name = m.object;
@@ -235,7 +292,7 @@ class Planner {
       // The first draw clears: the colour to the background, the normal to alpha 0, which
       // marks "no surface" for the post passes (shader_src/post/README.md).
       pass.colorTargets = {{drawColor_, first ? ColorClear::Background : ColorClear::Keep}};
-      if (normals)
+      if (surfaceNormals)
         pass.colorTargets.push_back(
             {drawNormal_, first ? ColorClear::Transparent : ColorClear::Keep});
       pass.depthTarget = drawDepth_;

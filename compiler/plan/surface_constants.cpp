@@ -125,4 +125,16 @@ Constants shadowConstants(std::string_view object, bool orthographic) {
   return c;
 }
 
+Constants geometryConstants(const Config& config, std::string_view object, bool normals,
+                            double hullSize) {
+  Constants c = shadowConstants(object, config.camera.orthographic);
+  if (hullSize > 0) {
+    c["PASS_MODE"] = static_cast<std::int32_t>(SurfacePassMode::HullGeometry);
+    c["HULL_SIZE"] = f(hullSize);
+  } else if (normals) {
+    c["PASS_MODE"] = static_cast<std::int32_t>(SurfacePassMode::Geometry);
+  }
+  return c;
+}
+
 }  // namespace jcf::plan

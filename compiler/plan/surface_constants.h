@@ -9,7 +9,15 @@
 
 namespace jcf::plan {
 
-enum class SurfacePassMode : std::int32_t { Colour = 0, Hull = 1, DepthOnly = 2 };
+// surface.frag's PASS_MODE. Geometry and HullGeometry draw the single-sampled depth (and
+// normals) the post effects read under MSAA, from the camera, with no lighting.
+enum class SurfacePassMode : std::int32_t {
+  Colour = 0,
+  Hull = 1,
+  DepthOnly = 2,
+  Geometry = 3,
+  HullGeometry = 4
+};
 
 using variants::Constants;
 
@@ -19,6 +27,11 @@ Constants surfaceConstants(const Config& config, std::string_view object, const 
                            SurfacePassMode mode, bool writeNormal, bool linearOutput);
 // Depth-only program drawing `object` into a shadow map with the given projection.
 Constants shadowConstants(std::string_view object, bool orthographic);
+// The camera's geometry prepass of `object`: depth, and with `normals` its view-space normal
+// into colour attachment 0. `hullSize` > 0: the object's inverted hull of that size instead
+// (its depth; "no surface" in the normal).
+Constants geometryConstants(const Config& config, std::string_view object, bool normals,
+                            double hullSize);
 
 // A light whose shadow darkens anything: shadow mode set and strength above 0. A strength-0
 // shadow changes no pixel, so it gets no map, no pass and no code.

@@ -125,6 +125,7 @@ BudgetReport buildReport(const Config& config, const std::string& configName,
   report.config = configName;
   report.profile = profile.name;
   report.throughput = profile.throughput;
+  report.device = profile.device;
   auto costs = costsOf(compiled, memo);
   report.programs.resize(compiled.programs.size());
   pipeline::runIndexed(compiled.programs.size(), jobs, [&](std::size_t i) {

@@ -47,6 +47,7 @@ struct BudgetReport {
   std::string config;
   std::string profile;
   budget::Throughput throughput;  // the profile's per-pipe weights
+  budget::DeviceFigures device;   // the profile's clock and bandwidth (frame rates)
   std::vector<ProgramRow> programs;
   budget::FrameCost frame;
   budget::Verdict frameVerdict;

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -142,6 +143,36 @@ std::string frameLine(const BudgetReport& r, const budget::Profile* = nullptr) {
   return out;
 }
 
+double megabytes(double bytes) { return bytes / 1e6; }
+
+// Where the frame's DRAM traffic goes, and the frame rates of cycles and of bandwidth.
+std::string trafficLine(const BudgetReport& r) {
+  const budget::FrameTraffic& t = r.frame.traffic;
+  const budget::Bytes& b = t.frame;
+  const budget::FrameRate& fps = r.frame.fps;
+  return "traffic: " + fixed(megabytes(t.bytesPerFrame())) + " MB per frame in " +
+         std::to_string(t.renderPasses) + " render passes (loads " + fixed(megabytes(b.load)) +
+         ", stores " + fixed(megabytes(b.store)) + ", resolves " +
+         fixed(megabytes(b.resolveRead + b.resolveWrite)) + ", textures " +
+         fixed(megabytes(b.textureRead)) + "); frame rate " + fixed(fps.alu, 0) +
+         " fps by cycles, " + fixed(fps.bandwidth, 0) + " fps by bandwidth (" +
+         fixed(r.device.bandwidthGBps) + " GB/s): estimate " + fixed(fps.estimate(), 0) + " fps";
+}
+
+// One line per pass: its cycles per pixel and its DRAM megabytes.
+std::string passTable(const BudgetReport& r) {
+  std::size_t width = 4;
+  for (const auto& row : r.frame.rows) width = std::max(width, row.pass.size());
+  std::string out = "  pass" + std::string(width - 4 + 2, ' ') + "cycles/px  MB\n";
+  for (const auto& row : r.frame.rows) {
+    std::string cycles = fixed(row.cyclesPerPixel, 2);
+    out += "  " + row.pass + std::string(width - row.pass.size() + 2, ' ') + cycles +
+           std::string(cycles.size() < 11 ? 11 - cycles.size() : 1, ' ') +
+           fixed(megabytes(row.bytes.total())) + "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string renderText(const BudgetReport& r) {
@@ -163,6 +194,8 @@ std::string renderText(const BudgetReport& r) {
   out += "  " + backendLine(r) + "\n";
   for (const auto& f : backendFailures(r)) out += "  Mesa failed on " + f + "\n";
   out += "  " + frameLine(r) + "\n";
+  out += "  " + trafficLine(r) + "\n";
+  out += passTable(r);
   for (const auto& m : r.overMessages) out += "  OVER " + m + "\n";
   out += std::string("  ") + (r.pass() ? "PASS" : "OVER BUDGET") + "\n";
   return out;
@@ -188,13 +221,14 @@ std::string renderMarkdown(const BudgetReport& r) {
   const std::vector<std::string> failures = backendFailures(r);
   if (!failures.empty()) out += "\n";
   for (const auto& f : failures) out += "- Mesa failed on " + f + "\n";
-  out += "\n**" + frameLine(r) + "**\n\n";
+  out += "\n**" + frameLine(r) + "**\n\n**" + trafficLine(r) + "**\n\n";
   out +=
-      "| pass | program | fragments/pixel | cycles/pixel | samples/pixel "
-      "|\n|---|---|---|---|---|\n";
+      "| pass | program | fragments/pixel | cycles/pixel | samples/pixel | MB |"
+      "\n|---|---|---|---|---|---|\n";
   for (const auto& row : r.frame.rows)
     out += "| " + row.pass + " | " + row.program + " | " + fixed(row.scale, 3) + " | " +
-           fixed(row.cyclesPerPixel, 2) + " | " + fixed(row.samplesPerPixel, 2) + " |\n";
+           fixed(row.cyclesPerPixel, 2) + " | " + fixed(row.samplesPerPixel, 2) + " | " +
+           fixed(megabytes(row.bytes.total())) + " |\n";
   out += "\n";
   for (const auto& m : r.overMessages) out += "- **OVER** " + m + "\n";
   out += std::string("\nVerdict: **") + (r.pass() ? "PASS" : "OVER BUDGET") + "**\n";
@@ -257,6 +291,18 @@ ojson mesaJson(const backend::MesaProgramResult& m) {
   return j;
 }
 
+ojson finiteOrNull(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
+
+// A pass's (or the frame's) DRAM bytes by kind.
+ojson bytesJson(const budget::Bytes& b) {
+  return {{"load", b.load},
+          {"store", b.store},
+          {"resolveRead", b.resolveRead},
+          {"resolveWrite", b.resolveWrite},
+          {"textureRead", b.textureRead},
+          {"total", b.total()}};
+}
+
 ojson backendJson(const BackendSummary& b) {
   if (!b.used()) return {{"used", false}, {"modelOnly", b.modelOnly}};
   return {{"used", true},
@@ -316,7 +362,8 @@ ojson renderJson(const BudgetReport& r) {
                       {"program", row.program},
                       {"fragmentsPerPixel", row.scale},
                       {"cyclesPerPixel", row.cyclesPerPixel},
-                      {"samplesPerPixel", row.samplesPerPixel}});
+                      {"samplesPerPixel", row.samplesPerPixel},
+                      {"bytes", bytesJson(row.bytes)}});
   ojson frameLines = ojson::array();
   for (const auto& l : r.frameVerdict.lines)
     frameLines.push_back(
@@ -328,6 +375,14 @@ ojson renderJson(const BudgetReport& r) {
           {"frame",
            {{"cyclesPerPixel", r.frame.cyclesPerPixel},
             {"samplesPerPixel", r.frame.samplesPerPixel},
+            {"bytesPerFrame", r.frame.traffic.bytesPerFrame()},
+            {"bytes", bytesJson(r.frame.traffic.frame)},
+            {"renderPasses", r.frame.traffic.renderPasses},
+            {"fps",
+             {{"alu", finiteOrNull(r.frame.fps.alu)},
+              {"bandwidth", finiteOrNull(r.frame.fps.bandwidth)},
+              {"estimate", finiteOrNull(r.frame.fps.estimate())}}},
+            {"bandwidthGBps", r.device.bandwidthGBps},
             {"passes", passes},
             {"limits", frameLines}}},
           {"over", r.overMessages},

@@ -28,6 +28,7 @@ static_assert(offsetof(ConnectorInstance, colorB) == 32);
 // needs only its storage.
 GLenum internalFormat(TargetFormat format) {
   return format == TargetFormat::Depth24   ? GL_DEPTH_COMPONENT24
+         : format == TargetFormat::Depth16 ? GL_DEPTH_COMPONENT16
          : format == TargetFormat::R8      ? GL_R8
          : format == TargetFormat::Rgba16F ? GL_RGBA16F
          : format == TargetFormat::Srgba8  ? GL_SRGB8_ALPHA8
@@ -114,20 +115,6 @@ void bindLayout(bundle::DrawObject object, GLuint geometry, GLuint instances, GL
   }
 }
 
-std::uint64_t bytesPerTexel(TargetFormat f) {
-  switch (f) {
-    case TargetFormat::Rgba16F:
-      return 8;
-    case TargetFormat::R8:
-      return 1;
-    case TargetFormat::Rgba8:
-    case TargetFormat::Srgba8:
-    case TargetFormat::Depth24:
-      break;
-  }
-  return 4;
-}
-
 std::array<int, 2> targetSize(const bundle::Target& t, int width, int height) {
   if (t.fixedSize) return {static_cast<int>(t.fixedSize), static_cast<int>(t.fixedSize)};
   auto d = static_cast<int>(std::max<std::uint32_t>(1, t.sizeDivisor));
@@ -147,7 +134,7 @@ std::string checkTargetMemory(const bundle::Bundle& b, int width, int height) {
              ", more than this device's GL_MAX_TEXTURE_SIZE " + std::to_string(maxSize) +
              ": render at a smaller size";
     total += static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) *
-             bytesPerTexel(t.format) * std::max<std::uint32_t>(1, t.samples);
+             bundle::bytesPerTexel(t.format) * std::max<std::uint32_t>(1, t.samples);
   }
   if (total > Renderer::kMaxTargetBytes)
     return "the bundle's targets need " + std::to_string(total >> 20) + " MiB at " +
@@ -258,6 +245,9 @@ void Renderer::buildTargets() {
     textures_.push_back(tex);
     targetSizes_.push_back({w, h});
   }
+  // Nothing stays bound from allocating: a pass has exactly its inputs bound (a tiler, and a
+  // trace, counts every texture bound at a draw as read).
+  glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 GLuint Renderer::samplerFor(const bundle::SamplerState& state) {
@@ -297,7 +287,7 @@ void Renderer::buildResolveFramebuffers(const bundle::Pass& pass) {
   for (const auto& r : pass.resolves) {
     std::array<GLuint, 2> fbo{};
     glGenFramebuffers(2, fbo.data());
-    const bool depth = textures_.at(r.source).format == TargetFormat::Depth24;
+    const bool depth = bundle::isDepth(textures_.at(r.source).format);
     const GLenum attachment = depth ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
     attach(GL_READ_FRAMEBUFFER, attachment, r.source);
@@ -310,14 +300,21 @@ void Renderer::buildResolveFramebuffers(const bundle::Pass& pass) {
   }
 }
 
+// One framebuffer per render pass, with its first pass's attachments (checkExecutable proved
+// every pass of it has the same); a resolve render pass gets a framebuffer pair per resolve.
 bool Renderer::buildFramebuffers(std::string& error) {
   for (const auto& pass : bundle_.passes) {
+    if (pass.kind == bundle::PassKind::Resolve)
+      buildResolveFramebuffers(pass);
+    else
+      resolveFramebuffers_.emplace_back();
+  }
+  for (const auto& group : bundle_.renderPasses) {
+    const bundle::Pass& pass = bundle_.passes[group.firstPass];
     if (pass.kind == bundle::PassKind::Resolve) {
       framebuffers_.push_back(0);
-      buildResolveFramebuffers(pass);
       continue;
     }
-    resolveFramebuffers_.emplace_back();
     GLuint fbo = 0;
     glGenFramebuffers(1, &fbo);
     framebuffers_.push_back(fbo);
@@ -362,26 +359,40 @@ bool Renderer::buildFramebuffers(std::string& error) {
 }
 
 // Each resolve averages the source's samples into the destination (depth: one of them,
-// ES 3.0 leaves which to the driver). An opaque destination then gets alpha 1: the surfaces'
-// alpha was their edge coverage, already spent on which samples they cover.
-void Renderer::resolve(std::size_t passIndex) {
+// ES 3.0 leaves which to the driver). A source the render pass invalidates is discarded right
+// after its blit.
+void Renderer::resolve(std::size_t passIndex, const std::vector<std::uint32_t>& invalidate) {
   const bundle::Pass& pass = bundle_.passes[passIndex];
   for (std::size_t k = 0; k < pass.resolves.size(); ++k) {
     const bundle::Resolve& r = pass.resolves[k];
     const auto [w, h] = targetSizes_.at(r.destination);
-    const bool depth = textures_.at(r.source).format == TargetFormat::Depth24;
+    const bool depth = bundle::isDepth(textures_.at(r.source).format);
     const auto& fbo = resolveFramebuffers_[passIndex][k];
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, depth ? GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT,
                       GL_NEAREST);
-    if (r.opaque) {
-      const GLfloat opaque[4] = {0, 0, 0, 1};  // glClearBuffer ignores the viewport
-      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-      glClearBufferfv(GL_COLOR, 0, opaque);
-      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    if (std::find(invalidate.begin(), invalidate.end(), r.source) != invalidate.end()) {
+      const GLenum attachment = depth ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
+      glInvalidateFramebuffer(GL_READ_FRAMEBUFFER, 1, &attachment);
     }
   }
+}
+
+// At the end of a render pass: the attachments no later pass needs are discarded, so a
+// tile-based GPU never writes them back.
+void Renderer::invalidateAttachments(const bundle::RenderPass& group) const {
+  if (group.invalidate.empty()) return;
+  const bundle::Pass& pass = bundle_.passes[group.firstPass];
+  std::vector<GLenum> attachments;
+  for (std::uint32_t t : group.invalidate) {
+    if (t == pass.depthTarget) attachments.push_back(GL_DEPTH_ATTACHMENT);
+    for (std::size_t a = 0; a < pass.colorTargets.size(); ++a)
+      if (const std::uint32_t attached = pass.colorTargets[a].target; attached == t)
+        attachments.push_back(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(a));
+  }
+  glInvalidateFramebuffer(GL_FRAMEBUFFER, static_cast<GLsizei>(attachments.size()),
+                          attachments.data());
 }
 
 // Geometry shared by every draw of an object; the layout is vertex_layout.h's.
@@ -566,18 +577,30 @@ std::string Renderer::render(const Scene& scene, bool timePasses) {
   const auto lightViews = shadowLightViews(bundle_.lights, camera);
   const FrameValues frame{camera, lightViews, bundle_.lights, targetSizes_};
 
-  for (std::size_t i = 0; i < bundle_.passes.size(); ++i) {
+  for (std::size_t r = 0; r < bundle_.renderPasses.size(); ++r) runRenderPass(r, frame, timePasses);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  // An app may draw its own GL after the frame: leave no pass's coverage state behind.
+  glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  return gles::checkGlError("rendering");
+}
+
+// One framebuffer bind for all passes of the render pass; only the first clears.
+void Renderer::runRenderPass(std::size_t index, const FrameValues& frame, bool timePasses) {
+  const bundle::RenderPass& group = bundle_.renderPasses[index];
+  const bundle::Pass& first = bundle_.passes[group.firstPass];
+  if (first.kind == bundle::PassKind::Resolve) {
+    auto start = std::chrono::steady_clock::now();
+    resolve(group.firstPass, group.invalidate);
+    finishTiming(first, start, timePasses);
+    return;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffers_[index]);
+  std::uint32_t sized =
+      first.colorTargets.empty() ? first.depthTarget : first.colorTargets.front().target;
+  glViewport(0, 0, targetSizes_.at(sized)[0], targetSizes_.at(sized)[1]);
+  for (std::uint32_t i = group.firstPass; i < group.firstPass + group.passCount; ++i) {
     const bundle::Pass& pass = bundle_.passes[i];
     auto start = std::chrono::steady_clock::now();
-    if (pass.kind == bundle::PassKind::Resolve) {
-      resolve(i);
-      finishTiming(pass, start, timePasses);
-      continue;
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffers_[i]);
-    std::uint32_t sized =
-        pass.colorTargets.empty() ? pass.depthTarget : pass.colorTargets.front().target;
-    glViewport(0, 0, targetSizes_.at(sized)[0], targetSizes_.at(sized)[1]);
     clearAttachments(pass);
     setPassState(pass);
     const Program& program = programs_.at(pass.program);
@@ -588,16 +611,13 @@ std::string Renderer::render(const Scene& scene, bool timePasses) {
     bindInputs(pass, program, false);
     finishTiming(pass, start, timePasses);
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  // An app may draw its own GL after the frame: leave no pass's coverage state behind.
-  glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
-  return gles::checkGlError("rendering");
+  invalidateAttachments(group);
 }
 
 std::vector<std::uint8_t> Renderer::readOutput() const { return readTarget(outputTarget_).rgba; }
 
 TargetImage Renderer::readTarget(std::uint32_t target) const {
-  if (target >= textures_.size() || textures_[target].format == TargetFormat::Depth24 ||
+  if (target >= textures_.size() || bundle::isDepth(textures_[target].format) ||
       textures_[target].multisampled)
     return {};
   const Texture& t = textures_[target];

@@ -4,7 +4,7 @@
 // exact depth. Spec-constant ids are shared with surface.frag (see shader_src/README.md).
 
 layout(constant_id = 0) const bool ORTHOGRAPHIC = false;
-layout(constant_id = 3) const int PASS_MODE = 0;  // 0 colour, 1 hull outline, 2 depth only
+layout(constant_id = 3) const int PASS_MODE = 0;  // 0 colour, 1 hull, 2 depth, 3 geometry, 4 hull geometry
 layout(constant_id = 28) const float HULL_SIZE = 0.0;  // fraction of the radius
 
 layout(location = 0) in highp vec2 aCorner;   // per vertex: quad corner in [-1, 1]^2
@@ -28,7 +28,7 @@ highp vec3 srgbToLinear(highp vec3 c) {
 
 void main() {
   highp vec3 centre = (uModelView * vec4(aSphere.xyz, 1.0)).xyz;
-  highp float radius = aSphere.w * (PASS_MODE == 1 ? 1.0 + HULL_SIZE : 1.0);
+  highp float radius = aSphere.w * (PASS_MODE == 1 || PASS_MODE == 4 ? 1.0 + HULL_SIZE : 1.0);
   highp vec3 position;
   if (ORTHOGRAPHIC) {
     position = centre + vec3(aCorner * radius, radius);

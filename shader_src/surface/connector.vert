@@ -3,7 +3,7 @@
 // surface.frag intersects the view ray with the cylinder and writes the exact depth. Each half
 // of the bond takes the colour of the atom at its end.
 
-layout(constant_id = 3) const int PASS_MODE = 0;  // 0 colour, 1 hull outline, 2 depth only
+layout(constant_id = 3) const int PASS_MODE = 0;  // 0 colour, 1 hull, 2 depth, 3 geometry, 4 hull geometry
 layout(constant_id = 28) const float HULL_SIZE = 0.0;
 
 // CONNECTOR_QUAD (define, 0/1, default 0): depth passes from an orthographic viewpoint (a
@@ -42,7 +42,7 @@ highp vec3 srgbToLinear(highp vec3 c) {
 void main() {
   highp vec3 a = (uModelView * vec4(aEndA.xyz, 1.0)).xyz;
   highp vec3 b = (uModelView * vec4(aEndB, 1.0)).xyz;
-  highp float grow = PASS_MODE == 1 ? HULL_SIZE * aEndA.w : 0.0;
+  highp float grow = PASS_MODE == 1 || PASS_MODE == 4 ? HULL_SIZE * aEndA.w : 0.0;
   highp float radius = aEndA.w + grow;
   highp vec3 axis = b - a;
   highp float len = max(length(axis), 1e-6);

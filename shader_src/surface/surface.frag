@@ -11,7 +11,10 @@ precision highp float;
 layout(constant_id = 0) const bool ORTHOGRAPHIC = false;
 layout(constant_id = 1) const int OBJECT_KIND = 0;   // 0 sphere (atom), 1 cylinder (connector)
 layout(constant_id = 2) const int SHADING = 0;       // 0 basic, 1 toon
-layout(constant_id = 3) const int PASS_MODE = 0;     // 0 colour, 1 hull outline, 2 depth only
+// 0 colour, 1 hull outline, 2 depth only, 3 geometry (depth, and the normal into location 0:
+// the single-sampled prepass the post effects read under MSAA), 4 the hull's geometry (its
+// depth, and "no surface" into location 0).
+layout(constant_id = 3) const int PASS_MODE = 0;
 layout(constant_id = 4) const bool WRITE_NORMAL = false;  // second output for SSAO
 // MSAA: alpha = the share of the pixel inside the silhouette (alpha to coverage turns it into
 // samples). Impostors discard per pixel, so without it MSAA would leave their edges jagged.
@@ -331,7 +334,7 @@ highp vec3 outputColour(highp vec3 linear) {
 void main() {
   highp vec3 ro = vViewPos;
   highp vec3 rd = ORTHOGRAPHIC ? vec3(0.0, 0.0, -1.0) : normalize(vViewPos);
-  bool farSide = PASS_MODE == 1;  // the hull outline is the enlarged object's back face
+  bool farSide = PASS_MODE == 1 || PASS_MODE == 4;  // a hull is the enlarged back face
   Hit hit;
   bool found = OBJECT_KIND == 0 ? raySphere(ro, rd, farSide, hit) : rayCylinder(ro, rd, farSide, hit);
   // Derivatives before any discard (uniform control flow); a pixel whose centre lies up to
@@ -342,8 +345,10 @@ void main() {
   highp vec3 p = ro + rd * hit.t;
   highp vec4 clip = uProj * vec4(p, 1.0);
   gl_FragDepth = 0.5 * (clip.z / clip.w) + 0.5;
-  if (PASS_MODE == 2) {
+  if (PASS_MODE == 2 || PASS_MODE == 4) {
     oColor = vec4(0.0);
+  } else if (PASS_MODE == 3) {
+    oColor = vec4(normalize(hit.normal) * 0.5 + 0.5, 1.0);
   } else if (PASS_MODE == 1) {
     oColor = vec4(outputColour(vec3(OUTLINE_R, OUTLINE_G, OUTLINE_B)), coverage);
   } else {

@@ -120,12 +120,12 @@ TEST(BundleCodec, DeterministicBytes) {
 }
 
 TEST(BundleCodec, GoldenHeader) {
-  // magic | version 6 | header size 72 | 7 sections | flags 0 | version length 8 | "jcfc 1.0"
+  // magic | version 7 | header size 72 | 7 sections | flags 0 | version length 8 | "jcfc 1.0"
   // | first 28 bytes of SHA-256("abc").
   std::vector<std::uint8_t> bytes = writeBundle(smallBundle());
   EXPECT_EQ(jcf::bundle::testing::hex(bytes, 64),
             "4a4346424e444c00"
-            "06000000"
+            "07000000"
             "48000000"
             "07000000"
             "00000000"
@@ -172,7 +172,10 @@ TEST(BundleCodec, GoldenTargetsAndPasses) {
             "01000000"                  // cull back
             "ffffffff"                  // lightSlot -1
             "00"                        // no alpha to coverage
-            "00000000");                // no resolves
+            "00000000"                  // no resolves
+            "01000000"                  // 1 render pass:
+            "0000000001000000"          //   from pass 0, 1 pass
+            "00000000");                //   nothing invalidated
 }
 
 TEST(BundleCodec, GoldenCamera) {

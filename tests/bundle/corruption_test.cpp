@@ -75,45 +75,50 @@ TEST(BundleCorruption, OlderVersionIsRefusedWithTheFix) {
   Bytes old = writeBundle(smallBundle());
   storeU32(old, format::kHeaderFormatVersion, 1);
   EXPECT_EQ(errorOf(old),
-            "bundle format version 1 (written by jcfc 1.0) is older than this runtime's version 6: "
+            "bundle format version 1 (written by jcfc 1.0) is older than this runtime's version 7: "
             "recompile the JCF with jcfc " JCF_VERSION);
   // Version 2 had no camera.hullReach, version 3 no multisampling, version 4 no sRGB targets,
   // version 5 no drawn bounds:
   // refused the same way, never read with a guessed value.
   storeU32(old, format::kHeaderFormatVersion, 2);
   EXPECT_EQ(errorOf(old),
-            "bundle format version 2 (written by jcfc 1.0) is older than this runtime's version 6: "
+            "bundle format version 2 (written by jcfc 1.0) is older than this runtime's version 7: "
             "recompile the JCF with jcfc " JCF_VERSION);
   storeU32(old, format::kHeaderFormatVersion, 3);
   EXPECT_EQ(errorOf(old),
-            "bundle format version 3 (written by jcfc 1.0) is older than this runtime's version 6: "
+            "bundle format version 3 (written by jcfc 1.0) is older than this runtime's version 7: "
             "recompile the JCF with jcfc " JCF_VERSION);
   storeU32(old, format::kHeaderFormatVersion, 4);
   EXPECT_EQ(errorOf(old),
-            "bundle format version 4 (written by jcfc 1.0) is older than this runtime's version 6: "
+            "bundle format version 4 (written by jcfc 1.0) is older than this runtime's version 7: "
             "recompile the JCF with jcfc " JCF_VERSION);
   // Version 5 drew every post pass full screen: no drawn bounds, no connector quads.
   storeU32(old, format::kHeaderFormatVersion, 5);
   EXPECT_EQ(errorOf(old),
-            "bundle format version 5 (written by jcfc 1.0) is older than this runtime's version 6: "
+            "bundle format version 5 (written by jcfc 1.0) is older than this runtime's version 7: "
+            "recompile the JCF with jcfc " JCF_VERSION);
+  // Version 6 had no render passes: a framebuffer bind per pass, nothing invalidated.
+  storeU32(old, format::kHeaderFormatVersion, 6);
+  EXPECT_EQ(errorOf(old),
+            "bundle format version 6 (written by jcfc 1.0) is older than this runtime's version 7: "
             "recompile the JCF with jcfc " JCF_VERSION);
 }
 
 TEST(BundleCorruption, NewerVersionIsRefusedWithTheFix) {
   Bytes newer = writeBundle(smallBundle());
-  storeU32(newer, format::kHeaderFormatVersion, 7);
+  storeU32(newer, format::kHeaderFormatVersion, 8);
   EXPECT_EQ(errorOf(newer),
-            "bundle format version 7 (written by jcfc 1.0) is newer than this runtime's version 6: "
-            "update the runtime or compile with a jcfc that writes version 6");
+            "bundle format version 8 (written by jcfc 1.0) is newer than this runtime's version 7: "
+            "update the runtime or compile with a jcfc that writes version 7");
 }
 
 TEST(BundleCorruption, RefusedVersionShowsOnlyPrintableCompilerText) {
   Bytes bad = writeBundle(smallBundle());
-  storeU32(bad, format::kHeaderFormatVersion, 7);
+  storeU32(bad, format::kHeaderFormatVersion, 8);
   bad[format::kHeaderVersionText + 2] = 0x07;  // a control byte in "jcfc 1.0"
-  EXPECT_EQ(errorOf(bad).substr(0, 34), "bundle format version 7 is newer t");
+  EXPECT_EQ(errorOf(bad).substr(0, 34), "bundle format version 8 is newer t");
   storeU32(bad, format::kHeaderVersionLength, 0xFFFFFFFFu);  // and a length past the file
-  EXPECT_EQ(errorOf(bad).substr(0, 34), "bundle format version 7 is newer t");
+  EXPECT_EQ(errorOf(bad).substr(0, 34), "bundle format version 8 is newer t");
 }
 
 TEST(BundleCorruption, NonzeroFlags) {

@@ -94,7 +94,8 @@ TEST(BundleFields, ListEveryMember) {
 TEST(BundleFields, MinimumSizesFollowFromTheLists) {
   EXPECT_EQ(minEncodedSize<Target>(), 4u + 5 * 4);
   EXPECT_EQ(minEncodedSize<PassInput>(), 4u + 4 + 3 * 4);
-  EXPECT_EQ(minEncodedSize<Resolve>(), 4u + 4 + 1);
+  EXPECT_EQ(minEncodedSize<Resolve>(), 4u + 4);
+  EXPECT_EQ(minEncodedSize<RenderPass>(), 4u + 4 + 4);
   EXPECT_EQ(minEncodedSize<Pass>(), 4u + 4 + 4 + 4 + 4 + 4 + 4 + 3 * 1 + 4 + 4 + 1 + 4);
   EXPECT_EQ(minEncodedSize<RuntimeLight>(), 4u + 4 + 12 + 12 + 1 + 1 + 4);
   EXPECT_EQ(minEncodedSize<CameraData>(), 1u + 12 + 4 + 4 + 12 + 12 + 4);

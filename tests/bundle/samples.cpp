@@ -164,8 +164,10 @@ Bundle fullBundle() {
   resolve.name = "msaa.resolve";
   resolve.kind = PassKind::Resolve;
   resolve.program = kNoIndex;
-  resolve.resolves = {{8, 5, true}};
+  resolve.resolves = {{8, 5}};
   b.passes.push_back(resolve);
+  // The hull continues the surface's render pass; the resolve spends its source.
+  b.renderPasses = {{0, 1, {}}, {1, 1, {}}, {2, 2, {}}, {4, 1, {}}, {5, 1, {}}, {6, 1, {8}}};
 
   b.noiseSize = 4;
   for (int i = 0; i < 4 * 4 * 4; ++i)
@@ -198,6 +200,7 @@ Bundle smallBundle() {
   pass.colorTargets = {{1, ColorClear::Background}};
   pass.inputs = {{0, 0, {}}};
   b.passes.push_back(pass);
+  b.renderPasses = {{0, 1, {}}};
   b.noiseSize = 1;
   b.noiseTexture = {1, 2, 3, 4};
   return b;

@@ -69,7 +69,11 @@ assert all(names[p["program"]] == p["programName"] for p in d["passes"] if p["ki
 # MSAA (the profile's 4x): one resolve pass, no program, naming what it averages into what.
 [r] = [p for p in d["passes"] if p["kind"] == "resolve"]
 assert "programName" not in r and r["resolves"], r
-assert {x["destinationName"] for x in r["resolves"]} == {"scene.color", "scene.normal", "scene.depth"}, r
+# Only the colour: the post effects' depth and normals come from the single-sampled prepass.
+assert {x["destinationName"] for x in r["resolves"]} == {"scene.color"}, r
+groups = d["renderPasses"]
+assert sum(g["passCount"] for g in groups) == len(d["passes"]), groups
+assert any(g["passCount"] > 1 for g in groups), groups
 assert sum(t["role"] == "output" for t in d["targets"]) == 1
 for prog in d["programs"]:
     for u in prog["uniforms"]:

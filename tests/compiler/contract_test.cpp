@@ -225,8 +225,48 @@ TEST_F(Executable, FilteredDepthIsRefused) {
 }
 
 TEST_F(Executable, ReadingBeforeWritingIsRefused) {
-  std::swap(b_.passes[0], b_.passes[2]);
-  expectRefused("read before any pass writes it");
+  std::swap(b_.passes[0], b_.passes[4]);
+  b_.renderPasses = bundle::separateRenderPasses(b_);
+  expectRefused("reads a target which nothing cleared or wrote");
+}
+
+// The render-pass plan is proved too: what a render pass invalidates is never read again before
+// something rewrites it, and a render pass binds one framebuffer that only its first pass clears.
+TEST_F(Executable, ReadingAnInvalidatedTargetIsRefused) {
+  const std::uint32_t depth = bundle::findTarget(b_, "scene.depth");
+  for (auto& group : b_.renderPasses)
+    if (b_.passes[group.firstPass].depthTarget == depth) group.invalidate.push_back(depth);
+  expectRefused("reads a target which render pass");
+  expectRefused("invalidated");
+}
+
+TEST_F(Executable, InvalidatingTheOutputIsRefused) {
+  b_.renderPasses.back().invalidate.push_back(bundle::outputTarget(b_));
+  expectRefused("invalidates the output");
+}
+
+TEST_F(Executable, InvalidatingAnotherPassesTargetIsRefused) {
+  b_.renderPasses.front().invalidate.push_back(bundle::findTarget(b_, "scene.color"));
+  expectRefused("which it does not draw into or resolve");
+}
+
+TEST_F(Executable, ARenderPassHasOneFramebuffer) {
+  b_.renderPasses = {{0, static_cast<std::uint32_t>(b_.passes.size()), {}}};
+  expectRefused("draws into other attachments than");
+}
+
+TEST_F(Executable, OnlyTheFirstPassOfARenderPassClears) {
+  for (const auto& group : b_.renderPasses)
+    if (group.passCount > 1) {
+      b_.passes[group.firstPass + 1].clearDepth = true;
+      break;
+    }
+  expectRefused("clears depth after the render pass began");
+}
+
+TEST_F(Executable, EveryPassNeedsARenderPass) {
+  b_.renderPasses.pop_back();
+  expectRefused("the render passes do not cover the passes");
 }
 
 TEST_F(Executable, AttributesMustMatchTheObject) {
@@ -255,6 +295,7 @@ TEST_F(Executable, AMeaningMustFitTheType) {
 
 TEST_F(Executable, TheOutputMustBeWritten) {
   b_.passes.pop_back();
+  b_.renderPasses.pop_back();
   expectRefused("no pass writes the output");
 }
 

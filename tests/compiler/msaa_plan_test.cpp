@@ -39,8 +39,7 @@ const bundle::Target* target(const bundle::Bundle& b, const std::string& name) {
 std::vector<std::string> resolvesOf(const bundle::Bundle& b, const bundle::Pass& pass) {
   std::vector<std::string> out;
   for (const auto& r : pass.resolves)
-    out.push_back(b.targets[r.source].name + "->" + b.targets[r.destination].name +
-                  (r.opaque ? " opaque" : ""));
+    out.push_back(b.targets[r.source].name + "->" + b.targets[r.destination].name + "");
   return out;
 }
 
@@ -79,7 +78,7 @@ TEST(MsaaPlan, WithoutPostEffectsTheResolveAveragesLightAndThePresentEncodes) {
   EXPECT_EQ(target(b, "output")->format, bundle::TargetFormat::Rgba8);
   const bundle::Pass* resolve = findPass(b, "msaa.resolve");
   ASSERT_NE(resolve, nullptr);
-  EXPECT_EQ(resolvesOf(b, *resolve), (std::vector<std::string>{"msaa.color->scene.color opaque"}));
+  EXPECT_EQ(resolvesOf(b, *resolve), (std::vector<std::string>{"msaa.color->scene.color"}));
   const bundle::Pass* present = findPass(b, "present");
   ASSERT_NE(present, nullptr);
   EXPECT_EQ(present, &b.passes.back());
@@ -102,16 +101,30 @@ TEST(MsaaPlan, SingleSampledWithoutPostEffectsTheSurfacesEncodeIntoTheOutput) {
   EXPECT_GT(countOf(findProgram(b, "atom.science")->fragmentSource, "0.0788557"), 0u);
 }
 
-TEST(MsaaPlan, PostEffectsReadResolvedColourNormalAndDepth) {
+// Under MSAA the post effects read the single-sampled depth and normals of the geometry
+// prepass, and only the colour is resolved: no multisampled normal buffer, and the
+// multisampled depth is discarded where the surfaces' render pass ends.
+TEST(MsaaPlan, PostEffectsReadPrepassDepthAndNormalsAndResolvedColour) {
   auto out = paperWithMsaa("advertisement", 2);
   ASSERT_TRUE(out.ok());
   const auto& b = out.bundle;
   EXPECT_EQ(bundle::checkExecutable(b), "");
   const bundle::Pass* resolve = findPass(b, "msaa.resolve");
   ASSERT_NE(resolve, nullptr);
-  EXPECT_EQ(resolvesOf(b, *resolve),
-            (std::vector<std::string>{"msaa.color->scene.color opaque", "msaa.normal->scene.normal",
-                                      "msaa.depth->scene.depth"}));
+  EXPECT_EQ(resolvesOf(b, *resolve), (std::vector<std::string>{"msaa.color->scene.color"}));
+  EXPECT_FALSE(hasTarget(b, "msaa.normal"));
+  const bundle::Pass* geometry = findPass(b, "atom.geometry");
+  ASSERT_NE(geometry, nullptr);
+  ASSERT_EQ(geometry->colorTargets.size(), 1u);
+  EXPECT_EQ(b.targets[geometry->colorTargets[0].target].name, "scene.normal");
+  EXPECT_EQ(b.targets[geometry->depthTarget].name, "scene.depth");
+  EXPECT_FALSE(geometry->alphaToCoverage);
+  const auto msaaDepth = static_cast<std::uint32_t>(target(b, "msaa.depth") - b.targets.data());
+  for (const auto& group : b.renderPasses) {
+    if (b.passes[group.firstPass].name == "atom") {
+      EXPECT_EQ(group.invalidate, (std::vector<std::uint32_t>{msaaDepth}));
+    }
+  }
   // Resolved before the first post pass reads; shadow maps stay single-sampled.
   std::size_t resolveAt = static_cast<std::size_t>(resolve - b.passes.data());
   for (std::size_t i = 0; i < b.passes.size(); ++i) {
@@ -224,6 +237,7 @@ TEST(MsaaPlan, ProfilesTakeOneTwoOrFourSamples) {
     "stage": {"fragmentCycles": 1, "vertexCycles": 1, "vertexUniformVectors": 1,
               "fragmentUniformVectors": 1, "varyingVectors": 1, "samplers": 1, "drawBuffers": 1,
               "uniformBlockSize": 1},
+    "device": {"cores": 1, "clockMHz": 1, "bandwidthGBps": 1, "bandwidthSource": "a test"},
     "frame": {"fragmentCyclesPerPixel": 1, "textureSamplesPerPixel": 1, "referenceWidth": 1,
               "referenceHeight": 1, "surfaceOverdraw": 1)";
   EXPECT_EQ(budget::parseProfile(base + "}}").profile().frame.msaa, 1u);

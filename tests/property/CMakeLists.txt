@@ -41,3 +41,8 @@ gtest_discover_tests(property_tests DISCOVERY_TIMEOUT 60)
 add_executable(jcf_property_soak property_soak.cpp)
 target_link_libraries(jcf_property_soak PRIVATE jcf_property_support)
 jcf_project_warnings(jcf_property_soak)
+
+# One random JCF as text, for the tests in Python (tests/traffic).
+add_executable(jcf_generate jcf_generate.cpp)
+target_link_libraries(jcf_generate PRIVATE jcf_property_support)
+jcf_project_warnings(jcf_generate)

@@ -3,6 +3,7 @@
 #include <memory>
 #include <regex>
 
+#include "jcf/bundle/executable.h"
 #include "jcf/bundle/lookup.h"
 #include "jcf/render/renderer.h"
 
@@ -78,7 +79,10 @@ bundle::Bundle probeBundle(const bundle::Bundle& b, std::size_t pass) {
   const std::uint32_t output = bundle::outputTarget(out);
   for (const auto& p : out.passes)
     for (const auto& a : p.colorTargets)
-      if (a.target == output) return out;
+      if (a.target == output) {
+        out.renderPasses = bundle::separateRenderPasses(out);
+        return out;
+      }
   bundle::Program black;
   black.name = "probe.output";
   black.vertexSource =
@@ -96,6 +100,7 @@ bundle::Bundle probeBundle(const bundle::Bundle& b, std::size_t pass) {
   fill.cull = bundle::CullMode::None;
   out.programs.push_back(std::move(black));
   out.passes.push_back(fill);
+  out.renderPasses = bundle::separateRenderPasses(out);
   return out;
 }
 

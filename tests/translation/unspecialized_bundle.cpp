@@ -191,6 +191,8 @@ UnspecializedResult unspecializedBundle(const pipeline::CompileOutput& compiled)
     clear.cull = bundle::CullMode::None;
     b.programs.push_back(clearProgram());
     b.passes.insert(b.passes.begin(), clear);
+    for (auto& group : b.renderPasses) ++group.firstPass;
+    b.renderPasses.insert(b.renderPasses.begin(), bundle::RenderPass{0, 1, {}});
   }
   return out;
 }

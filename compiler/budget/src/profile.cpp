@@ -100,14 +100,27 @@ ProfileResult parseProfile(std::string_view text, const std::string& name) {
     errors.push_back("'frame.msaa' must be 1, 2 or 4 (samples per pixel), got " +
                      std::to_string(p.frame.msaa));
 
+  number(f, "frame", "minimumFps", p.frame.minimumFps, errors, /*required=*/false);
+
+  const json& d = section(root, "device", errors);
+  number(d, "device", "cores", p.device.cores, errors);
+  number(d, "device", "clockMHz", p.device.clockMHz, errors);
+  number(d, "device", "bandwidthGBps", p.device.bandwidthGBps, errors);
+  if (d.contains("bandwidthSource") && d.at("bandwidthSource").is_string() &&
+      !d.at("bandwidthSource").get<std::string>().empty())
+    p.device.bandwidthSource = d.at("bandwidthSource").get<std::string>();
+  else
+    errors.push_back("missing string 'device.bandwidthSource' (where the bandwidth comes from)");
+
   if (root.contains("precisionWarningsAreErrors")) {
     if (root.at("precisionWarningsAreErrors").is_boolean())
       p.precisionWarningsAreErrors = root.at("precisionWarningsAreErrors").get<bool>();
     else
       errors.push_back("'precisionWarningsAreErrors' must be true or false");
   }
-  static const char* known[] = {"name",       "gpuClass", "gpu",   "description",
-                                "throughput", "stage",    "frame", "precisionWarningsAreErrors",
+  static const char* known[] = {"name",        "gpuClass",   "gpu",
+                                "description", "throughput", "stage",
+                                "frame",       "device",     "precisionWarningsAreErrors",
                                 "sources"};
   for (const auto& [key, value] : root.items()) {
     bool ok = false;

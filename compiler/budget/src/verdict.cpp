@@ -103,6 +103,15 @@ FramePassRow resolveCost(const bundle::Bundle& bundle, const bundle::Pass& p, co
 
 }  // namespace
 
+FrameRate frameRate(const FrameCost& frame, const Profile& profile) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double cyclesPerFrame = frame.cyclesPerPixel * profile.frame.referenceWidth *
+                                static_cast<double>(profile.frame.referenceHeight);
+  const double bytes = frame.traffic.bytesPerFrame();
+  return {cyclesPerFrame > 0 ? profile.device.cycleRate() / cyclesPerFrame : inf,
+          bytes > 0 ? profile.device.bandwidth() / bytes : inf};
+}
+
 FrameCost frameCost(const bundle::Bundle& bundle, const std::map<std::string, ProgramCost>& costs,
                     const Profile& profile) {
   FrameCost fc;
@@ -115,9 +124,12 @@ FrameCost frameCost(const bundle::Bundle& bundle, const std::map<std::string, Pr
     const double d = t.sizeDivisor > 0 ? t.sizeDivisor : 1;
     return 1.0 / (d * d);
   };
-  for (const auto& p : bundle.passes) {
+  fc.traffic = frameTraffic(bundle, profile);
+  for (std::size_t i = 0; i < bundle.passes.size(); ++i) {
+    const bundle::Pass& p = bundle.passes[i];
     if (p.kind == bundle::PassKind::Resolve) {
       fc.rows.push_back(resolveCost(bundle, p, targetScale, profile.throughput));
+      fc.rows.back().bytes = fc.traffic.passes.at(i);
       fc.cyclesPerPixel += fc.rows.back().cyclesPerPixel;
       fc.samplesPerPixel += fc.rows.back().samplesPerPixel;
       continue;
@@ -126,6 +138,7 @@ FrameCost frameCost(const bundle::Bundle& bundle, const std::map<std::string, Pr
     row.pass = p.name;
     row.program = p.program < bundle.programs.size() ? bundle.programs[p.program].name : "";
     row.kind = p.kind;
+    row.bytes = fc.traffic.passes.at(i);
     const std::uint32_t target =
         !p.colorTargets.empty() ? p.colorTargets.front().target : p.depthTarget;
     switch (p.kind) {
@@ -157,6 +170,7 @@ FrameCost frameCost(const bundle::Bundle& bundle, const std::map<std::string, Pr
     fc.samplesPerPixel += row.samplesPerPixel;
     fc.rows.push_back(row);
   }
+  fc.fps = frameRate(fc, profile);
   return fc;
 }
 
@@ -167,6 +181,10 @@ Verdict checkFrame(const std::string& subject, const FrameCost& frame, const Pro
                                 profile.frame.fragmentCyclesPerPixel});
   v.lines.push_back(VerdictLine{"frame texture samples per pixel", frame.samplesPerPixel,
                                 profile.frame.textureSamplesPerPixel});
+  // At the frame rate the cycle budgets are derived for, the frame's bytes must fit the
+  // system's DRAM bandwidth.
+  v.lines.push_back(VerdictLine{"frame DRAM traffic (MB)", frame.traffic.bytesPerFrame() / 1e6,
+                                profile.device.bandwidth() / profile.frame.minimumFps / 1e6});
   for (const auto& m : frame.missingPrograms)
     v.lines.push_back(VerdictLine{"program cost missing: " + m, 1, 0});
   return v;

@@ -16,7 +16,7 @@
 namespace jcf::bundle {
 
 inline constexpr std::array<char, 8> kMagic{'J', 'C', 'F', 'B', 'N', 'D', 'L', '\0'};
-inline constexpr std::uint32_t kFormatVersion = 6;
+inline constexpr std::uint32_t kFormatVersion = 7;
 
 // An index field that refers to nothing (a pass without a depth attachment).
 inline constexpr std::uint32_t kNoIndex = 0xFFFFFFFFu;
@@ -28,7 +28,29 @@ enum class TargetFormat : std::uint32_t {
   R8 = 4,       // single-channel (e.g. ambient occlusion)
   Srgba8 = 5,   // colour, linear values stored sRGB-encoded (SRGB8_ALPHA8): the GPU decodes on
                 // every fetch and encodes on every write and blit, so filters average light
+  Depth16 = 6,  // depth in 16 bits (DEPTH_COMPONENT16): shadow maps, half the bytes of Depth24
 };
+
+constexpr bool isDepth(TargetFormat f) {
+  return f == TargetFormat::Depth24 || f == TargetFormat::Depth16;
+}
+
+// Bytes one texel (or one sample) of a target takes in memory.
+constexpr std::uint32_t bytesPerTexel(TargetFormat f) {
+  switch (f) {
+    case TargetFormat::Rgba16F:
+      return 8;
+    case TargetFormat::R8:
+      return 1;
+    case TargetFormat::Depth16:
+      return 2;
+    case TargetFormat::Rgba8:
+    case TargetFormat::Srgba8:
+    case TargetFormat::Depth24:  // stored as D24X8 (D24S8 on most GPUs)
+      break;
+  }
+  return 4;
+}
 
 enum class TargetRole : std::uint32_t {
   Rendered = 1,   // allocated by the runtime, drawn into by passes
@@ -105,12 +127,11 @@ struct ColorAttachment {
 };
 
 // One multisample resolve (glBlitFramebuffer): `source` (samples > 1) into `destination` (a
-// texture of the same format and size). `opaque`: the destination's alpha is then set to 1 (the
-// surfaces' alpha carried their edge coverage, surface.frag; the picture itself is opaque).
+// texture of the same format and size). The destination's alpha is the surfaces' edge coverage
+// averaged; every pass that reads a resolved colour writes alpha 1 itself.
 struct Resolve {
   std::uint32_t source = 0;       // index into Bundle::targets
   std::uint32_t destination = 0;  // index into Bundle::targets
-  bool opaque = false;
 };
 
 struct Pass {
@@ -226,6 +247,18 @@ struct CameraData {
   float hullReach = 0.0f;
 };
 
+// A render pass: consecutive passes that draw into the same attachments, run under one
+// framebuffer bind, so a tile-based GPU keeps the attachments on chip from the first draw to the
+// last. Only its first pass clears (a cleared attachment is never loaded from memory); at its end
+// the runtime discards `invalidate` (glInvalidateFramebuffer), attachments no later pass needs,
+// so they are never written back. A Resolve pass is a render pass of its own, and its
+// `invalidate` names the multisampled sources its blits have spent.
+struct RenderPass {
+  std::uint32_t firstPass = 0;            // index into Bundle::passes
+  std::uint32_t passCount = 1;            // > 0
+  std::vector<std::uint32_t> invalidate;  // indices into Bundle::targets
+};
+
 struct Bundle {
   std::string compilerVersion;
   std::array<std::uint8_t, 32> sourceHash{};  // SHA-256 of the JCF text
@@ -234,6 +267,8 @@ struct Bundle {
   std::vector<RuntimeLight> lights;
   std::vector<Target> targets;
   std::vector<Pass> passes;  // in execution order
+  // The passes grouped in order: every pass in exactly one render pass (checkExecutable).
+  std::vector<RenderPass> renderPasses;
   std::vector<Program> programs;
   std::vector<std::uint8_t> noiseTexture;  // RGBA8 texels, noiseSize x noiseSize, may be empty
   std::uint32_t noiseSize = 0;

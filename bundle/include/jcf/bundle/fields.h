@@ -48,12 +48,13 @@ struct EnumTraits;
 template <>
 struct EnumTraits<TargetFormat> {
   static constexpr std::string_view name = "TargetFormat";
-  static constexpr std::array<EnumValue<TargetFormat>, 5> values{
+  static constexpr std::array<EnumValue<TargetFormat>, 6> values{
       {{TargetFormat::Rgba8, "rgba8"},
        {TargetFormat::Rgba16F, "rgba16f"},
        {TargetFormat::Depth24, "depth24"},
        {TargetFormat::R8, "r8"},
-       {TargetFormat::Srgba8, "srgba8"}}};
+       {TargetFormat::Srgba8, "srgba8"},
+       {TargetFormat::Depth16, "depth16"}}};
 };
 
 template <>
@@ -254,7 +255,6 @@ template <class V, class... S>
 requires(sizeof...(S) > 0 && (Self<S, Resolve> && ...)) constexpr void visitFields(V& v, S&... r) {
   v("source", r.source...);
   v("destination", r.destination...);
-  v("opaque", r.opaque...);
 }
 
 template <class V, class... S>
@@ -273,6 +273,14 @@ requires(sizeof...(S) > 0 && (Self<S, Pass> && ...)) constexpr void visitFields(
   v("lightSlot", p.lightSlot...);
   v("alphaToCoverage", p.alphaToCoverage...);
   v("resolves", p.resolves...);
+}
+
+template <class V, class... S>
+requires(sizeof...(S) > 0 && (Self<S, RenderPass> && ...)) constexpr void visitFields(V& v,
+                                                                                      S&... r) {
+  v("firstPass", r.firstPass...);
+  v("passCount", r.passCount...);
+  v("invalidate", r.invalidate...);
 }
 
 template <class V, class... S>
@@ -344,7 +352,10 @@ requires(sizeof...(B) > 0 && (Self<B, Bundle> && ...)) constexpr void visitSecti
   v.section(format::kLights, [&](auto& f) { f("lights", b.lights...); });
   v.section(format::kTargets, [&](auto& f) { f("targets", b.targets...); });
   v.section(format::kPrograms, [&](auto& f) { f("programs", b.programs...); });
-  v.section(format::kPasses, [&](auto& f) { f("passes", b.passes...); });
+  v.section(format::kPasses, [&](auto& f) {
+    f("passes", b.passes...);
+    f("renderPasses", b.renderPasses...);
+  });
   v.section(format::kNoise, [&](auto& f) {
     f("noiseSize", b.noiseSize...);
     f("noiseTexture", b.noiseTexture...);

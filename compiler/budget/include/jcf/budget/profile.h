@@ -28,6 +28,19 @@ struct FrameLimits {
   double surfaceOverdraw = 1.5;  // fragments per output pixel of one surface / hull draw
   // Multisample anti-aliasing for a JCF whose camera sets no "msaa": samples per pixel.
   std::uint32_t msaa = 1;
+  // The frame rate the cycle budgets are derived for, and the bandwidth verdict's floor.
+  double minimumFps = 15;
+};
+
+// The GPU's clock and the system's DRAM bandwidth: what turns cycles and bytes per frame into
+// frame rates (docs/budget.md "Memory traffic").
+struct DeviceFigures {
+  double cores = 1;
+  double clockMHz = 0;
+  double bandwidthGBps = 0;     // 1e9 bytes per second, the whole system's
+  std::string bandwidthSource;  // where the figure comes from
+  double cycleRate() const { return cores * clockMHz * 1e6; }
+  double bandwidth() const { return bandwidthGBps * 1e9; }
 };
 
 struct Profile {
@@ -39,6 +52,7 @@ struct Profile {
   Throughput throughput;
   StageLimits stage;
   FrameLimits frame;
+  DeviceFigures device;
   bool precisionWarningsAreErrors = false;
 };
 

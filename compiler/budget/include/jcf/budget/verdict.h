@@ -8,6 +8,7 @@
 
 #include "jcf/budget/cost.h"
 #include "jcf/budget/profile.h"
+#include "jcf/budget/traffic.h"
 #include "jcf/bundle/bundle.h"
 
 namespace jcf::budget {
@@ -39,6 +40,14 @@ struct FramePassRow {
   double programCycles = 0;    // fragment longest path (infinity when unbounded)
   double cyclesPerPixel = 0;   // programCycles * scale
   double samplesPerPixel = 0;  // longest-path texture samples * scale
+  Bytes bytes;                 // DRAM traffic at the reference resolution (traffic.h)
+};
+
+// Frames per second the profile's GPU could reach: by its cycles, by its DRAM bandwidth, and
+// the lower of the two (the estimate). Infinity where a figure is zero (nothing to do).
+struct FrameRate {
+  double alu = 0, bandwidth = 0;
+  double estimate() const { return alu < bandwidth ? alu : bandwidth; }
 };
 
 struct FrameCost {
@@ -46,11 +55,15 @@ struct FrameCost {
   double cyclesPerPixel = 0;
   double samplesPerPixel = 0;
   std::vector<std::string> missingPrograms;  // passes whose program had no cost
+  FrameTraffic traffic;
+  FrameRate fps;
 };
 
 // |costs| is keyed by program name (aliases included by the caller, or see costsByName).
 FrameCost frameCost(const bundle::Bundle& bundle, const std::map<std::string, ProgramCost>& costs,
                     const Profile& profile);
+
+FrameRate frameRate(const FrameCost& frame, const Profile& profile);
 
 Verdict checkFrame(const std::string& subject, const FrameCost& frame, const Profile& profile);
 

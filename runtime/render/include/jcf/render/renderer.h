@@ -100,7 +100,9 @@ class Renderer {
   void draw(const bundle::Pass& pass);
   void attach(GLenum framebuffer, GLenum attachment, std::uint32_t target) const;
   void buildResolveFramebuffers(const bundle::Pass& pass);
-  void resolve(std::size_t passIndex);
+  void resolve(std::size_t passIndex, const std::vector<std::uint32_t>& invalidate);
+  void invalidateAttachments(const bundle::RenderPass& group) const;
+  void runRenderPass(std::size_t index, const FrameValues& frame, bool timePasses);
   void finishTiming(const bundle::Pass& pass, std::chrono::steady_clock::time_point start,
                     bool timePasses);
 
@@ -110,7 +112,7 @@ class Renderer {
   std::vector<std::array<int, 2>> targetSizes_;
   std::uint32_t outputTarget_ = bundle::kNoIndex;
   std::vector<Program> programs_;     // parallel to bundle_.programs
-  std::vector<GLuint> framebuffers_;  // parallel to bundle_.passes
+  std::vector<GLuint> framebuffers_;  // parallel to bundle_.renderPasses (0 for a resolve)
   // Resolve passes: a (read, draw) framebuffer pair per resolve; empty for other passes.
   std::vector<std::vector<std::array<GLuint, 2>>> resolveFramebuffers_;
   std::map<std::array<std::uint32_t, 3>, GLuint> samplers_;  // by (filter, wrap, compare)
