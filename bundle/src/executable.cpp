@@ -5,6 +5,7 @@
 #include <set>
 #include <string>
 
+#include "jcf/bundle/pass_queries.h"
 #include "jcf/bundle/vertex_layout.h"
 
 namespace jcf::bundle {
@@ -53,7 +54,7 @@ class Checker {
       if (std::string e = checkGrouping(group); !e.empty()) return where + ": " + e;
       for (std::uint32_t i = group.firstPass; i < group.firstPass + group.passCount; ++i)
         if (std::string e = checkOnePass(i); !e.empty()) return e;
-      if (std::string e = invalidate(group, r); !e.empty()) return where + ": " + e;
+      if (std::string e = checkInvalidation(group, r); !e.empty()) return where + ": " + e;
     }
     for (std::size_t i = 0; i < b_.targets.size(); ++i)
       if (b_.targets[i].role == TargetRole::Output && !written_.count(i))
@@ -82,22 +83,17 @@ class Checker {
   // in memory may not have been read).
   std::string checkRenderPassCover() const {
     std::uint64_t next = 0;
-    for (const RenderPass& r : b_.renderPasses) {
-      if (r.passCount == 0 || r.firstPass != next) break;
+    for (std::size_t i = 0; i < b_.renderPasses.size(); ++i) {
+      const RenderPass& r = b_.renderPasses[i];
+      if (r.passCount == 0 || r.firstPass != next || next + r.passCount > b_.passes.size())
+        return "the render passes do not cover the passes in order, each once (render pass " +
+               n(i) + " is not the one that starts at pass " + n(next) + ")";
       next += r.passCount;
     }
     if (next != b_.passes.size())
       return "the render passes do not cover the passes in order, each once (pass " + n(next) +
              " has none)";
     return {};
-  }
-
-  static bool sameAttachments(const Pass& a, const Pass& b) {
-    if (a.depthTarget != b.depthTarget || a.colorTargets.size() != b.colorTargets.size())
-      return false;
-    for (std::size_t k = 0; k < a.colorTargets.size(); ++k)
-      if (a.colorTargets[k].target != b.colorTargets[k].target) return false;
-    return true;
   }
 
   // One framebuffer for the whole render pass, cleared only by its first pass (a clear later
@@ -123,15 +119,14 @@ class Checker {
   // The attachments (a resolve: its sources) the render pass may discard at its end; never the
   // output, which the app reads.
   std::set<std::uint32_t> discardable(const RenderPass& group) const {
-    std::set<std::uint32_t> out;
     const Pass& first = b_.passes[group.firstPass];
-    for (const ColorAttachment& a : first.colorTargets) out.insert(a.target);
-    if (first.depthTarget != kNoIndex) out.insert(first.depthTarget);
+    const std::vector<std::uint32_t> attached = attachmentsOf(first);
+    std::set<std::uint32_t> out(attached.begin(), attached.end());
     for (const Resolve& r : first.resolves) out.insert(r.source);
     return out;
   }
 
-  std::string invalidate(const RenderPass& group, std::size_t index) {
+  std::string checkInvalidation(const RenderPass& group, std::size_t index) {
     const std::set<std::uint32_t> allowed = discardable(group);
     for (std::uint32_t t : group.invalidate) {
       if (t >= b_.targets.size()) return "invalidates target " + n(t) + ", which does not exist";
@@ -174,9 +169,12 @@ class Checker {
     if (pass.program != kNoIndex || !pass.colorTargets.empty() || pass.depthTarget != kNoIndex ||
         !pass.inputs.empty() || pass.resolves.empty() || pass.alphaToCoverage)
       return "a resolve pass has only resolves: no program, attachments, inputs or coverage";
+    std::set<std::uint32_t> sources;
     for (std::size_t k = 0; k < pass.resolves.size(); ++k) {
       const Resolve& r = pass.resolves[k];
       std::string where = "resolve " + n(k) + ": ";
+      // The runtime may discard a source right after its blit.
+      if (!sources.insert(r.source).second) return where + "resolves a source a second time";
       if (r.source >= b_.targets.size() || r.destination >= b_.targets.size())
         return where + "names a target that does not exist";
       const Target& from = b_.targets[r.source];
@@ -349,9 +347,10 @@ class Checker {
     return {};
   }
 
-  // Draws cover part of the target: what they keep must be there already.
+  // Draws cover part of the target (objects, or only the drawn bounds): what they keep must be
+  // there already.
   std::string checkInitialized(const Pass& pass) const {
-    bool partial = pass.kind != PassKind::Fullscreen;
+    bool partial = pass.object != DrawObject::FullscreenTriangle;
     for (const ColorAttachment& a : pass.colorTargets)
       if (partial && a.clear == ColorClear::Keep && !written_.count(a.target))
         return "draws over " + q(b_.targets[a.target].name) + ", " + undefined(a.target);
@@ -367,9 +366,8 @@ class Checker {
     if (std::string e = checkGeometry(pass, program); !e.empty()) return e;
     if (std::string e = checkInputs(pass, program); !e.empty()) return e;
     if (std::string e = checkInitialized(pass); !e.empty()) return e;
-    for (const ColorAttachment& a : pass.colorTargets) written_.insert(a.target);
-    if (pass.depthTarget != kNoIndex && (pass.depthWrite || pass.clearDepth))
-      written_.insert(pass.depthTarget);
+    for (std::uint32_t t : attachmentsOf(pass))
+      if (writes(pass, t)) written_.insert(t);
     return {};
   }
 

@@ -2,30 +2,18 @@
 
 #include <set>
 
+#include "jcf/bundle/pass_queries.h"
+
 namespace jcf::pipeline {
 namespace {
 
 using bundle::Pass;
 using bundle::PassKind;
-
-bool clearsAnything(const Pass& p) {
-  if (p.clearDepth) return true;
-  for (const auto& a : p.colorTargets)
-    if (a.clear != bundle::ColorClear::Keep) return true;
-  return false;
-}
-
-bool sameAttachments(const Pass& a, const Pass& b) {
-  if (a.depthTarget != b.depthTarget || a.colorTargets.size() != b.colorTargets.size())
-    return false;
-  for (std::size_t k = 0; k < a.colorTargets.size(); ++k)
-    if (a.colorTargets[k].target != b.colorTargets[k].target) return false;
-  return true;
-}
+using bundle::sameAttachments;
 
 bool continues(const Pass& open, const Pass& next) {
   return open.kind != PassKind::Resolve && next.kind != PassKind::Resolve &&
-         sameAttachments(open, next) && !clearsAnything(next);
+         sameAttachments(open, next) && !bundle::clearsAnything(next);
 }
 
 // What a pass needs from memory as it starts: its inputs, the sources it resolves, the
@@ -56,9 +44,7 @@ bool neededLater(const bundle::Bundle& b, std::uint32_t target, std::size_t from
 
 std::vector<std::uint32_t> discards(const bundle::Bundle& b, const bundle::RenderPass& group) {
   const Pass& first = b.passes[group.firstPass];
-  std::vector<std::uint32_t> candidates;
-  for (const auto& a : first.colorTargets) candidates.push_back(a.target);
-  if (first.depthTarget != bundle::kNoIndex) candidates.push_back(first.depthTarget);
+  std::vector<std::uint32_t> candidates = bundle::attachmentsOf(first);
   for (const auto& r : first.resolves) candidates.push_back(r.source);
   std::vector<std::uint32_t> out;
   const std::size_t after = group.firstPass + group.passCount;

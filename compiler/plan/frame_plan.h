@@ -72,6 +72,13 @@ struct FramePlan {
 
 FramePlan planFrame(const Config& config);
 
+// Adds `request` to the plan's programs unless the same program (same stages and variant key)
+// is there already, and returns the name its passes must use. Program names are built from JCF
+// shader names, which may be any string, so two different programs can meet under one name (a
+// surface shader called "shadow.ortho" on atoms and the atoms' shadow program): the later one
+// becomes "NAME#2", "NAME#3", ... and nothing is drawn with the wrong program.
+std::string addProgram(FramePlan& plan, variants::ProgramRequest request);
+
 // The vertex stage of a pass that covers only the drawn bounds (post/bounds.vert): an octagon
 // around the projection of the sphere that holds all the frame draws.
 inline constexpr const char* kBoundsVertex = "post/bounds.vert";

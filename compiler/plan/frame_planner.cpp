@@ -2,6 +2,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "plan/depth_format.h"
 #include "plan/frame_plan.h"
 #include "plan/hull_reach.h"
 #include "plan/post_effects.h"
@@ -72,10 +73,8 @@ class Planner {
     return false;
   }
 
-  void addProgram(variants::ProgramRequest request) {
-    for (const auto& p : plan_.programs)
-      if (p.name == request.name) return;
-    plan_.programs.push_back(std::move(request));
+  std::string addProgram(variants::ProgramRequest request) {
+    return plan::addProgram(plan_, std::move(request));
   }
 
   // One depth-only pass per shadow-casting light and drawn object, before everything else.
@@ -89,11 +88,8 @@ class Planner {
       if (!castsShadow(light)) continue;
       any = true;
       std::string target = "shadow" + std::to_string(slot);
-      // 16-bit depth: the map spans about 2.1 bounding radii, so one level is 2.1R / 65536, far
-      // below the receiver bias of at least a texel (2.1R / map size, surface.frag); half the
-      // bytes of 24-bit depth to store and to read back.
       plan_.targets.push_back(
-          {target, TargetFormat::Depth16, TargetRole::Rendered, 1, shadowMapSize(light)});
+          {target, shadowMapFormat(light), TargetRole::Rendered, 1, shadowMapSize(light)});
       bool orthographic = light.type == LightType::Directional;
       bool first = true;
       for (const auto& m : config_.mapping.objects) {
@@ -103,20 +99,21 @@ class Planner {
         const bool quads = orthographic && m.object == "connector";
         spirv::Defines defines;
         if (quads) defines.push_back({"CONNECTOR_QUAD", "1"});
-        addProgram({program,
-                    vertexShaderFor(m.object),
-                    "surface/surface.frag",
-                    shadowConstants(m.object, orthographic),
-                    defines,
-                    {},
-                    cameraUniforms(),
-                    m.object + " depth only, " + (orthographic ? "orthographic" : "perspective") +
-                        " light",
-                    ""});
+        const std::string programName =
+            addProgram({program,
+                        vertexShaderFor(m.object),
+                        "surface/surface.frag",
+                        depthConstants(m.object, orthographic),
+                        defines,
+                        {},
+                        cameraUniforms(),
+                        m.object + " depth only, " +
+                            (orthographic ? "orthographic" : "perspective") + " light",
+                        ""});
         PlanPass pass;
         pass.name = target + "." + m.object;
         pass.kind = PassKind::Shadow;
-        pass.program = program;
+        pass.program = programName;
         pass.object = quads ? DrawObject::ConnectorQuads : drawObject(m.object);
         pass.depthTarget = target;
         pass.clearDepth = first;
@@ -148,7 +145,7 @@ class Planner {
     }
     if (post) {
       sceneDepth_ = "scene.depth";
-      add(sceneDepth_, TargetFormat::Depth24, 1);
+      add(sceneDepth_, sceneDepthFormat(config_.camera), 1);
       if (normals) {
         normalTarget_ = "scene.normal";
         add(normalTarget_, TargetFormat::Rgba8, 1);
@@ -166,7 +163,9 @@ class Planner {
           "one present pass encodes it into the output");
     }
     drawColor_ = sceneColor_;
-    drawNormal_ = normalTarget_;
+    // Multisampled, the surfaces draw colour only: the post effects' depth and normals come
+    // from the single-sampled geometry prepass (planGeometry).
+    drawNormal_ = samples == 1 ? normalTarget_ : "";
     drawDepth_ = post ? sceneDepth_ : kOutputDepthTarget;
     if (samples == 1) {
       if (!post) add(drawDepth_, TargetFormat::Depth24, 1);
@@ -177,9 +176,6 @@ class Planner {
     drawDepth_ = "msaa.depth";
     add(drawColor_, TargetFormat::Srgba8, samples);
     add(drawDepth_, TargetFormat::Depth24, samples);
-    // The post effects' depth and normals come from the single-sampled geometry prepass
-    // (planGeometry): the multisampled surfaces draw colour only.
-    drawNormal_.clear();
   }
 
   // Post effects under MSAA read single-sampled depth (and normals): one prepass draws them
@@ -207,20 +203,21 @@ class Planner {
     const bool hull = hullSize > 0;
     const std::string program = stem + (hull ? ".hull" : "") + (normals ? ".geometry" : ".depth") +
                                 (config_.camera.orthographic ? ".ortho" : ".persp");
-    addProgram({program,
-                vertexShaderFor(object),
-                "surface/surface.frag",
-                geometryConstants(config_, object, normals, hullSize),
-                {},
-                {},
-                cameraUniforms(),
-                object + (hull ? " inverted hull " + shortestNumber(hullSize) : std::string()) +
-                    (normals ? " depth + normal" : " depth only") + " from the camera",
-                ""});
+    const std::string programName =
+        addProgram({program,
+                    vertexShaderFor(object),
+                    "surface/surface.frag",
+                    geometryConstants(config_, object, normals, hullSize),
+                    {},
+                    {},
+                    cameraUniforms(),
+                    object + (hull ? " inverted hull " + shortestNumber(hullSize) : std::string()) +
+                        (normals ? " depth + normal" : " depth only") + " from the camera",
+                    ""});
     PlanPass pass;
     pass.name = object + (hull ? ".hull" : "") + ".geometry";
     pass.kind = hull ? PassKind::Hull : PassKind::Surface;
-    pass.program = program;
+    pass.program = programName;
     pass.object = drawObject(object);
     if (normals)
       pass.colorTargets = {{normalTarget_, first ? ColorClear::Transparent : ColorClear::Keep}};
@@ -231,19 +228,15 @@ class Planner {
     plan_.passes.push_back(pass);
   }
 
-  // After the last surface draw: every multisampled target into the texture read next. Depth
-  // only where post effects read it. The colour's alpha is averaged coverage: every pass that
-  // reads it writes alpha 1 (present, the post effects' last pass).
-  void planResolve(bool post) {
+  // After the last surface draw: the multisampled colour into the texture read next (the post
+  // effects' depth and normals come from the geometry prepass). Its alpha is averaged
+  // coverage: every pass that reads it writes alpha 1 (present, the post effects' last pass).
+  void planResolve() {
     if (msaaSamples(config_) == 1) return;
     PlanPass pass;
     pass.name = "msaa.resolve";
     pass.kind = PassKind::Resolve;
     pass.resolves.push_back({drawColor_, sceneColor_});
-    if (!geometryPrepass()) {
-      if (!drawNormal_.empty()) pass.resolves.push_back({drawNormal_, normalTarget_});
-      if (post) pass.resolves.push_back({drawDepth_, sceneDepth_});
-    }
     plan_.passes.push_back(pass);
   }
 
@@ -257,8 +250,8 @@ class Planner {
         "present", kBoundsVertex, "post/present.frag", {}, {}, {}, {}, "present (sRGB encode)", ""};
     // Past the drawn sphere the resolved light is the background, which the clear encodes.
     makeBounded(present, kBoundsMargin, config_.camera.orthographic, kOutputTarget, 1);
-    addProgram(std::move(present));
-    plan_.passes.push_back(boundedPass("present", "present",
+    const std::string program = addProgram(std::move(present));
+    plan_.passes.push_back(boundedPass("present", program,
                                        {{kOutputTarget, bundle::ColorClear::Background}},
                                        {{"uColor", sceneColor_, pixelSampler()}}));
   }
@@ -269,25 +262,27 @@ class Planner {
     planSceneTargets(post, normals);
     if (geometryPrepass()) planGeometry(normals);
     // Under MSAA the prepass writes the normals; single-sampled surfaces write their own.
-    const bool surfaceNormals = normals && !geometryPrepass();
+    surfaceNormals_ = normals && !geometryPrepass();
+    const bool surfaceNormals = surfaceNormals_;
     bool first = true;
     for (const auto& m : config_.mapping.objects) {
       const ShaderDef& shader = *config_.findShader(m.shader);
       std::string program = m.object + "." + shader.name;
-      addProgram({program,
-                  vertexShaderFor(m.object),
-                  "surface/surface.frag",
-                  surfaceConstants(config_, m.object, shader, SurfacePassMode::Colour,
-                                   surfaceNormals, linearScene()),
-                  {},
-                  {},
-                  frameUniforms(),
-                  surfaceKey(m.object, shader, surfaceNormals),
-                  shader.name});
+      const std::string programName =
+          addProgram({program,
+                      vertexShaderFor(m.object),
+                      "surface/surface.frag",
+                      surfaceConstants(config_, m.object, shader, SurfacePassMode::Colour,
+                                       surfaceNormals, linearScene()),
+                      {},
+                      {},
+                      frameUniforms(),
+                      surfaceKey(m.object, shader, surfaceNormals),
+                      shader.name});
       PlanPass pass;
       pass.name = m.object;
       pass.kind = PassKind::Surface;
-      pass.program = program;
+      pass.program = programName;
       pass.object = drawObject(m.object);
       // The first draw clears: the colour to the background, the normal to alpha 0, which
       // marks "no surface" for the post passes (shader_src/post/README.md).
@@ -304,7 +299,7 @@ class Planner {
       first = false;
       planHull(m.object, shader);
     }
-    planResolve(post);
+    planResolve();
     planPresent();
   }
 
@@ -325,23 +320,27 @@ class Planner {
       return;
     }
     std::string program = object + "." + shader.name + ".hull";
-    addProgram(
+    const std::string programName = addProgram(
         {program,
          vertexShaderFor(object),
          "surface/surface.frag",
-         surfaceConstants(config_, object, shader, SurfacePassMode::Hull, false, linearScene()),
+         surfaceConstants(config_, object, shader, SurfacePassMode::Hull, surfaceNormals_,
+                          linearScene()),
          {},
          {},
          cameraUniforms(),
          object + " inverted hull, size " + shortestNumber(toon.hull_size) +
-             (msaaSamples(config_) > 1 ? " +coverage" : "") + (linearScene() ? " linear" : ""),
+             (surfaceNormals_ ? " +normals" : "") + (msaaSamples(config_) > 1 ? " +coverage" : "") +
+             (linearScene() ? " linear" : ""),
          shader.name});
     PlanPass pass;
     pass.name = object + ".hull";
     pass.kind = PassKind::Hull;
-    pass.program = program;
+    pass.program = programName;
     pass.object = drawObject(object);
     pass.colorTargets = {{drawColor_, ColorClear::Keep}};
+    // With the surfaces' normals attached too: one framebuffer, one render pass for all draws.
+    if (surfaceNormals_) pass.colorTargets.push_back({drawNormal_, ColorClear::Keep});
     pass.depthTarget = drawDepth_;
     pass.alphaToCoverage = msaaSamples(config_) > 1;
     // Front faces culled, back faces drawn (the paper's hull method); sphere impostor quads
@@ -382,6 +381,7 @@ class Planner {
   // What the post effects read, and what the surfaces draw into (differ with MSAA).
   std::string sceneColor_, sceneDepth_, normalTarget_;
   std::string drawColor_, drawDepth_, drawNormal_;
+  bool surfaceNormals_ = false;  // the surface (and hull) draws write the normal target
 };
 
 }  // namespace
@@ -430,5 +430,23 @@ bundle::SamplerState noiseSampler() {
 }
 
 FramePlan planFrame(const Config& config) { return Planner(config).run(); }
+
+std::string addProgram(FramePlan& plan, variants::ProgramRequest request) {
+  auto same = [&](const variants::ProgramRequest& p) {
+    return p.vertexShader == request.vertexShader && p.fragmentShader == request.fragmentShader &&
+           p.variantKey == request.variantKey;
+  };
+  const std::string base = request.name;
+  for (int use = 2;; ++use) {
+    auto it =
+        std::find_if(plan.programs.begin(), plan.programs.end(),
+                     [&](const variants::ProgramRequest& p) { return p.name == request.name; });
+    if (it == plan.programs.end()) break;
+    if (same(*it)) return request.name;
+    request.name = base + "#" + std::to_string(use);
+  }
+  plan.programs.push_back(std::move(request));
+  return plan.programs.back().name;
+}
 
 }  // namespace jcf::plan

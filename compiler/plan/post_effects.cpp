@@ -119,14 +119,16 @@ class PostPlanner {
   }
 
   // Every post program covers the drawn bounds, `growth` output pixels past them: how far its
-  // result can differ from the background there (plan/frame_plan.h boundedPass).
-  void addProgram(variants::ProgramRequest r, float growth, const std::string& target,
-                  std::uint32_t divisor) {
-    for (const auto& p : plan_.programs)
-      if (p.name == r.name) return;
+  // result can differ from the background there (plan/frame_plan.h boundedPass). An effect
+  // listed again shares its programs (measureReach gave them the larger reach); a name another
+  // part of the plan took is made unique (plan::addProgram). Returns the name to draw with.
+  std::string addProgram(variants::ProgramRequest r, float growth, const std::string& target,
+                         std::uint32_t divisor) {
+    if (auto own = programNames_.find(r.name); own != programNames_.end()) return own->second;
+    const std::string requested = r.name;
     makeBounded(r, kBoundsMargin + growth, config_.camera.orthographic, sizeTarget(target),
                 divisor);
-    plan_.programs.push_back(std::move(r));
+    return programNames_[requested] = plan::addProgram(plan_, std::move(r));
   }
 
   // How far past the drawn sphere, in output pixels, one direction of a DoF's blur moves a
@@ -192,22 +194,23 @@ class PostPlanner {
                static_cast<std::uint32_t>(s.noise_size)});
     spirv::Defines defines{{"SSAO_KERNEL", effects::glslVec3List(effects::ssaoKernel(
                                                static_cast<std::uint32_t>(s.samples)))}};
-    addProgram({n + ".occlusion",
-                kBoundsVertex,
-                "post/ssao.frag",
-                {{"ORTHOGRAPHIC", config_.camera.orthographic},
-                 {"SSAO_RADIUS", f(s.radius)},
-                 {"SSAO_BIAS", f(s.bias)},
-                 {"SSAO_NOISE_SIZE", std::int32_t{s.noise_size}}},
-                defines,
-                {},
-                {{"uNearFar", UniformMeaning::NearFar, "", 0},
-                 {"uProjScale", UniformMeaning::ProjectionScale, "", 0}},
-                "ssao " + std::to_string(s.samples) + " samples" +
-                    (config_.camera.orthographic ? " ortho" : " persp"),
-                n},
-               0, ao, divisor);
-    plan_.passes.push_back(bounded(passPrefix() + ".occlusion", n + ".occlusion", {ao},
+    const std::string occlusion =
+        addProgram({n + ".occlusion",
+                    kBoundsVertex,
+                    "post/ssao.frag",
+                    {{"ORTHOGRAPHIC", config_.camera.orthographic},
+                     {"SSAO_RADIUS", f(s.radius)},
+                     {"SSAO_BIAS", f(s.bias)},
+                     {"SSAO_NOISE_SIZE", std::int32_t{s.noise_size}}},
+                    defines,
+                    {},
+                    {{"uNearFar", UniformMeaning::NearFar, "", 0},
+                     {"uProjScale", UniformMeaning::ProjectionScale, "", 0}},
+                    "ssao " + std::to_string(s.samples) + " samples" +
+                        (config_.camera.orthographic ? " ortho" : " persp"),
+                    n},
+                   0, ao, divisor);
+    plan_.passes.push_back(bounded(passPrefix() + ".occlusion", occlusion, {ao},
                                    {{"uDepth", depth_, depthSampler()},
                                     {"uNormal", normals_, colorSampler()},
                                     {"uNoise", "noise", noiseSampler()}}));
@@ -220,21 +223,21 @@ class PostPlanner {
       // vertical pass leaves the apply only the AO to upsample.
       addTarget({to, vertical ? TargetFormat::R8 : TargetFormat::Rgba8, TargetRole::Rendered,
                  divisor, 0});
-      const std::string program = n + (vertical ? ".blur.v" : ".blur");
-      addProgram({program,
-                  kBoundsVertex,
-                  "post/ssao_blur.frag",
-                  {{"SSAO_RADIUS", f(s.radius)},
-                   {"SSAO_BLUR", std::int32_t{s.blur}},
-                   {"SSAO_BLUR_VERTICAL", vertical}},
-                  {},
-                  {},
-                  {{"uAoTexelSize", UniformMeaning::TexelSize, ao, 0},
-                   {"uNearFar", UniformMeaning::NearFar, "", 0}},
-                  std::string("ssao ") + (vertical ? "vertical" : "horizontal") + " blur " +
-                      std::to_string(s.blur),
-                  n},
-                 0, to, divisor);
+      const std::string program =
+          addProgram({n + (vertical ? ".blur.v" : ".blur"),
+                      kBoundsVertex,
+                      "post/ssao_blur.frag",
+                      {{"SSAO_RADIUS", f(s.radius)},
+                       {"SSAO_BLUR", std::int32_t{s.blur}},
+                       {"SSAO_BLUR_VERTICAL", vertical}},
+                      {},
+                      {},
+                      {{"uAoTexelSize", UniformMeaning::TexelSize, ao, 0},
+                       {"uNearFar", UniformMeaning::NearFar, "", 0}},
+                      std::string("ssao ") + (vertical ? "vertical" : "horizontal") + " blur " +
+                          std::to_string(s.blur),
+                      n},
+                     0, to, divisor);
       plan_.passes.push_back(bounded(passPrefix() + (vertical ? ".blur.v" : ".blur"), program, {to},
                                      {{"uAo", from, pixelSampler()}}));
     };
@@ -287,16 +290,16 @@ class PostPlanner {
     std::string program = ao.shader + ".apply", key = applyKey(ao);
     variants::Constants constants = applyConstants(ao);
     setOutputEncoding(next, program, constants, key);
-    addProgram({program,
-                kBoundsVertex,
-                "post/ssao_apply.frag",
-                constants,
-                {},
-                {},
-                applyUniforms(ao),
-                key,
-                ao.shader},
-               incomingReach_.at(ao.shader), next, 1);
+    program = addProgram({program,
+                          kBoundsVertex,
+                          "post/ssao_apply.frag",
+                          constants,
+                          {},
+                          {},
+                          applyUniforms(ao),
+                          key,
+                          ao.shader},
+                         incomingReach_.at(ao.shader), next, 1);
     // With the vertical taps the AO buffer's depth tells the background: no uDepth.
     std::vector<PlanInput> inputs{{"uColor", color_, pixelSampler()}};
     if (ao.applyTaps <= 1) inputs.push_back({"uDepth", depth_, depthSampler()});
@@ -367,43 +370,42 @@ class PostPlanner {
     // Both blur directions step by the texels of the layer buffers they write.
     const std::vector<FrameUniform> texel{
         {"uTexelSize", UniformMeaning::TexelSize, horizontal.front(), 0}};
-    addProgram({n + ".separate",
-                kBoundsVertex,
-                "post/dof_separate.frag",
-                borders,
-                defines,
-                {},
-                nearFar,
-                key + " separate",
-                n},
-               incomingReach_.at(n), targets.front(), divisor);
+    const std::string separate = addProgram({n + ".separate",
+                                             kBoundsVertex,
+                                             "post/dof_separate.frag",
+                                             borders,
+                                             defines,
+                                             {},
+                                             nearFar,
+                                             key + " separate",
+                                             n},
+                                            incomingReach_.at(n), targets.front(), divisor);
     plan_.passes.push_back(
-        bounded(passPrefix() + ".separate", n + ".separate", targets,
+        bounded(passPrefix() + ".separate", separate, targets,
                 {{"uColor", color_, colorSampler()}, {"uDepth", depth_, depthSampler()}}));
-    addProgram({n + ".blur.h",
-                kBoundsVertex,
-                "post/dof_blur.frag",
-                {{"DOF_VERTICAL", false}},
-                defines,
-                {},
-                texel,
-                key + " horizontal blur",
-                n},
-               incomingReach_.at(n) + reach, horizontal.front(), divisor);
-    plan_.passes.push_back(
-        bounded(passPrefix() + ".blur.h", n + ".blur.h", horizontal, fromTargets));
-    addProgram({n + ".blur.v",
-                kBoundsVertex,
-                "post/dof_blur.frag",
-                {{"DOF_VERTICAL", true}},
-                defines,
-                {},
-                texel,
-                key + " vertical blur",
-                n},
-               incomingReach_.at(n) + 2 * reach, targets.front(), divisor);
-    plan_.passes.push_back(
-        bounded(passPrefix() + ".blur.v", n + ".blur.v", targets, fromHorizontal));
+    const std::string blurH = addProgram({n + ".blur.h",
+                                          kBoundsVertex,
+                                          "post/dof_blur.frag",
+                                          {{"DOF_VERTICAL", false}},
+                                          defines,
+                                          {},
+                                          texel,
+                                          key + " horizontal blur",
+                                          n},
+                                         incomingReach_.at(n) + reach, horizontal.front(), divisor);
+    plan_.passes.push_back(bounded(passPrefix() + ".blur.h", blurH, horizontal, fromTargets));
+    const std::string blurV =
+        addProgram({n + ".blur.v",
+                    kBoundsVertex,
+                    "post/dof_blur.frag",
+                    {{"DOF_VERTICAL", true}},
+                    defines,
+                    {},
+                    texel,
+                    key + " vertical blur",
+                    n},
+                   incomingReach_.at(n) + 2 * reach, targets.front(), divisor);
+    plan_.passes.push_back(bounded(passPrefix() + ".blur.v", blurV, targets, fromHorizontal));
     return {n, passPrefix(), key, borders, defines, fromTargets, incomingReach_.at(n) + 2 * reach};
   }
 
@@ -429,16 +431,16 @@ class PostPlanner {
       inputs.push_back({"uAo", ao->buffer, aoSampler(*ao)});
     }
     setOutputEncoding(next, program, constants, key);
-    addProgram({program,
-                kBoundsVertex,
-                "post/dof_compose.frag",
-                constants,
-                defines,
-                {},
-                uniforms,
-                key,
-                owner},
-               growth, next, 1);
+    program = addProgram({program,
+                          kBoundsVertex,
+                          "post/dof_compose.frag",
+                          constants,
+                          defines,
+                          {},
+                          uniforms,
+                          key,
+                          owner},
+                         growth, next, 1);
     plan_.passes.push_back(bounded(pass, program, {next}, inputs));
   }
 
@@ -449,8 +451,9 @@ class PostPlanner {
   bool usedA_ = false;
   std::string current_;
   std::map<std::string, int> uses_;
-  std::map<std::string, float> incomingReach_;  // by effect name (measureReach)
-  std::set<std::string> transparentWhenEmpty_;  // targets whose empty value is (0, 0, 0, 0)
+  std::map<std::string, float> incomingReach_;       // by effect name (measureReach)
+  std::map<std::string, std::string> programNames_;  // requested -> the plan's name
+  std::set<std::string> transparentWhenEmpty_;       // targets whose empty value is (0, 0, 0, 0)
 };
 
 }  // namespace

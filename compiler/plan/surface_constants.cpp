@@ -82,6 +82,7 @@ Constants surfaceConstants(const Config& config, std::string_view object, const 
   if (linearOutput) c["LINEAR_OUTPUT"] = true;
   if (mode == SurfacePassMode::Hull) {
     const auto& toon = std::get<ToonProperties>(shader.properties);
+    if (writeNormal) c["WRITE_NORMAL"] = true;  // "no surface" under the outline
     c["HULL_SIZE"] = f(toon.hull_size);
     c["OUTLINE_R"] = toLinear(toon.color.r);
     c["OUTLINE_G"] = toLinear(toon.color.g);
@@ -117,7 +118,7 @@ Constants surfaceConstants(const Config& config, std::string_view object, const 
   return c;
 }
 
-Constants shadowConstants(std::string_view object, bool orthographic) {
+Constants depthConstants(std::string_view object, bool orthographic) {
   Constants c;
   c["ORTHOGRAPHIC"] = orthographic;
   c["OBJECT_KIND"] = std::int32_t{object == "connector" ? 1 : 0};
@@ -127,7 +128,7 @@ Constants shadowConstants(std::string_view object, bool orthographic) {
 
 Constants geometryConstants(const Config& config, std::string_view object, bool normals,
                             double hullSize) {
-  Constants c = shadowConstants(object, config.camera.orthographic);
+  Constants c = depthConstants(object, config.camera.orthographic);
   if (hullSize > 0) {
     c["PASS_MODE"] = static_cast<std::int32_t>(SurfacePassMode::HullGeometry);
     c["HULL_SIZE"] = f(hullSize);

@@ -25,8 +25,9 @@ using variants::Constants;
 // `linearOutput`: the colour target is sRGB storage, which encodes on write.
 Constants surfaceConstants(const Config& config, std::string_view object, const ShaderDef& shader,
                            SurfacePassMode mode, bool writeNormal, bool linearOutput);
-// Depth-only program drawing `object` into a shadow map with the given projection.
-Constants shadowConstants(std::string_view object, bool orthographic);
+// Depth-only program drawing `object` with the given projection: into a shadow map, or the
+// camera's depth prepass.
+Constants depthConstants(std::string_view object, bool orthographic);
 // The camera's geometry prepass of `object`: depth, and with `normals` its view-space normal
 // into colour attachment 0. `hullSize` > 0: the object's inverted hull of that size instead
 // (its depth; "no surface" in the normal).

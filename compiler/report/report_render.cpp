@@ -145,6 +145,13 @@ std::string frameLine(const BudgetReport& r, const budget::Profile* = nullptr) {
 
 double megabytes(double bytes) { return bytes / 1e6; }
 
+// A path the project cannot test here, shown, never shipped (traffic.h).
+std::string whatIfLine(const budget::FrameTraffic& t) {
+  if (t.multisampledStores <= 0) return "";
+  return "; what-if EXT_multisampled_render_to_texture (not in llvmpipe or WebGL 2): " +
+         fixed(megabytes(t.bytesWithMultisampledRenderToTexture())) + " MB";
+}
+
 // Where the frame's DRAM traffic goes, and the frame rates of cycles and of bandwidth.
 std::string trafficLine(const BudgetReport& r) {
   const budget::FrameTraffic& t = r.frame.traffic;
@@ -156,7 +163,8 @@ std::string trafficLine(const BudgetReport& r) {
          fixed(megabytes(b.resolveRead + b.resolveWrite)) + ", textures " +
          fixed(megabytes(b.textureRead)) + "); frame rate " + fixed(fps.alu, 0) +
          " fps by cycles, " + fixed(fps.bandwidth, 0) + " fps by bandwidth (" +
-         fixed(r.device.bandwidthGBps) + " GB/s): estimate " + fixed(fps.estimate(), 0) + " fps";
+         fixed(r.device.bandwidthGBps) + " GB/s): estimate " + fixed(fps.estimate(), 0) + " fps" +
+         whatIfLine(t);
 }
 
 // One line per pass: its cycles per pixel and its DRAM megabytes.
@@ -378,6 +386,11 @@ ojson renderJson(const BudgetReport& r) {
             {"bytesPerFrame", r.frame.traffic.bytesPerFrame()},
             {"bytes", bytesJson(r.frame.traffic.frame)},
             {"renderPasses", r.frame.traffic.renderPasses},
+            {"whatIf",
+             {{"multisampledRenderToTexture",
+               r.frame.traffic.multisampledStores > 0
+                   ? ojson(r.frame.traffic.bytesWithMultisampledRenderToTexture())
+                   : ojson(nullptr)}}},
             {"fps",
              {{"alu", finiteOrNull(r.frame.fps.alu)},
               {"bandwidth", finiteOrNull(r.frame.fps.bandwidth)},

@@ -311,51 +311,50 @@ bool Renderer::buildFramebuffers(std::string& error) {
   }
   for (const auto& group : bundle_.renderPasses) {
     const bundle::Pass& pass = bundle_.passes[group.firstPass];
-    if (pass.kind == bundle::PassKind::Resolve) {
-      framebuffers_.push_back(0);
-      continue;
-    }
-    GLuint fbo = 0;
-    glGenFramebuffers(1, &fbo);
-    framebuffers_.push_back(fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    std::vector<GLenum> drawBuffers;
-    for (std::size_t i = 0; i < pass.colorTargets.size(); ++i) {
-      attach(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i),
-             pass.colorTargets[i].target);
-      drawBuffers.push_back(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i));
-    }
-    if (drawBuffers.empty()) {
-      GLenum none = GL_NONE;
-      glDrawBuffers(1, &none);
-      glReadBuffer(GL_NONE);
-    } else {
-      glDrawBuffers(static_cast<GLsizei>(drawBuffers.size()), drawBuffers.data());
-    }
-    if (pass.depthTarget != bundle::kNoIndex)
-      attach(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, pass.depthTarget);
-    GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE) {
-      error = "pass " + pass.name + ": framebuffer incomplete (" +
-              gles::framebufferStatusName(status) + ")";
+    framebuffers_.push_back(pass.kind == bundle::PassKind::Resolve ? 0
+                                                                   : buildPassFramebuffer(pass));
+    if (framebuffers_.back() != 0 && !framebufferComplete(framebuffers_.back(), pass.name, error))
       return false;
-    }
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   for (std::size_t i = 0; i < bundle_.passes.size(); ++i)
     for (std::size_t k = 0; k < resolveFramebuffers_[i].size(); ++k)
-      for (GLuint fbo : resolveFramebuffers_[i][k]) {
-        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-        GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-        if (status != GL_FRAMEBUFFER_COMPLETE) {
-          error = "pass " + bundle_.passes[i].name + ": resolve " + std::to_string(k) +
-                  " framebuffer incomplete (" + gles::framebufferStatusName(status) + ")";
-          glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      for (GLuint fbo : resolveFramebuffers_[i][k])
+        if (!framebufferComplete(fbo, bundle_.passes[i].name + ": resolve " + std::to_string(k),
+                                 error))
           return false;
-        }
-      }
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return true;
+}
+
+GLuint Renderer::buildPassFramebuffer(const bundle::Pass& pass) const {
+  GLuint fbo = 0;
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  std::vector<GLenum> drawBuffers;
+  for (std::size_t i = 0; i < pass.colorTargets.size(); ++i) {
+    attach(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i),
+           pass.colorTargets[i].target);
+    drawBuffers.push_back(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i));
+  }
+  if (drawBuffers.empty()) {
+    GLenum none = GL_NONE;
+    glDrawBuffers(1, &none);
+    glReadBuffer(GL_NONE);
+  } else {
+    glDrawBuffers(static_cast<GLsizei>(drawBuffers.size()), drawBuffers.data());
+  }
+  if (pass.depthTarget != bundle::kNoIndex)
+    attach(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, pass.depthTarget);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return fbo;
+}
+
+bool Renderer::framebufferComplete(GLuint fbo, const std::string& what, std::string& error) {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (status == GL_FRAMEBUFFER_COMPLETE) return true;
+  error = "pass " + what + ": framebuffer incomplete (" + gles::framebufferStatusName(status) + ")";
+  return false;
 }
 
 // Each resolve averages the source's samples into the destination (depth: one of them,

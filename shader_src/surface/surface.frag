@@ -351,6 +351,8 @@ void main() {
     oColor = vec4(normalize(hit.normal) * 0.5 + 0.5, 1.0);
   } else if (PASS_MODE == 1) {
     oColor = vec4(outputColour(vec3(OUTLINE_R, OUTLINE_G, OUTLINE_B)), coverage);
+    // An outline is no surface for SSAO, as in the geometry prepass (PASS_MODE 4).
+    if (WRITE_NORMAL) oNormal = vec4(0.0);
   } else {
     highp vec3 n = normalize(hit.normal);
     highp vec3 v = -rd;

@@ -1,5 +1,6 @@
 add_executable(compiler_tests compile_test_support.cpp contract_test.cpp frame_plan_test.cpp
-                              msaa_plan_test.cpp specialization_test.cpp variant_cache_test.cpp)
+                              msaa_plan_test.cpp render_pass_plan_test.cpp specialization_test.cpp
+                              variant_cache_test.cpp)
 target_link_libraries(compiler_tests PRIVATE jcf_pipeline jcf_report jcf_bundle GTest::gtest_main)
 target_compile_definitions(compiler_tests PRIVATE JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 jcf_project_warnings(compiler_tests)

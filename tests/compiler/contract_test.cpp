@@ -219,8 +219,7 @@ TEST_F(Executable, AnUnfedSamplerIsRefused) {
 
 TEST_F(Executable, FilteredDepthIsRefused) {
   for (auto& in : pass("ssao.occlusion").inputs)
-    if (b_.targets[in.target].format == bundle::TargetFormat::Depth24)
-      in.state.filter = bundle::Filter::Linear;
+    if (bundle::isDepth(b_.targets[in.target].format)) in.state.filter = bundle::Filter::Linear;
   expectRefused("depth is not filterable");
 }
 

@@ -150,7 +150,7 @@ TEST(MsaaPlan, OnlyWhatIsReadIsResolved) {
   const bundle::Pass* resolve = findPass(b, "msaa.resolve");
   ASSERT_NE(resolve, nullptr);
   for (const auto& r : resolve->resolves)
-    EXPECT_NE(b.targets[r.destination].format, bundle::TargetFormat::Depth24)
+    EXPECT_FALSE(bundle::isDepth(b.targets[r.destination].format))
         << "depth resolved though no post effect reads it";
 }
 

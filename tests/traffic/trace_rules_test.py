@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The costing rules of tools/trace_traffic/trace_traffic.py, one by one, on small
+"""The costing rules of tools/trace_traffic (tile_model.py), one by one, on small
 hand-written `apitrace dump` snippets (the exact text apitrace 11.1's `dump` prints; the
 helper only puts the call numbers in front), plus one real dump of jcf-render.
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <set>
 
+#include "jcf/bundle/pass_queries.h"
+
 namespace jcf::budget {
 namespace {
 
@@ -20,6 +22,7 @@ class TrafficWalk {
     out_.passes.assign(b_.passes.size(), {});
     walk();
     out_.passes.assign(b_.passes.size(), {});
+    out_.multisampledStores = 0;
     walk();
     for (const Bytes& pass : out_.passes) out_.frame += pass;
     out_.renderPasses = b_.renderPasses.size();
@@ -33,14 +36,14 @@ class TrafficWalk {
     for (const bundle::RenderPass& group : b_.renderPasses) {
       const Pass& first = b_.passes[group.firstPass];
       if (first.kind == bundle::PassKind::Resolve)
-        resolve(group, first);
+        costResolve(group, first);
       else
-        draw(group);
+        costDraws(group);
       for (std::uint32_t t : group.invalidate) undefined_.insert(t);
     }
   }
 
-  void resolve(const bundle::RenderPass& group, const Pass& pass) {
+  void costResolve(const bundle::RenderPass& group, const Pass& pass) {
     Bytes& at = out_.passes[group.firstPass];
     for (const bundle::Resolve& r : pass.resolves) {
       at.resolveRead += bytes(r.source);
@@ -49,20 +52,20 @@ class TrafficWalk {
     }
   }
 
-  void draw(const bundle::RenderPass& group) {
+  // The attachments' loads and stores, and each texture the render pass samples, once.
+  void costDraws(const bundle::RenderPass& group) {
     const std::uint32_t last = group.firstPass + group.passCount - 1;
     const Pass& first = b_.passes[group.firstPass];
-    std::vector<std::pair<std::uint32_t, bool>> attachments;  // target, cleared by the first pass
-    for (const auto& a : first.colorTargets)
-      attachments.push_back({a.target, a.clear != bundle::ColorClear::Keep});
-    if (first.depthTarget != bundle::kNoIndex)
-      attachments.push_back({first.depthTarget, first.clearDepth});
-    for (const auto& [target, cleared] : attachments) {
+    for (std::uint32_t target : bundle::attachmentsOf(first)) {
+      const bool cleared = clearedBy(first, target);
       if (!cleared && !undefined_.count(target)) out_.passes[group.firstPass].load += bytes(target);
-      if (written(group, target) && std::find(group.invalidate.begin(), group.invalidate.end(),
-                                              target) == group.invalidate.end())
+      const bool written = writtenIn(group, target);
+      if (written && std::find(group.invalidate.begin(), group.invalidate.end(), target) ==
+                         group.invalidate.end()) {
         out_.passes[last].store += bytes(target);
-      if (cleared || written(group, target)) undefined_.erase(target);
+        if (b_.targets[target].samples > 1) out_.multisampledStores += bytes(target);
+      }
+      if (written) undefined_.erase(target);
     }
     std::set<std::uint32_t> fetched;
     for (std::uint32_t i = group.firstPass; i <= last; ++i)
@@ -70,14 +73,16 @@ class TrafficWalk {
         if (fetched.insert(in.target).second) out_.passes[i].textureRead += bytes(in.target);
   }
 
-  // Colour attachments are written by every draw; depth where a pass clears or writes it.
-  bool written(const bundle::RenderPass& group, std::uint32_t target) const {
-    for (std::uint32_t i = group.firstPass; i < group.firstPass + group.passCount; ++i) {
-      const Pass& p = b_.passes[i];
-      for (const auto& a : p.colorTargets)
-        if (a.target == target) return true;
-      if (p.depthTarget == target && (p.depthWrite || p.clearDepth)) return true;
-    }
+  static bool clearedBy(const Pass& p, std::uint32_t target) {
+    if (p.depthTarget == target) return p.clearDepth;
+    for (const auto& a : p.colorTargets)
+      if (a.target == target) return a.clear != bundle::ColorClear::Keep;
+    return false;
+  }
+
+  bool writtenIn(const bundle::RenderPass& group, std::uint32_t target) const {
+    for (std::uint32_t i = group.firstPass; i < group.firstPass + group.passCount; ++i)
+      if (bundle::writes(b_.passes[i], target)) return true;
     return false;
   }
 

@@ -29,7 +29,14 @@ struct FrameTraffic {
                               // pass, its stores on its last
   Bytes frame;
   std::size_t renderPasses = 0;
+  double multisampledStores = 0;  // of frame.store: the samples written back for a blit
   double bytesPerFrame() const { return frame.total(); }
+  // What-if, not a path this project ships: with EXT_multisampled_render_to_texture (offered
+  // neither by llvmpipe nor by WebGL 2, so untestable here) the samples never leave the tile
+  // and the tile writes back its resolved pixels: no sample stores, no blit reads.
+  double bytesWithMultisampledRenderToTexture() const {
+    return bytesPerFrame() - multisampledStores - frame.resolveRead;
+  }
 };
 
 FrameTraffic frameTraffic(const bundle::Bundle& bundle, const Profile& profile);

@@ -91,6 +91,8 @@ class Renderer {
   bool buildPrograms(std::string& error);
   void buildTargets();
   bool buildFramebuffers(std::string& error);
+  GLuint buildPassFramebuffer(const bundle::Pass& pass) const;
+  static bool framebufferComplete(GLuint fbo, const std::string& what, std::string& error);
   void buildGeometry();
   GLuint samplerFor(const bundle::SamplerState& state);
   void clearAttachments(const bundle::Pass& pass);
