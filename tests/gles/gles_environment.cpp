@@ -38,7 +38,9 @@
 // thread to race with. The program-cache tests need Mesa's shader cache (without it llvmpipe
 // offers no program binary format), so their ctest entries set MESA_SHADER_CACHE_DISABLE=false,
 // which is kept here; scripts/test sets LP_NUM_THREADS=0 for the sanitizer run's CLI tests, and
-// Gles.SanitizerRunsAreSingleThreaded checks what remains.
+// Gles.SanitizerRunsAreSingleThreaded checks what remains. The same tracer crash also comes,
+// deterministically for a given heap layout, from clang 14's dynamic-TLS interceptor misreading
+// swrast_dri.so's TLS block: scripts/test runs with intercept_tls_get_addr=0 for that.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
