@@ -119,11 +119,8 @@ class Checker {
   // The attachments (a resolve: its sources) the render pass may discard at its end; never the
   // output, which the app reads.
   std::set<std::uint32_t> discardable(const RenderPass& group) const {
-    const Pass& first = b_.passes[group.firstPass];
-    const std::vector<std::uint32_t> attached = attachmentsOf(first);
-    std::set<std::uint32_t> out(attached.begin(), attached.end());
-    for (const Resolve& r : first.resolves) out.insert(r.source);
-    return out;
+    const std::vector<std::uint32_t> targets = discardableTargets(b_.passes[group.firstPass]);
+    return {targets.begin(), targets.end()};
   }
 
   std::string checkInvalidation(const RenderPass& group, std::size_t index) {

@@ -43,12 +43,9 @@ bool neededLater(const bundle::Bundle& b, std::uint32_t target, std::size_t from
 }
 
 std::vector<std::uint32_t> discards(const bundle::Bundle& b, const bundle::RenderPass& group) {
-  const Pass& first = b.passes[group.firstPass];
-  std::vector<std::uint32_t> candidates = bundle::attachmentsOf(first);
-  for (const auto& r : first.resolves) candidates.push_back(r.source);
   std::vector<std::uint32_t> out;
   const std::size_t after = group.firstPass + group.passCount;
-  for (std::uint32_t t : candidates)
+  for (std::uint32_t t : bundle::discardableTargets(b.passes[group.firstPass]))
     if (b.targets[t].role != bundle::TargetRole::Output && !neededLater(b, t, after))
       out.push_back(t);
   return out;

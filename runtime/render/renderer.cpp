@@ -7,6 +7,7 @@
 
 #include "jcf/bundle/executable.h"
 #include "jcf/bundle/srgb.h"
+#include "jcf/bundle/target_size.h"
 #include "jcf/bundle/vertex_layout.h"
 #include "jcf/gles/gl_error.h"
 #include "jcf/gles/program_builder.h"
@@ -115,10 +116,11 @@ void bindLayout(bundle::DrawObject object, GLuint geometry, GLuint instances, GL
   }
 }
 
+// The output size is within 1..16384 (Renderer::create), so every extent fits an int.
 std::array<int, 2> targetSize(const bundle::Target& t, int width, int height) {
-  if (t.fixedSize) return {static_cast<int>(t.fixedSize), static_cast<int>(t.fixedSize)};
-  auto d = static_cast<int>(std::max<std::uint32_t>(1, t.sizeDivisor));
-  return {std::max(1, width / d), std::max(1, height / d)};
+  const auto [w, h] = bundle::targetExtent(t, static_cast<std::uint32_t>(width),
+                                           static_cast<std::uint32_t>(height));
+  return {static_cast<int>(w), static_cast<int>(h)};
 }
 
 // Before anything is allocated: every target within the device's texture size, all of them
@@ -133,8 +135,8 @@ std::string checkTargetMemory(const bundle::Bundle& b, int width, int height) {
       return "target '" + t.name + "' would be " + std::to_string(w) + "x" + std::to_string(h) +
              ", more than this device's GL_MAX_TEXTURE_SIZE " + std::to_string(maxSize) +
              ": render at a smaller size";
-    total += static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) *
-             bundle::bytesPerTexel(t.format) * std::max<std::uint32_t>(1, t.samples);
+    total += bundle::targetBytes(t, static_cast<std::uint32_t>(width),
+                                 static_cast<std::uint32_t>(height));
   }
   if (total > Renderer::kMaxTargetBytes)
     return "the bundle's targets need " + std::to_string(total >> 20) + " MiB at " +

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "jcf/bundle/pass_queries.h"
+#include "jcf/bundle/target_size.h"
 
 namespace jcf::budget {
 namespace {
@@ -104,13 +105,8 @@ Bytes& Bytes::operator+=(const Bytes& o) {
 }
 
 double targetBytes(const bundle::Target& t, const Profile& profile) {
-  double w = t.fixedSize, h = t.fixedSize;
-  if (t.fixedSize == 0) {
-    const std::uint32_t d = std::max<std::uint32_t>(1, t.sizeDivisor);
-    w = std::max<std::uint32_t>(1, profile.frame.referenceWidth / d);
-    h = std::max<std::uint32_t>(1, profile.frame.referenceHeight / d);
-  }
-  return w * h * bundle::bytesPerTexel(t.format) * std::max<std::uint32_t>(1, t.samples);
+  return static_cast<double>(
+      bundle::targetBytes(t, profile.frame.referenceWidth, profile.frame.referenceHeight));
 }
 
 FrameTraffic frameTraffic(const bundle::Bundle& bundle, const Profile& profile) {

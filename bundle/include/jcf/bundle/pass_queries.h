@@ -17,6 +17,14 @@ inline std::vector<std::uint32_t> attachmentsOf(const Pass& p) {
   return out;
 }
 
+// What a render pass opened by `first` may discard at its end: its attachments, or, for a
+// resolve, the multisampled sources.
+inline std::vector<std::uint32_t> discardableTargets(const Pass& first) {
+  std::vector<std::uint32_t> out = attachmentsOf(first);
+  for (const Resolve& r : first.resolves) out.push_back(r.source);
+  return out;
+}
+
 // The same framebuffer: the same colour attachments in the same slots, the same depth.
 inline bool sameAttachments(const Pass& a, const Pass& b) {
   return attachmentsOf(a) == attachmentsOf(b) && a.colorTargets.size() == b.colorTargets.size();
