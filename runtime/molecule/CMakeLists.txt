@@ -49,6 +49,7 @@ add_library(jcf_molecule STATIC
   src/elements.cpp
   src/geometry.cpp
   src/read.cpp
+  src/read_compact.cpp
   src/read_mol.cpp
   src/read_mmcif.cpp
   src/read_pdb.cpp

@@ -6,7 +6,7 @@ if(NOT TARGET GTest::gtest_main)
 endif()
 include(GoogleTest)
 
-add_executable(molecule_tests molecule_test.cpp)
+add_executable(molecule_tests molecule_test.cpp compact_test.cpp)
 target_link_libraries(molecule_tests PRIVATE jcf_molecule GTest::gtest_main)
 target_compile_definitions(molecule_tests PRIVATE
   JCF_MOLECULE_BAD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad"

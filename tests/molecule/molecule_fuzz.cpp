@@ -1,5 +1,5 @@
-// libFuzzer target: every input is read as XYZ, MOL, PDB, mmCIF and CML (PDB and mmCIF also
-// through gzip when it starts with the gzip magic); a successful read must give a
+// libFuzzer target: every input is read as XYZ, MOL, PDB, mmCIF, CML and the compact form (PDB and
+// mmCIF also through gzip when it starts with the gzip magic); a successful read must give a
 // consistent molecule (bond indices in range, a < b, sorted) and a finite bounding sphere.
 #include <cmath>
 #include <cstdint>
@@ -11,7 +11,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   using jcf::molecule::Format;
-  for (Format format : {Format::Xyz, Format::Mol, Format::Pdb, Format::Mmcif, Format::Cml}) {
+  for (Format format :
+       {Format::Xyz, Format::Mol, Format::Pdb, Format::Mmcif, Format::Cml, Format::Compact}) {
     const jcf::molecule::ReadResult r = jcf::molecule::readMoleculeText(text, format, "fuzz");
     if (!r.molecule) {
       if (r.error.empty()) std::abort();

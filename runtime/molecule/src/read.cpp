@@ -100,6 +100,7 @@ std::optional<Format> formatFromPath(std::string_view path) {
     return Format::Mol;
   }
   if (endsWith(p, ".cml")) return Format::Cml;
+  if (endsWith(p, ".jcfmol")) return Format::Compact;
   return std::nullopt;
 }
 
@@ -168,11 +169,15 @@ ReadResult readMoleculeText(std::string_view text, Format format, const std::str
     case Format::Cml:
       result = detail::readCml(text, nameForErrors);
       break;
+    case Format::Compact:
+      result = detail::readCompact(text, nameForErrors);
+      break;
   }
   if (!result.molecule) return result;
   Molecule& m = *result.molecule;
   if (m.name.empty()) m.name = detail::stemOf(nameForErrors);
-  if (m.bondsFromFile) {
+  // A compact molecule carries the bonds its writer read or perceived.
+  if (m.bondsFromFile || format == Format::Compact) {
     result.error = denseCellError(m.atoms);
     if (result.error.empty())
       detail::normalizeBonds(m.bonds);

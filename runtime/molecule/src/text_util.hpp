@@ -134,5 +134,7 @@ ReadResult readMol(std::string_view text, const std::string& file);
 ReadResult readPdb(std::string_view text, const std::string& file, const ReadOptions& options);
 ReadResult readMmcif(std::string_view text, const std::string& file, const ReadOptions& options);
 ReadResult readCml(std::string_view text, const std::string& file);
+// The compact form (read_compact.cpp): its bonds are taken as they are, never perceived again.
+ReadResult readCompact(std::string_view data, const std::string& file);
 
 }  // namespace jcf::molecule::detail

@@ -32,7 +32,8 @@ struct Molecule {
   bool bondsFromFile;       // false: perceived by perceiveBonds (XYZ, mmCIF, PDB without CONECT)
 };
 
-enum class Format { Xyz, Mol, Pdb, Mmcif, Cml };
+// Compact: the .jcfmol form a native reader wrote (compact.hpp), for readers without a parser.
+enum class Format { Xyz, Mol, Pdb, Mmcif, Cml, Compact };
 
 // What to take from a file that holds more than one structure (PDB and mmCIF; plain values).
 struct ReadOptions {
@@ -56,7 +57,7 @@ struct ReadResult {
 };
 
 // Format from the file name (case-insensitive): .xyz; .mol, .sdf, .sd, .mdl; .pdb, .ent; .cif,
-// .mmcif; .cml; PDB and mmCIF also with .gz (.pdb.gz, .ent.gz, .cif.gz, .mmcif.gz). std::nullopt
+// .mmcif; .cml; .jcfmol; PDB and mmCIF also with .gz (.pdb.gz, .ent.gz, .cif.gz, .mmcif.gz). std::nullopt
 // for anything else (including other .gz files: readMolecule then says to decompress first).
 std::optional<Format> formatFromPath(std::string_view path);
 
