@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "cli/lan_address.h"
+
 namespace jcf::cli {
 
 std::optional<ReportFormat> reportFormatOf(const std::string& path) {
@@ -24,8 +26,9 @@ Usage:
                [--backend mesa-valhall[=PATH]] [--backend-timeout S]
   jcfc compile CONFIG... -o DIR [options as above]
   jcfc inspect [--json] [--source PROGRAM] BUNDLE
-  jcfc serve CONFIG... [--molecule FILE]... [--port P] [--profile NAME|FILE] [--web-root DIR]
-             [-j N] [--cache-dir DIR | --no-cache] [--cache-size MB]
+  jcfc serve CONFIG... [--molecule FILE]... [--port P] [--lan [--bind ADDR]] [--record FILE]
+             [--profile NAME|FILE] [--web-root DIR] [-j N] [--cache-dir DIR | --no-cache]
+             [--cache-size MB]
   jcfc --help | help
   jcfc --version
 
@@ -79,9 +82,9 @@ Commands:
                                    source, targets, camera, lights; see docs/bundle.md)
             --source PROGRAM       print one program's GLSL ES 3.00 vertex and fragment source
 
-  serve     A live preview on http://127.0.0.1:P/ (127.0.0.1 only; --host is refused): the
-            page draws each CONFIG's bundle on the molecules (WebGL 2, the web build of the
-            runtime), with the budget table and the browser's frame time. Each save of a
+  serve     A live preview on http://127.0.0.1:P/ (127.0.0.1 only unless --lan): the page
+            draws each CONFIG's bundle on the molecules (WebGL 2, the web build of the
+            runtime), with the budget table and the device's frame time beside the budget's. Each save of a
             CONFIG recompiles it (only the programs it changed: the variant cache) and pushes
             the bundle, budget and diagnostics to the page; a CONFIG with errors shows them
             with their lines and the last good bundle keeps drawing. Over budget is previewed
@@ -89,6 +92,12 @@ Commands:
             (docs/compiler.md "Live preview: jcfc serve"). Runs until Ctrl-C.
             --molecule FILE        a molecule to draw (repeatable; .xyz .mol .sdf .pdb .cif ...)
             --port P               the port (default 8000; 0: any free one, printed)
+            --lan                  for a phone on the same network: bind this machine's LAN
+                                   address and admit only requests carrying the random token
+                                   of the printed URL (403 otherwise); prints a QR code of the
+                                   URL. No TLS: use it on a network you trust
+            --bind ADDR            the IPv4 address to bind with --lan (implies --lan)
+            --record FILE          append each frame time a page measures as a JSON line
             --web-root DIR         the web build's page (default build-web/web, from
                                    scripts/build-web, here or in jcfc's source tree)
             --profile, -j, --cache-dir, --no-cache, --cache-size   as for compile
@@ -279,8 +288,8 @@ ArgsResult parseArgs(const std::vector<std::string>& argv) {
       const std::string& a = argv[i];
       const bool takesValue = a == "--molecule" || a == "--port" || a == "--profile" ||
                               a == "--web-root" || a == "--host" || a == "--bind" ||
-                              a == "--cache-dir" || a == "--cache-size" || a == "-j" ||
-                              a == "--jobs";
+                              a == "--record" || a == "--cache-dir" || a == "--cache-size" ||
+                              a == "-j" || a == "--jobs";
       if (takesValue && i + 1 == argv.size()) {
         result.error = a + " needs a value";
         return result;
@@ -300,17 +309,31 @@ ArgsResult parseArgs(const std::vector<std::string>& argv) {
         serve.profile = argv[++i];
       } else if (a == "--web-root") {
         serve.webRoot = argv[++i];
-      } else if (a == "--host" || a == "--bind" || a.rfind("--host=", 0) == 0 ||
-                 a.rfind("--bind=", 0) == 0) {
-        const std::string value =
-            a.find('=') != std::string::npos ? a.substr(a.find('=') + 1) : argv[++i];
-        if (value != "127.0.0.1" && value != "localhost") {
-          result.error = "jcfc serve binds 127.0.0.1 only, refusing " + a.substr(0, 6) + " " +
-                         value +
-                         ": the preview hands your files to whoever can connect. From another "
-                         "machine, forward the port (ssh -L 8000:127.0.0.1:8000 HOST)";
+      } else if (a == "--lan") {
+        serve.lan = true;
+      } else if (a == "--bind" || a.rfind("--bind=", 0) == 0) {
+        const std::string value = a == "--bind" ? argv[++i] : a.substr(7);
+        if (!isIpv4Address(value) || value == "0.0.0.0") {
+          result.error =
+              "--bind takes one IPv4 address of this machine (for example "
+              "192.168.1.20), got '" +
+              value +
+              "': jcfc serve binds 127.0.0.1 only, or with --lan one address and "
+              "a token (every interface, 0.0.0.0, is refused)";
           return result;
         }
+        serve.lan = true;
+        serve.bindAddress = value;
+      } else if (a == "--host" || a.rfind("--host=", 0) == 0) {
+        const std::string value = a == "--host" ? argv[++i] : a.substr(7);
+        result.error = "jcfc serve binds 127.0.0.1 only, refusing --host " + value +
+                       ": the preview hands your files to whoever can connect. For a phone on "
+                       "the same network use --lan (a token guards every request; --bind ADDR "
+                       "picks the address); from another machine, forward the port "
+                       "(ssh -L 8000:127.0.0.1:8000 HOST)";
+        return result;
+      } else if (a == "--record") {
+        serve.recordFile = argv[++i];
       } else if (a == "--no-cache") {
         serve.cache.disabled = true;
       } else if (a == "--cache-dir") {

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string_view>
 
+#include "jcf/bundle/checksum.h"
 #include "jcf/diagnostics_json.h"
 #include "jcf/spirv/types.hpp"
 
@@ -27,9 +28,24 @@ std::string lineOf(std::string_view text, int line) {
   return std::string(found.substr(0, 400));
 }
 
+std::string sha256Hex(std::string_view text) {
+  const auto digest =
+      bundle::sha256({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  for (std::uint8_t b : digest) {
+    out += kHex[b >> 4];
+    out += kHex[b & 15];
+  }
+  return out;
+}
+
 }  // namespace
 
-PreviewState::PreviewState(std::vector<std::string> configs) {
+PreviewState::PreviewState(std::vector<std::string> configs, const budget::Profile& profile)
+    : profileName_(profile.name),
+      referenceWidth_(static_cast<int>(profile.frame.referenceWidth)),
+      referenceHeight_(static_cast<int>(profile.frame.referenceHeight)) {
   for (std::size_t i = 0; i < configs.size(); ++i) {
     Entry e;
     e.file = configs[i];
@@ -59,6 +75,9 @@ void PreviewState::publish(std::size_t index, const CompileStep& step, double mi
   if (fresh) {
     e.bundle = std::make_shared<const std::vector<std::uint8_t>>(step.bundleBytes);
     ++e.bundleVersion;
+    e.estimate =
+        BudgetEstimate{e.file,          sha256Hex(step.text), profileName_,
+                       referenceWidth_, referenceHeight_,     step.report->frame.fps.estimate()};
   }
   ojson event{{"index", index},
               {"file", e.file},
@@ -69,13 +88,13 @@ void PreviewState::publish(std::size_t index, const CompileStep& step, double mi
   // The budget of what is drawn: this compile's when it built, else the kept bundle's is
   // already on the page, so none is sent.
   if (fresh) {
-    event["bundle"] = e.bundleUrl + "?v=" + std::to_string(e.bundleVersion);
+    event["bundle"] = e.bundleUrl.substr(1) + "?v=" + std::to_string(e.bundleVersion);
     event["bundleVersion"] = e.bundleVersion;
     event["budget"] = report::renderJson(*step.report);
     event["budgetText"] = report::renderText(*step.report);
     event["withinBudget"] = step.report->pass();
   } else if (e.bundle) {
-    event["bundle"] = e.bundleUrl + "?v=" + std::to_string(e.bundleVersion);
+    event["bundle"] = e.bundleUrl.substr(1) + "?v=" + std::to_string(e.bundleVersion);
     event["bundleVersion"] = e.bundleVersion;
   }
   e.event = event.dump();
@@ -89,6 +108,13 @@ std::shared_ptr<const std::vector<std::uint8_t>> PreviewState::bundle(
   for (const Entry& e : entries_)
     if (e.bundleUrl == urlPath) return e.bundle;
   return nullptr;
+}
+
+std::optional<BudgetEstimate> PreviewState::estimate(std::size_t index,
+                                                     std::uint64_t bundleVersion) const {
+  std::lock_guard lock(mutex_);
+  if (index >= entries_.size() || entries_[index].bundleVersion != bundleVersion) return {};
+  return entries_[index].estimate;
 }
 
 std::vector<std::string> PreviewState::eventsAfter(std::uint64_t& seen,

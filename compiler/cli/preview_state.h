@@ -13,18 +13,23 @@
 #include <vector>
 
 #include "cli/compile_step.h"
+#include "cli/device_frame_time.h"
 
 namespace jcf::cli {
 
 class PreviewState {
  public:
-  // Each config's file as given on the command line; bundle URLs are /bundle/INDEX/STEM.bundle.
-  explicit PreviewState(std::vector<std::string> configs);
+  // Each config's file as given on the command line; bundle URLs are /bundle/INDEX/STEM.bundle
+  // (the page gets them relative: bundle/INDEX/STEM.bundle?v=VERSION). `profile` is the one the
+  // configs are costed on.
+  PreviewState(std::vector<std::string> configs, const budget::Profile& profile);
 
   // A compile of config `index` finished after `milliseconds`.
   void publish(std::size_t index, const CompileStep& step, double milliseconds);
   // The last built bundle at that URL path, or null.
   std::shared_ptr<const std::vector<std::uint8_t>> bundle(const std::string& urlPath) const;
+  // The budget's estimate for config `index`, if `bundleVersion` is its latest built bundle.
+  std::optional<BudgetEstimate> estimate(std::size_t index, std::uint64_t bundleVersion) const;
   // The events (JSON text, one per config) newer than `seen`, waiting up to `timeout` for one;
   // `seen` advances. Empty on timeout or after stop().
   std::vector<std::string> eventsAfter(std::uint64_t& seen, std::chrono::milliseconds timeout);
@@ -37,12 +42,15 @@ class PreviewState {
     std::string bundleUrl;
     std::shared_ptr<const std::vector<std::uint8_t>> bundle;
     std::uint64_t bundleVersion = 0;
+    std::optional<BudgetEstimate> estimate;  // of the bundle at bundleVersion
     std::string event;
     std::uint64_t sequence = 0;
   };
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::vector<Entry> entries_;
+  std::string profileName_;
+  int referenceWidth_ = 0, referenceHeight_ = 0;
   std::uint64_t sequence_ = 0;
   bool stopped_ = false;
 };

@@ -1,17 +1,26 @@
 #include "cli/serve_command.h"
 
+#include <unistd.h>
+
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <ctime>
+#include <fstream>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <thread>
 
+#include "cli/access_token.h"
 #include "cli/compile_step.h"
+#include "cli/device_frame_time.h"
 #include "cli/file_watcher.h"
+#include "cli/lan_address.h"
 #include "cli/preview_http.h"
 #include "cli/preview_state.h"
 #include "cli/served_files.h"
+#include "cli/terminal_qr.h"
 #include "jcf/budget/profile.h"
 
 namespace jcf::cli {
@@ -71,9 +80,90 @@ std::string sessionJson(const ServeOptions& options, const ServedFiles& files,
                         const budget::Profile& profile) {
   nlohmann::ordered_json configs = nlohmann::ordered_json::array();
   for (const std::string& c : options.configs) configs.push_back(c);
+  // Relative, as every URL the page is given: behind a token they resolve under /TOKEN/.
+  nlohmann::ordered_json molecules = nlohmann::ordered_json::array();
+  for (const std::string& url : files.moleculeUrls()) molecules.push_back(url.substr(1));
   return nlohmann::ordered_json{
-      {"configs", configs}, {"molecules", files.moleculeUrls()}, {"profile", profile.name}}
+      {"configs", configs}, {"molecules", molecules}, {"profile", profile.name}}
       .dump();
+}
+
+// At most this many measurements per session: a page that posts in a loop cannot grow the
+// --record file without bound.
+constexpr std::size_t kMaxMeasurements = 10000;
+
+std::string utcNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+// The device's measurement beside the budget's estimate: printed, recorded, and sent back for
+// the page to show the same line.
+class FrameTimeDesk {
+ public:
+  FrameTimeDesk(const ServeOptions& options, const PreviewState& state, std::ostream& out,
+                std::ostream& err)
+      : options_(options), state_(state), out_(out), err_(err) {}
+
+  std::pair<int, std::string> handle(const std::string& body) {
+    using ojson = nlohmann::ordered_json;
+    auto parsed = parseDeviceFrameTime(body, options_.configs.size());
+    if (auto* why = std::get_if<std::string>(&parsed)) return {400, ojson{{"error", *why}}.dump()};
+    const DeviceFrameTime& device = std::get<DeviceFrameTime>(parsed);
+    const std::optional<BudgetEstimate> budget =
+        state_.estimate(device.config, device.bundleVersion);
+    if (!budget)
+      return {409, ojson{{"error", "a newer bundle was built since; measure again"}}.dump()};
+    const std::string line = comparisonLine(device, *budget);
+    std::lock_guard lock(mutex_);
+    if (++measurements_ > kMaxMeasurements)
+      return {429, ojson{{"error", "this session has taken its 10000 measurements"}}.dump()};
+    out_ << budget->configFile << ": " << line << std::endl;
+    if (!options_.recordFile.empty()) {
+      std::ofstream record(options_.recordFile, std::ios::app);
+      record << recordLine(device, *budget, utcNow()) << "\n";
+      if (!record.flush())
+        err_ << "jcfc serve: warning: cannot append to --record " << options_.recordFile
+             << std::endl;
+    }
+    return {200, ojson{{"line", line}}.dump()};
+  }
+
+ private:
+  const ServeOptions& options_;
+  const PreviewState& state_;
+  std::ostream& out_;
+  std::ostream& err_;
+  std::mutex mutex_;
+  std::size_t measurements_ = 0;
+};
+
+// Where the server listens and who gets in: 127.0.0.1 without a token, or with --lan one
+// address behind a new token. False with `error` set when there is neither.
+bool chooseAccess(const ServeOptions& options, Access& access, std::string& error) {
+  if (!options.lan) return true;
+  access.address = options.bindAddress.empty() ? lanAddress(error) : options.bindAddress;
+  if (access.address.empty()) return false;
+  access.token = newAccessToken(error);
+  return !access.token.empty();
+}
+
+void announce(const Access& access, int port, std::ostream& out) {
+  const std::string url = "http://" + access.address + ":" + std::to_string(port) + "/" +
+                          (access.token.empty() ? "" : access.token + "/");
+  if (access.token.empty()) {
+    out << "jcfc serve: " << url << " (Ctrl-C stops)" << std::endl;
+    return;
+  }
+  out << "jcfc serve: " << url
+      << " (LAN: only requests with this token are served; no TLS, so use a network you "
+         "trust; Ctrl-C stops)\n"
+      << "jcfc serve: scan the code with the phone's camera (same network):\n"
+      << terminalQr(url, ::isatty(STDOUT_FILENO) == 1) << std::flush;
 }
 
 }  // namespace
@@ -105,11 +195,18 @@ int runServe(const ServeOptions& options, std::ostream& out, std::ostream& err) 
   variants::ProgramBuilder builder(cache.get());
   report::CostMemo costs;
   const CompileContext context{profile.profile(), builder, costs, threadCount(options.jobs)};
-  PreviewState state(options.configs);
+  PreviewState state(options.configs, profile.profile());
   Session session{options, context, cache.get(), state};
 
-  PreviewServer server(files, state, sessionJson(options, files, profile.profile()));
+  Access access;
   std::string error;
+  if (!chooseAccess(options, access, error)) {
+    err << "jcfc serve: " << error << "\n";
+    return 1;
+  }
+  FrameTimeDesk desk(options, state, out, err);
+  PreviewServer server(files, state, sessionJson(options, files, profile.profile()), access,
+                       [&desk](const std::string& body) { return desk.handle(body); });
   const int port = server.bind(options.port, error);
   if (port < 0) {
     err << "jcfc serve: " << error << "\n";
@@ -122,7 +219,7 @@ int runServe(const ServeOptions& options, std::ostream& out, std::ostream& err) 
     server.listen();
     listening = false;
   });
-  out << "jcfc serve: http://127.0.0.1:" << port << "/ (Ctrl-C stops)" << std::endl;
+  announce(access, port, out);
   while (!stopRequested) {
     const std::set<std::string> changed =
         watcher.wait(std::chrono::milliseconds(200), std::chrono::milliseconds(30));

@@ -17,6 +17,11 @@ struct ServeOptions {
   int port = 8000;  // 0: any free port (printed)
   std::string profile = "mid-range";
   std::string webRoot;  // "" = build-web/web (compile_setup.h webRootPath())
+  // --lan: bind `bindAddress` (or the machine's LAN address) and admit only requests that carry
+  // a new random token; else 127.0.0.1 without one.
+  bool lan = false;
+  std::string bindAddress;
+  std::string recordFile;  // --record: each device measurement appended as a JSON line
   int jobs = 0;
   CacheSettings cache;
 };

@@ -59,10 +59,10 @@ std::string ServedFiles::addMolecule(const std::string& file) {
   if (ec) return "--molecule " + file + ": " + ec.message();
   if (!std::filesystem::is_regular_file(canonical, ec))
     return "--molecule " + file + ": not a regular file";
-  // The index keeps two molecules of one name apart; the name keeps the extension the page
-  // reads the format from.
+  // The index keeps two molecules of one name apart; the page gets what the native readers
+  // parsed, in the compact form (.jcfmol), so it needs no parser of the file's format.
   const std::string url = "/molecule/" + std::to_string(moleculeUrls_.size()) + "/" +
-                          urlName(std::filesystem::path(file).filename().string());
+                          urlName(std::filesystem::path(file).filename().string()) + ".jcfmol";
   molecules_[url] = canonical;
   moleculeUrls_.push_back(url);
   return {};

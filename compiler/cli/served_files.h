@@ -1,6 +1,7 @@
 #pragma once
 // The files `jcfc serve` may send, and nothing else: the page's own assets by exact name from
-// the web root, and the molecule files named on the command line by their URL names. A URL is
+// the web root, and the molecule files named on the command line by their URL names (served
+// as the compact form of what the native readers parsed: NAME.jcfmol). A URL is
 // looked up, never joined to a folder, so no path in a request reaches the file system; each
 // file is resolved (symlinks followed) when served and refused unless it is a regular file still
 // inside the web root, or still the molecule file given at start.

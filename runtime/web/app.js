@@ -120,8 +120,8 @@
 
   // The frame time: GPU time from EXT_disjoint_timer_query_webgl2 where the browser offers it,
   // else CPU time around render() (which ends by reading the frame back, so it waits for the
-  // GPU). `method` says which.
-  const timing = { ms: NaN, method: 'cpu', gl: null, ext: null, pending: null };
+  // GPU). `method` says which. Each GPU result is also kept in `samples` for a measurement.
+  const timing = { ms: NaN, method: 'cpu', gl: null, ext: null, pending: null, samples: [] };
   function startTiming() {
     if (!timing.gl) {
       timing.gl = document.getElementById('jcf-gl').getContext('webgl2');
@@ -133,8 +133,10 @@
     if (timing.pending) {
       const q = timing.pending;
       if (!gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE)) return null;
-      if (!gl.getParameter(ext.GPU_DISJOINT_EXT))
+      if (!gl.getParameter(ext.GPU_DISJOINT_EXT)) {
         timing.ms = gl.getQueryParameter(q, gl.QUERY_RESULT) / 1e6;
+        timing.samples.push(timing.ms);
+      }
       gl.deleteQuery(q);
       timing.pending = null;
     }
@@ -243,6 +245,15 @@
     setLight,
     selectLight(slot) { selectedLight = slot; if (lightSelect) lightSelect.value = String(slot); },
     frameTime: () => ({ ms: timing.ms, method: timing.method }),
+    // The GPU frame times read since the last call (empty without the timer extension).
+    takeGpuSamples() { return timing.samples.splice(0); },
+    // The device's GL renderer: the unmasked one where the browser tells it.
+    deviceRenderer() {
+      const gl = document.getElementById('jcf-gl').getContext('webgl2');
+      const debug = gl && gl.getExtension('WEBGL_debug_renderer_info');
+      return gl ? String(gl.getParameter(debug ? debug.UNMASKED_RENDERER_WEBGL : gl.RENDERER))
+                : 'no WebGL 2';
+    },
     show,
   };
 

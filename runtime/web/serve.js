@@ -3,22 +3,31 @@
 // the budget of the bundle drawn, the diagnostics of the latest save with their JCF lines, and
 // the frame time the browser measures. A save with errors keeps the last bundle drawing.
 //
+// After each new bundle is drawn the page measures the device's frame time (the median of
+// kMeasureFrames frames drawn back to back: GPU timer where offered, else requestAnimationFrame
+// intervals, which the display's refresh rate bounds) and posts it to the server, which puts it
+// beside the budget's estimate in the line the page and the terminal show.
+// Every URL is relative: behind `jcfc serve --lan` the page lives under /TOKEN/.
+//
 // window.jcfServe is what the tests wait on: applied (events handled), last (the latest event),
-// drawnVersion (bundle version on screen, per config).
+// drawnVersion (bundle version on screen, per config), measured (frame times posted),
+// deviceLine (the last comparison line).
 'use strict';
 
 (async () => {
   const el = (id) => document.getElementById(id);
-  const state = { applied: 0, last: null, drawnVersion: {}, current: 0, budgets: {}, events: {} };
+  const state = { applied: 0, last: null, drawnVersion: {}, current: 0, budgets: {}, events: {},
+                  measured: 0, deviceLine: '' };
   window.jcfServe = state;
-  const session = await (await fetch('/session.json')).json();
+  const session = await (await fetch('session.json')).json();
   await window.jcf.ready;
 
   const configSelect = el('config');
   const moleculeSelect = el('molecules');
   session.configs.forEach((file, i) => configSelect.add(new Option(file, String(i))));
-  session.molecules.forEach((url) =>
-    moleculeSelect.add(new Option(decodeURIComponent(url.split('/').pop()), url)));
+  // The server hands every molecule over as what its readers parsed: NAME.jcfmol.
+  session.molecules.forEach((url) => moleculeSelect.add(
+    new Option(decodeURIComponent(url.split('/').pop()).replace(/\.jcfmol$/, ''), url)));
   if (!session.molecules.length)
     window.jcf.show('no molecule: start jcfc serve with --molecule FILE', true);
 
@@ -105,6 +114,72 @@
       window.jcf.present();
   }, 1000);
 
+  const kMeasureFrames = 30;
+  const median = (values) => {
+    const sorted = [...values].sort((a, b) => a - b);
+    return sorted[Math.floor(sorted.length / 2)];
+  };
+  const nextFrame = () => new Promise((resolve) => requestAnimationFrame(resolve));
+  function deviceBox() {
+    let box = el('device-fps');
+    if (!box) {
+      box = document.createElement('div');
+      box.id = 'device-fps';
+      el('frame-time').after(box);
+    }
+    return box;
+  }
+
+  // Draws kMeasureFrames frames back to back and posts their median time.
+  let measuring = false;
+  async function measure(index, bundleVersion) {
+    if (measuring) return;
+    measuring = true;
+    try {
+      window.jcf.takeGpuSamples();
+      const intervals = [];
+      let previous = await nextFrame();
+      for (let i = 0; i < kMeasureFrames; ++i) {
+        window.jcf.present();
+        const now = await nextFrame();
+        intervals.push(now - previous);
+        previous = now;
+      }
+      // The last GPU results arrive a frame or two late.
+      for (let i = 0; i < 3 && window.jcf.frameTime().method === 'gpu'; ++i) {
+        await nextFrame();
+        window.jcf.present();
+      }
+      const gpu = window.jcf.takeGpuSamples();
+      const useGpu = gpu.length >= kMeasureFrames / 2;
+      const view = el('view');
+      const body = {
+        config: index, bundleVersion, renderer: window.jcf.deviceRenderer(),
+        width: view.width, height: view.height,
+        method: useGpu ? 'gpu-timer' : 'raf-interval',
+        frames: useGpu ? gpu.length : intervals.length,
+        frameMs: Math.max(1e-3, median(useGpu ? gpu : intervals)),
+      };
+      const response = await fetch('frame-time', {
+        method: 'POST', headers: { 'Content-Type': 'application/json' },
+        body: JSON.stringify(body) });
+      const reply = await response.json();
+      state.deviceLine = reply.line || `frame time not compared: ${reply.error}`;
+      deviceBox().textContent = state.deviceLine;
+      deviceBox().className = reply.line ? '' : 'warning';
+      state.measured += 1;
+    } finally {
+      measuring = false;
+    }
+    // A bundle drawn while this one was measured is measured next.
+    const now = state.drawnVersion[state.current];
+    if (now && (state.current !== index || now !== bundleVersion)) measure(state.current, now);
+  }
+  el('measure')?.addEventListener('click', () => {
+    const i = state.current;
+    if (state.drawnVersion[i]) measure(i, state.drawnVersion[i]);
+  });
+
   let moleculeLoaded = null;
   async function apply(event) {
     const i = event.index;
@@ -120,6 +195,8 @@
         if (molecule) moleculeLoaded = molecule;
         state.drawnVersion[i] = event.bundleVersion;
         window.jcf.present();
+        // Not awaited: the next event is applied meanwhile.
+        measure(i, event.bundleVersion).catch((e) => { deviceBox().textContent = String(e); });
       }
     }
     showBudget(state.budgets[i]);
@@ -130,7 +207,7 @@
   function enqueue(f) {
     chain = chain.then(f).catch((e) => window.jcf.show(String(e.message || e), true));
   }
-  const source = new EventSource('/events');
+  const source = new EventSource('events');
   source.onmessage = (message) => {
     const event = JSON.parse(message.data);
     enqueue(async () => {

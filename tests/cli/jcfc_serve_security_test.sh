@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # ctest jcfc_serve_security: `jcfc serve` against curl on a free port. Only the page's assets,
-# the bundles and the --molecule files are served; traversal (/../, %2e%2e), absolute paths,
+# the bundles, the --molecule files (as the compact form of what the readers parsed) and a
+# posted frame time are taken; traversal (/../, %2e%2e), absolute paths,
 # symlinks out of the served roots, foreign Host headers, oversized requests and non-loopback
 # binds are refused; a save reaches the event stream (docs/compiler.md "Live preview").
 #   jcfc_serve_security_test.sh JCFC REPO_ROOT
@@ -23,7 +24,7 @@ servers=()
 # start NAME WEBROOT: runs jcfc serve on a free port; sets $port once it is listening.
 start() {
   "$jcfc" serve "$work/cfg/edu.json" --molecule "$work/mg.xyz" --port 0 --web-root "$2" \
-    --cache-dir "$work/cache" >"$work/$1.out" 2>"$work/$1.err" &
+    --cache-dir "$work/cache" --record "$work/record.jsonl" >"$work/$1.out" 2>"$work/$1.err" &
   servers+=($!)
   port=""
   for _ in $(seq 600); do  # waits for its "listening" line, up to 60 s
@@ -45,11 +46,13 @@ base="http://127.0.0.1:$main"
 check "the page at /" '[[ $(code "$base/") == 200 ]] && grep -q "asset serve.html" "$work/body"'
 check "its assets" '[[ $(code "$base/app.js") == 200 && $(code "$base/jcf_web.wasm") == 200 ]]'
 check "the compiled bundle" '[[ $(code "$base/bundle/0/edu.bundle") == 200 ]] && [[ $(head -c 4 "$work/body" | od -An -c | tr -d " ") != "" ]]'
-check "the molecule, byte for byte" '[[ $(code "$base/molecule/0/mg.xyz") == 200 ]] && cmp -s "$work/body" "$work/mg.xyz"'
-check "the session lists them" '[[ $(code "$base/session.json") == 200 ]] && grep -q "/molecule/0/mg.xyz" "$work/body"'
+check "the molecule, as what the reader parsed (.jcfmol)" \
+  '[[ $(code "$base/molecule/0/mg.xyz.jcfmol") == 200 && $(head -c 6 "$work/body") == JCFMOL ]]'
+check "the session lists them, relative" \
+  '[[ $(code "$base/session.json") == 200 ]] && grep -q "\"molecule/0/mg.xyz.jcfmol\"" "$work/body"'
 
 for path in /secret.txt /etc/passwd /index.html /web/app.js /cfg/edu.json /bundle/1/edu.bundle \
-            /molecule/1/mg.xyz /molecule/0/secret.txt; do
+            /molecule/0/mg.xyz /molecule/1/mg.xyz.jcfmol /molecule/0/secret.txt; do
   check "not served: $path" '[[ $(code "$base$path") == 404 ]] && ! grep -q SECRET "$work/body"'
 done
 for path in /../secret.txt /../../../../etc/passwd /molecule/0/../../secret.txt \
@@ -65,6 +68,32 @@ check "absolute-form request target refused" \
 # Another site's page resolving its name to 127.0.0.1 (DNS rebinding) sends its own Host.
 check "foreign Host refused" '[[ $(code -H "Host: evil.example:$main" "$base/") == 403 ]]'
 check "POST refused" '[[ $(code -X POST --data x "$base/") == 405 ]]'
+check "PUT of frame-time refused" '[[ $(code -X PUT --data x "$base/frame-time") == 405 ]]'
+
+# The frame time a page posts: checked, put beside the budget's estimate, printed, recorded.
+version=$(curl -sN --max-time 3 "$base/events" | grep -o '"bundleVersion":[0-9]*' | head -1 | cut -d: -f2)
+measurement() {
+  printf '{"config":0,"bundleVersion":%s,"renderer":"%s","width":1080,"height":2200,' "$1" "$2"
+  printf '"method":"gpu-timer","frames":60,"frameMs":41.7}'
+}
+post() { code -X POST -H "Content-Type: application/json" --data "$1" "$base/frame-time"; }
+check "a frame time is taken and compared" \
+  '[[ $(post "$(measurement "$version" Mali-G57)") == 200 ]] &&
+   grep -q "budget: [0-9]* fps on mid-range (1920x1080); this device: 24.0 fps (41.7 ms, GPU timer, median of 60 frames) at 1080x2200, Mali-G57" "$work/body"'
+check "the terminal shows the same line" 'grep -q "edu.json: budget: .*this device: 24.0 fps" "$work/main.out"'
+check "--record appends it as a JSON line" \
+  'python3 -c "import json,sys; r=json.loads(open(sys.argv[1]).readlines()[-1]); assert r[\"device\"]==\"Mali-G57\" and r[\"size\"]==[1080,2200] and len(r[\"configDigest\"])==64 and r[\"budgetFps\"]>0" "$work/record.jsonl"'
+check "an escape sequence in the renderer never reaches the terminal" \
+  '[[ $(post "$(measurement "$version" "G\\u001b[2J")") == 200 ]] && ! grep -q $'"'"'\x1b'"'"' "$work/main.out"'
+check "a stale bundle version is refused (409)" '[[ $(post "$(measurement 999 X)") == 409 ]]'
+for bad in '{}' '[1]' 'not json' '{"config":7}' \
+           "$(measurement "$version" X | sed "s/41.7/-1/")" "$(measurement "$version" X | sed "s/60/0/")" \
+           "$(measurement "$version" X | sed "s/gpu-timer/guess/")" "$(measurement "$version" X | sed "s/2200/99999/")"; do
+  check "a malformed frame time is refused (400): ${bad: -45}" \
+    '[[ $(post "$bad") == 400 ]] && grep -q "\"error\"" "$work/body"'
+done
+check "a frame time from a foreign Host is refused" \
+  '[[ $(code -X POST -H "Host: evil.example:$main" --data "$(measurement "$version" X)" "$base/frame-time") == 403 ]]'
 head -c 200000 /dev/zero | tr "\0" a >"$work/big"
 check "oversized body refused (413)" '[[ $(code -X POST --data-binary @"$work/big" "$base/") == 413 ]]'
 long=$(head -c 10000 /dev/zero | tr "\0" a)
@@ -93,7 +122,11 @@ check "--bind=0.0.0.0 refused (exit $c)" '[[ $c == 2 ]] && grep -q "127.0.0.1 on
 mv "$work/mg.xyz" "$work/mg.real"
 ln -s "$work/secret.txt" "$work/mg.xyz"
 check "molecule now a symlink elsewhere: refused" \
-  '[[ $(code "$base/molecule/0/mg.xyz") == 403 ]] && ! grep -q SECRET "$work/body"'
+  '[[ $(code "$base/molecule/0/mg.xyz.jcfmol") == 403 ]] && ! grep -q SECRET "$work/body"'
+rm "$work/mg.xyz"
+printf '3\n\nC 0 0 0\nC 1.4 0\n' >"$work/mg.xyz"
+check "a molecule that no longer reads: 422 with the reader's located error" \
+  '[[ $(code "$base/molecule/0/mg.xyz.jcfmol") == 422 ]] && grep -q "mg.xyz:1: atom count 3" "$work/body"'
 rm "$work/mg.xyz" && mv "$work/mg.real" "$work/mg.xyz"
 
 start linked "$work/linked"

@@ -132,10 +132,11 @@ ReadResult readCompact(std::string_view data, const std::string& file) {
     return failAt(file, std::to_string(data.size()) + " bytes where the header announces " +
                             std::to_string(size));
   Molecule m;
-  m.name = std::string(in.bytes(nameBytes));
+  // Each count is bounded above, so it fits a 32-bit size_t (the browser build's).
+  m.name = std::string(in.bytes(static_cast<std::size_t>(nameBytes)));
   m.bondsFromFile = bondsFromFile == 1;
-  m.atoms.resize(atoms);
-  for (std::size_t i = 0; i < atoms; ++i) {
+  m.atoms.resize(static_cast<std::size_t>(atoms));
+  for (std::size_t i = 0; i < m.atoms.size(); ++i) {
     Atom& a = m.atoms[i];
     a = {in.u8(), in.f32(), in.f32(), in.f32()};
     if (a.element > kMaxAtomicNumber)
@@ -144,7 +145,7 @@ ReadResult readCompact(std::string_view data, const std::string& file) {
     if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(a.z))
       return failAt(file, "atom " + std::to_string(i) + " has a non-finite coordinate");
   }
-  m.bonds.resize(bonds);
+  m.bonds.resize(static_cast<std::size_t>(bonds));
   for (Bond& b : m.bonds) b = {in.u32(), in.u32(), in.u8()};
   if (std::string e = bondError(m.bonds, m.atoms.size()); !e.empty()) return failAt(file, e);
   ReadResult result;
