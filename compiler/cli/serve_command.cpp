@@ -159,11 +159,13 @@ void announce(const Access& access, int port, std::ostream& out) {
     out << "jcfc serve: " << url << " (Ctrl-C stops)" << std::endl;
     return;
   }
-  out << "jcfc serve: " << url
-      << " (LAN: only requests with this token are served; no TLS, so use a network you "
-         "trust; Ctrl-C stops)\n"
+  // The last line comes after the code: whoever reads the output knows it is whole.
+  out << "jcfc serve: " << url << "\n"
       << "jcfc serve: scan the code with the phone's camera (same network):\n"
-      << terminalQr(url, ::isatty(STDOUT_FILENO) == 1) << std::flush;
+      << terminalQr(url, ::isatty(STDOUT_FILENO) == 1)
+      << "jcfc serve: only requests carrying this URL's token are served; no TLS, so use a "
+         "network you trust (Ctrl-C stops)"
+      << std::endl;
 }
 
 }  // namespace

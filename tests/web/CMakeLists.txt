@@ -12,4 +12,10 @@ if(NOT JCF_SANITIZE)
             ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(jcfc_serve_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
                                                      RESOURCE_LOCK web_build)
+  # --lan in a network namespace of its own (root: unshare --net; skipped without).
+  add_test(NAME jcfc_serve_lan
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lan_test.sh $<TARGET_FILE:jcfc> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(jcfc_serve_lan PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
+                                                 RESOURCE_LOCK web_build)
 endif()
