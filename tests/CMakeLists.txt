@@ -94,6 +94,17 @@ endif()
 add_test(NAME jcf_render_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/jcf_render_test.sh $<TARGET_FILE:jcf-render> ${PROJECT_SOURCE_DIR})
 
+# The designer's tutorial (docs/tutorial.md): its JSON blocks are its step files and the jcfc
+# output it quotes is what jcfc prints; each step checks with no warning and renders as its
+# committed picture (docs/images/tutorial/, scripts/tutorial-images), within a tolerance for
+# another CPU's llvmpipe. Release only, like generated_up_to_date: it checks committed files.
+if(NOT JCF_SANITIZE)
+  add_test(NAME tutorial_up_to_date
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/tutorial_test.sh $<TARGET_FILE:jcfc>
+            $<TARGET_FILE:jcf-render> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(tutorial_up_to_date PROPERTIES TIMEOUT 120)
+endif()
+
 # Hostile inputs under a 1 GiB address-space cap: refused, never bad_alloc (issue 14).
 if(JCF_SANITIZE)
   set(memory_cap_mode skip)
