@@ -27,12 +27,15 @@ done
 check "the last step is configs/advertisement.json" "cmp -s '${steps[-1]}' '$root/configs/advertisement.json'"
 
 JCFC=$jcfc JCF_RENDER=$jcf_render "$root/scripts/tutorial-images" "$work/images" >"$work/images.txt" 2>&1
-check "scripts/tutorial-images compiles and renders every step" "[[ $? -eq 0 ]]" || cat "$work/images.txt"
+status=$?
+check "scripts/tutorial-images compiles and renders every step" "[[ $status -eq 0 ]]"
+[[ $status -eq 0 ]] || cat "$work/images.txt"
 for step in "${steps[@]}"; do
   name=$(basename "$step" .json)
   python3 "$(dirname "$0")/png_compare.py" --level 16 --max-share 0.5 --max-rmse 1.0 \
     "$root/docs/images/tutorial/$name.png" "$work/images/$name.png" | sed "s|$work/images/||"
-  check "$name renders as docs/images/tutorial/$name.png" "[[ \${PIPESTATUS[0]} -eq 0 ]]"
+  status=${PIPESTATUS[0]}
+  check "$name renders as docs/images/tutorial/$name.png" "[[ $status -eq 0 ]]"
 done
 [[ $fail -eq 0 ]] || echo "(after an intended change: JCFC=... JCF_RENDER=... scripts/tutorial-images, then commit)"
 exit $fail
