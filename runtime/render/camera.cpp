@@ -103,6 +103,14 @@ FrameCamera frameScene(const bundle::CameraData& camera, const Scene& scene, flo
   return out;
 }
 
+bundle::CameraData zoomed(const bundle::CameraData& camera, float zoom) {
+  bundle::CameraData out = camera;
+  // Both distances frameScene derives (the eye's, the orthographic half extent) are linear in
+  // the margin.
+  out.margin = camera.margin / zoom;
+  return out;
+}
+
 FrameCamera jitterLens(const FrameCamera& camera, bool orthographic, float dx, float dy,
                        float focusDistance) {
   if (orthographic || (dx == 0 && dy == 0) || focusDistance <= 0) return camera;

@@ -572,9 +572,10 @@ std::string Renderer::render(const Scene& scene, bool timePasses) {
                scene.connectors.data(), GL_DYNAMIC_DRAW);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 
-  FrameCamera camera = jitterLens(
-      frameScene(bundle_.camera, scene, static_cast<float>(width_) / static_cast<float>(height_)),
-      bundle_.camera.orthographic, lensJitter_[0], lensJitter_[1], lensJitter_[2]);
+  FrameCamera camera =
+      jitterLens(frameScene(zoomed(bundle_.camera, zoom_), scene,
+                            static_cast<float>(width_) / static_cast<float>(height_)),
+                 bundle_.camera.orthographic, lensJitter_[0], lensJitter_[1], lensJitter_[2]);
   const auto lightViews = shadowLightViews(bundle_.lights, camera);
   const FrameValues frame{camera, lightViews, bundle_.lights, targetSizes_};
 

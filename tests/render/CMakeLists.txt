@@ -1,5 +1,5 @@
 add_executable(render_tests render_test.cpp style_pixels_test.cpp hull_framing_test.cpp
-                            drawn_bounds_test.cpp
+                            drawn_bounds_test.cpp camera_zoom_test.cpp
                             ${PROJECT_SOURCE_DIR}/tests/compiler/compile_test_support.cpp
                             ${PROJECT_SOURCE_DIR}/tests/gles/gles_environment.cpp)
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/compiler

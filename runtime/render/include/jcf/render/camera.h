@@ -28,6 +28,14 @@ float drawnRadius(const Scene& scene, float hullReach);
 // frame[3] stays the scene's own radius (lights and shadow maps are placed in its units).
 FrameCamera frameScene(const bundle::CameraData& camera, const Scene& scene, float aspect);
 
+// `camera` with the picture `zoom` times larger (the page's pinch; jcf-render never zooms): its
+// margin divided by `zoom`, so frameScene puts a perspective eye `zoom` times closer to the
+// centre, near and far planes with it, and an orthographic view's extent `zoom` times smaller.
+// The frame stays on the scene's centre and radius. Once a perspective eye is inside the drawn
+// sphere (past about 3x for 40 degrees, margin 1.1) the near plane sits at its floor, 1e-3 of
+// the distance, and depth steps are coarser. zoom 1 is `camera` itself.
+bundle::CameraData zoomed(const bundle::CameraData& camera, float zoom);
+
 Mat4 multiply(const Mat4& a, const Mat4& b);
 Mat4 lookAt(const std::array<float, 3>& eye, const std::array<float, 3>& target,
             const std::array<float, 3>& up);

@@ -65,6 +65,9 @@ class Renderer {
   // Thin-lens camera jitter (jitterLens in camera.h) applied to every following frame until
   // changed; (0, 0) is the plain pinhole camera. For the depth-of-field reference only.
   void setLensJitter(float dx, float dy, float focusDistance);
+  // The bundle's camera zoomed (camera.h zoomed) for every following frame; 1, the bundle's own
+  // framing, until changed. For the browser page's pinch zoom.
+  void setZoom(float zoom) { zoom_ = zoom; }
   const std::vector<PassTiming>& timings() const { return timings_; }
   // Moves a movable light (view space, bounding radii); false if the slot is not movable.
   bool setLight(std::uint32_t slot, const std::array<float, 3>& position,
@@ -125,6 +128,7 @@ class Renderer {
   std::vector<PassTiming> timings_;
   gles::ProgramBinaryCache* programCache_ = nullptr;
   std::array<float, 3> lensJitter_{0, 0, 0};  // dx, dy, focus distance
+  float zoom_ = 1;
 };
 
 // Replaces `current` with a renderer for `next` (the paper's "change the style without
