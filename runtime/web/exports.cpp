@@ -49,6 +49,12 @@ EMSCRIPTEN_KEEPALIVE const char* jcf_load_molecule(const char* text, int size,
 
 EMSCRIPTEN_KEEPALIVE void jcf_set_orbit(float yaw, float pitch) { app.setOrbit(yaw, pitch); }
 
+// Returns the zoom in effect (clamped).
+EMSCRIPTEN_KEEPALIVE float jcf_set_zoom(float zoom) {
+  app.setZoom(zoom);
+  return app.zoom();
+}
+
 EMSCRIPTEN_KEEPALIVE const char* jcf_movable_lights() {
   return guarded([&] { return app.movableLights(); });
 }

@@ -1,5 +1,8 @@
 #include "web_app.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "jcf/bundle/codec.h"
 #include "jcf/molecule/molecule.hpp"
 #include "jcf/render/camera.h"
@@ -45,6 +48,10 @@ void WebApp::setOrbit(float yaw, float pitch) {
   pitch_ = pitch;
 }
 
+void WebApp::setZoom(float zoom) {
+  if (!std::isnan(zoom)) zoom_ = std::clamp(zoom, kMinZoom, kMaxZoom);
+}
+
 std::string WebApp::movableLights() const {
   std::string out = "[";
   if (renderer_)
@@ -87,6 +94,8 @@ std::string WebApp::render(int width, int height) {
   }
   width_ = width;
   height_ = height;
+  // Set on every frame: a new bundle or size is a new renderer, at zoom 1.
+  renderer_->setZoom(zoom_);
   const render::FrameCamera camera = render::frameScene(
       renderer_->bundle().camera, *scene_, static_cast<float>(width) / static_cast<float>(height));
   if (std::string error = renderer_->render(scene::orbited(*scene_, camera.view, yaw_, pitch_));

@@ -1,8 +1,8 @@
 #pragma once
 // What the page drives: one WebGL 2 context, the current bundle's renderer and the current
 // molecule's scene, the same runtime code jcf-render runs (bundle reader, jcf_render, molecule
-// readers, jcf_scene); only the context and the orbit are the browser's. Every call returns ""
-// or an error sentence and leaves the previous state working on failure: never an abort.
+// readers, jcf_scene); only the context, the orbit and the zoom are the browser's. Every call
+// returns "" or an error sentence and leaves the previous state working on failure: never an abort.
 
 #include <array>
 #include <cstdint>
@@ -27,6 +27,11 @@ class WebApp {
   // A molecule file's text (already gunzipped); `fileName` gives the format and names errors.
   std::string loadMolecule(std::string_view text, const std::string& fileName);
   void setOrbit(float yaw, float pitch);
+  // The pinch zoom: the picture `zoom` times the bundle's framing (render::zoomed), clamped to
+  // [kMinZoom, kMaxZoom]; not a number leaves it as it is.
+  static constexpr float kMinZoom = 0.25f, kMaxZoom = 8.0f;
+  void setZoom(float zoom);
+  float zoom() const { return zoom_; }
   // The bundle's movable lights as JSON: [{"slot", "kind", "position", "color"}], position in
   // view space in bounding radii (a direction for directional lights).
   std::string movableLights() const;
@@ -48,6 +53,7 @@ class WebApp {
   std::optional<render::Scene> scene_;
   std::string warnings_;
   float yaw_ = 0, pitch_ = 0;
+  float zoom_ = 1;
   int width_ = 256, height_ = 256;
   std::vector<std::uint8_t> pixels_;
 };
