@@ -1,12 +1,14 @@
 // The page around the WebAssembly runtime (jcf_web.js): fetches a bundle and a molecule, hands
-// them to the module, draws its output image on #view, orbits on mouse drag. Everything the
-// picture depends on is C++ (web_app.cpp); this file is I/O and events only.
+// them to the module, draws its output image on #view, orbits on a drag (mouse or finger) and
+// zooms on a pinch. Everything the picture depends on is C++ (web_app.cpp); this file is I/O and
+// events only.
 //
 // Query parameters: bundle=URL, molecule=URL (the first shown), styles=URL,URL,... and
 // molecules=URL,URL,... (the select lists; the 4 committed bundles by default), size=WxH.
-// window.jcf is the API the tests drive: ready, load, render, readPixels, orbit, info, present,
-// lights, setLight, frameTime. Shift-drag moves the movable light chosen in #light (if the page
-// has one; else the first). A page without the #style select (serve.html) loads on its own.
+// window.jcf is the API the tests drive: ready, load, render, readPixels, orbit, zoom, view,
+// info, present, lights, setLight, selectLight, frameTime. Shift-drag, or a drag while the
+// #move-light button is pressed, moves the movable light chosen in #light (if the page has one;
+// else the first). A page without the #style select (serve.html) loads on its own.
 'use strict';
 
 (() => {
@@ -107,6 +109,7 @@
   // Draws one frame at width x height; {ok, error}.
   function render(width, height) {
     module._jcf_set_orbit(yaw, pitch);
+    setZoom(zoom);
     const error = call('jcf_render', ['number', 'number'], [width, height]);
     if (error) show(error, true);
     return { ok: !error, error };
@@ -168,6 +171,8 @@
     lights = JSON.parse(call('jcf_movable_lights', [], []));
     if (!lights.some((l) => l.slot === selectedLight))
       selectedLight = lights.length ? lights[0].slot : null;
+    if (moveLight) moveLight.disabled = !lights.length;
+    if (!lights.length) setLightMode(false);
     if (!lightSelect) return;
     lightSelect.replaceChildren(...lights.map((l) => {
       const option = document.createElement('option');
@@ -189,18 +194,66 @@
     return { ok: !error, error };
   }
 
-  // A drag across the view turns the molecule by about a half turn; a shift-drag moves the
-  // selected light across the view plane, 4 bounding radii per view width.
-  let drag = null;
-  view.addEventListener('mousedown', (e) => {
-    drag = { x: e.clientX, y: e.clientY, light: e.shiftKey && selectedLight !== null };
+  // The zoom: the picture this many times the bundle's framing; the module clamps it (0.25..8,
+  // web_app.h) and says what it took.
+  let zoom = 1;
+  function setZoom(factor) {
+    zoom = module ? module._jcf_set_zoom(factor) : factor;
+    return zoom;
+  }
+
+  // Pointer Events on #view: a mouse and fingers drive the same code. One pointer orbits: a drag
+  // across the view turns the molecule by about a half turn. With Shift held when it goes down,
+  // or while Move light is on, it moves the selected light across the view plane instead, 4
+  // bounding radii per view width. Two pointers pinch: the zoom follows the ratio of their
+  // distance to the distance when the second one went down. Sizes are the view's size on the
+  // page, which CSS may shrink below its pixels.
+  const moveLight = document.getElementById('move-light');
+  let lightMode = false;
+  function setLightMode(on) {
+    lightMode = on && lights.length > 0;
+    if (moveLight) moveLight.setAttribute('aria-pressed', String(lightMode));
+  }
+  if (moveLight) moveLight.addEventListener('click', () => setLightMode(!lightMode));
+
+  const pointers = new Map();  // pointerId -> {x, y}, client coordinates
+  let gesture = null;          // {light} with one pointer, {distance, zoom} with two
+  const spread = () => {
+    const [a, b] = pointers.values();
+    return Math.hypot(a.x - b.x, a.y - b.y);
+  };
+  // A pointer more or fewer starts the gesture again from where the pointers are: no jump.
+  function startGesture(shiftKey) {
+    if (pointers.size === 1)
+      gesture = { light: (shiftKey || lightMode) && selectedLight !== null };
+    else if (pointers.size >= 2) gesture = { distance: Math.max(spread(), 1), zoom };
+    else gesture = null;
+  }
+  // One redraw per animation frame, however many events came in it.
+  let redrawQueued = false;
+  function redraw() {
+    if (redrawQueued) return;
+    redrawQueued = true;
+    requestAnimationFrame(() => { redrawQueued = false; present(); });
+  }
+
+  view.addEventListener('pointerdown', (e) => {
+    if (!module) return;
+    view.setPointerCapture(e.pointerId);
+    pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+    startGesture(e.shiftKey);
+    e.preventDefault();
   });
-  window.addEventListener('mouseup', () => { drag = null; });
-  window.addEventListener('mousemove', (e) => {
-    if (!drag || !module) return;
-    const dx = (e.clientX - drag.x) / view.width;
-    const dy = (e.clientY - drag.y) / view.height;
-    if (drag.light) {
+  view.addEventListener('pointermove', (e) => {
+    const p = pointers.get(e.pointerId);
+    if (!p || !gesture) return;
+    const dx = (e.clientX - p.x) / view.clientWidth;
+    const dy = (e.clientY - p.y) / view.clientHeight;
+    p.x = e.clientX;
+    p.y = e.clientY;
+    if (gesture.distance) {
+      setZoom(gesture.zoom * spread() / gesture.distance);
+    } else if (gesture.light) {
       const light = lights.find((l) => l.slot === selectedLight);
       if (light) {
         const [x, y, z] = light.position;
@@ -210,9 +263,15 @@
       yaw += dx * Math.PI;
       pitch += dy * Math.PI;
     }
-    drag = { ...drag, x: e.clientX, y: e.clientY };
-    requestAnimationFrame(present);
+    redraw();
   });
+  const release = (e) => {
+    if (!pointers.delete(e.pointerId)) return;
+    startGesture(e.shiftKey);
+  };
+  view.addEventListener('pointerup', release);
+  view.addEventListener('pointercancel', release);
+  view.addEventListener('lostpointercapture', release);
 
   async function choose() {
     if ((await load(styleSelect.value, moleculeSelect.value)).ok) present();
@@ -237,6 +296,8 @@
     render,
     readPixels,
     orbit(newYaw, newPitch) { yaw = newYaw; pitch = newPitch; },
+    zoom: setZoom,
+    view: () => ({ yaw, pitch, zoom }),
     info: () => call('jcf_context_info', [], []),
     present,
     lights: () => lights.map((l) => ({ ...l })),
