@@ -1,6 +1,6 @@
 # jcf_web: the runtime as a WebAssembly module (jcf_web.js + jcf_web.wasm) and the page that
 # drives it (index.html, app.js), all in ${CMAKE_BINARY_DIR}/web. Platform code only: the WebGL 2
-# context, the mouse events and the entry points; everything drawn goes through jcf_render.
+# context, the pointer events and the entry points; everything drawn goes through jcf_render.
 add_executable(jcf_web exports.cpp web_app.cpp webgl_context.cpp)
 target_link_libraries(jcf_web PRIVATE jcf_scene jcf_render jcf_molecule jcf_bundle)
 jcf_project_warnings(jcf_web)
