@@ -129,6 +129,10 @@ Constants depthConstants(std::string_view object, bool orthographic) {
 Constants geometryConstants(const Config& config, std::string_view object, bool normals,
                             double hullSize) {
   Constants c = depthConstants(object, config.camera.orthographic);
+  // Every pixel the multisampled colour pass touches, edge pixels included, gets the object's
+  // depth: a pixel whose resolved colour is partly the object must not be taken for the
+  // background behind it (the DoF far layer would blur that colour into a halo).
+  if (msaaSamples(config) > 1) c["EDGE_COVERAGE"] = true;
   if (hullSize > 0) {
     c["PASS_MODE"] = static_cast<std::int32_t>(SurfacePassMode::HullGeometry);
     c["HULL_SIZE"] = f(hullSize);
