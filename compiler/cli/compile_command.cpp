@@ -73,8 +73,9 @@ std::string checkOutputs(const std::vector<CompileJob>& jobs, std::span<const st
 void printPlan(const CompileJob& job, const pipeline::CompileOutput& compiled, std::size_t bytes,
                std::ostream& out) {
   const bundle::Bundle& b = compiled.bundle;
-  out << job.config << " -> " << job.output << " (" << bytes << " bytes): " << b.passes.size()
-      << " passes, " << b.programs.size() << " programs, " << b.targets.size() << " targets\n";
+  // Not yet "-> OUT": whether it is written depends on the budget, printed after this.
+  out << job.config << ": a bundle of " << bytes << " bytes: " << b.passes.size() << " passes, "
+      << b.programs.size() << " programs, " << b.targets.size() << " targets\n";
   for (const auto& pass : b.passes) {
     out << "  pass " << pass.name << ": ";
     if (pass.kind == bundle::PassKind::Resolve)
@@ -137,6 +138,7 @@ int compileOne(const CompileJob& job, const Session& session, std::ostream& out,
     return 1;
   }
   if (!writeOutput(job.output, bytes, inputs, err)) return 1;
+  if (!session.options.quiet) out << job.config << ": wrote " << job.output << "\n";
   return 0;
 }
 
