@@ -6,7 +6,8 @@ target_compile_definitions(jcf_front_end_bench PRIVATE JCF_SOURCE_DIR="${PROJECT
 jcf_project_warnings(jcf_front_end_bench)
 
 # Run time against error of SSAO, DoF and the impostors (scripts/bench-quality,
-# docs/accuracy-post.md): writes bench/results/quality_*.json, quality_*.png, quality.md.
+# docs/accuracy.md "Post effects: the references and the harness"): writes
+# bench/results/quality_*.json, quality_*.png, quality.md.
 add_executable(quality_bench
   quality/quality_bench.cpp
   quality/config_variants.cpp

@@ -20,8 +20,8 @@ target_link_libraries(jcf_reference_jcf PUBLIC jcf_reference jcf_model jcf_shade
 target_include_directories(jcf_reference_jcf PRIVATE ${PROJECT_SOURCE_DIR}/compiler)
 jcf_project_warnings(jcf_reference_jcf)
 
-# Post-effect references (docs/accuracy-post.md): ray-traced ambient occlusion, the thin lens
-# the five-layer DoF implies and its accumulation-buffer render, error figures, GPU read-back,
+# Post-effect references (docs/accuracy.md "Post effects: the references and the harness"):
+# ray-traced ambient occlusion, the thin lens the five-layer DoF implies and its accumulation-buffer render, error figures, GPU read-back,
 # the band along the near layer's silhouettes.
 add_library(jcf_reference_post STATIC ambient_occlusion.cpp depth_of_field.cpp
                                       accumulation_buffer.cpp image_error.cpp post_readback.cpp
