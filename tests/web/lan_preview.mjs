@@ -8,7 +8,7 @@
 // and --record keeps it as a JSON line.
 //
 //   node lan_preview.mjs --jcfc BIN --root REPO --web DIR --out DIR --chromium BIN --address A
-import { execFileSync, spawn } from 'node:child_process';
+import { execFileSync } from 'node:child_process';
 import { randomBytes } from 'node:crypto';
 import { copyFileSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import http from 'node:http';
@@ -19,6 +19,7 @@ import { PNG } from 'pngjs';
 
 import { launchChromium } from './browser.mjs';
 import { check, failures, summary } from './checks.mjs';
+import { coveredShare, startServe } from './serve_harness.mjs';
 
 const { values: args } = parseArgs({
   options: {
@@ -27,7 +28,6 @@ const { values: args } = parseArgs({
   },
 });
 const TIMEOUT = 120000;  // generous: two shared cores, SwiftShader
-const W = 512, H = 512;
 
 const work = join(args.out, 'lan');
 rmSync(work, { recursive: true, force: true });
@@ -37,24 +37,13 @@ copyFileSync(join(args.root, 'configs/education.json'), config);
 const molecule = '/usr/share/avogadro2/molecules/aromatics/anthracene.cml';
 const record = join(work, 'record.jsonl');
 
-// Starts jcfc serve; resolves to {process, log(), url} once `pattern` is printed.
-function serve(extra, pattern) {
-  const child = spawn(args.jcfc, ['serve', config, '--molecule', molecule, '--port', '0',
-                                  '--web-root', args.web, '--cache-dir', join(work, 'cache'),
-                                  ...extra], { stdio: ['ignore', 'pipe', 'pipe'] });
-  let log = '';
-  child.stderr.on('data', (d) => { log += d; });
-  process.on('exit', () => { if (child.exitCode === null) child.kill('SIGTERM'); });
-  return new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error(`jcfc serve did not start:\n${log}`)),
-                             TIMEOUT);
-    child.stdout.on('data', (d) => {
-      log += d;
-      const m = pattern.exec(log);
-      if (m) { clearTimeout(timer); resolve({ child, log: () => log, url: m[0] }); }
-    });
-    child.on('exit', (code) => reject(new Error(`jcfc serve exited ${code}:\n${log}`)));
-  });
+// jcfc serve on this test's config and molecule, with `extra` options.
+async function serve(extra, pattern) {
+  const started = await startServe(args.jcfc, [config, '--molecule', molecule, '--port', '0',
+                                               '--web-root', args.web,
+                                               '--cache-dir', join(work, 'cache'), ...extra],
+                                   pattern, TIMEOUT);
+  return { ...started, url: started.match[0] };
 }
 
 // One request, its status and body; `host` overrides the Host header.
@@ -113,12 +102,15 @@ check(/^[0-9a-f]{32}$/.test(token), `the URL carries a 128-bit token: ${lan.url}
 const qr = decodeTerminalQr(lan.log());
 check(qr === lan.url, `the terminal's QR code decodes to the URL (${qr})`);
 
-// Without the token: 403 on every path and method, and nothing served in the reply.
+// Without the token: 403 on every path and method, and nothing served in the reply. The near
+// misses differ from the token by construction (one digit changed, one dropped, one added).
+const lastDigitChanged = token.slice(0, 31) + (token[31] === '0' ? '1' : '0');
+const upper = token.toUpperCase() === token ? `${token}G` : token.toUpperCase();
 const paths = ['/', '/serve.html', '/app.js', '/serve.js', '/jcf_web.js', '/jcf_web.wasm',
                '/session.json', '/events', '/bundle/0/edu.bundle',
                '/molecule/0/anthracene.cml.jcfmol', '/frame-time', '/nothing', '/%2e%2e/',
-               `/${token.slice(0, 31)}/`, `/${token}x/`, `/x${token}/`, `/${token.toUpperCase()}/`,
-               `/${token.slice(0, 31)}0/session.json`, `//${token}/`, `/a/${token}/session.json`];
+               `/${token.slice(0, 31)}/`, `/${token}x/`, `/x${token}/`, `/${upper}/`,
+               `/${lastDigitChanged}/session.json`, `//${token}/`, `/a/${token}/session.json`];
 let refused = 0;
 const leaks = [];
 for (const path of paths)
@@ -174,14 +166,9 @@ try {
   await page.goto(lan.url);
   await page.waitForFunction(() => window.jcfServe && window.jcfServe.drawnVersion[0] === 1,
                              null, { timeout: TIMEOUT });
-  const pixels = await page.evaluate(() => Array.from(window.jcf.readPixels()));
-  const background = pixels.slice(0, 3);
-  let covered = 0;
-  for (let i = 0; i < pixels.length; i += 4)
-    if (Math.max(...[0, 1, 2].map((c) => Math.abs(pixels[i + c] - background[c]))) > 24)
-      ++covered;
-  check(covered / (W * H) > 0.05, `the page draws anthracene.cml through the token: ` +
-        `${(100 * covered / (W * H)).toFixed(1)} % of pixels covered`);
+  const covered = coveredShare(await page.evaluate(() => Array.from(window.jcf.readPixels())));
+  check(covered > 0.05, `the page draws anthracene.cml through the token: ` +
+        `${(100 * covered).toFixed(1)} % of pixels covered`);
   const status = await page.locator('#status').textContent();
   check(/^24 atoms, 26 bonds/.test(status), `the page read what the server parsed: ${status}`);
 

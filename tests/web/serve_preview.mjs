@@ -7,7 +7,6 @@
 //
 //   node serve_preview.mjs --jcfc BIN --root REPO --web DIR --out DIR [--chromium BIN]
 //                          [--screenshot FILE]
-import { spawn } from 'node:child_process';
 import { copyFileSync, mkdirSync, readFileSync, renameSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { parseArgs } from 'node:util';
@@ -16,6 +15,7 @@ import { parseArgs } from 'node:util';
 import { launchChromium } from './browser.mjs';
 import { check, failures, summary } from './checks.mjs';
 import { compare } from './image_compare.mjs';
+import { coveredShare, startServe } from './serve_harness.mjs';
 
 const { values: args } = parseArgs({
   options: {
@@ -43,23 +43,12 @@ function save(text) {
   renameSync(`${config}.tmp`, config);
 }
 
-const server = spawn(args.jcfc, ['serve', config, '--molecule', molecule, '--port', '0',
-                                 '--web-root', args.web, '--cache-dir', join(work, 'cache')],
-                     { stdio: ['ignore', 'pipe', 'pipe'] });
-// However this script ends, jcfc serve ends with it.
-process.on('exit', () => { if (server.exitCode === null) server.kill('SIGTERM'); });
-let serverLog = '';
-server.stderr.on('data', (d) => { serverLog += d; });
-const url = await new Promise((resolve, reject) => {
-  const timer = setTimeout(() => reject(new Error(`jcfc serve did not start:\n${serverLog}`)),
-                           TIMEOUT);
-  server.stdout.on('data', (d) => {
-    serverLog += d;
-    const m = /http:\/\/127\.0\.0\.1:\d+\//.exec(serverLog);
-    if (m) { clearTimeout(timer); resolve(m[0]); }
-  });
-  server.on('exit', (code) => reject(new Error(`jcfc serve exited ${code}:\n${serverLog}`)));
-});
+const serve = await startServe(args.jcfc, [config, '--molecule', molecule, '--port', '0',
+                                           '--web-root', args.web,
+                                           '--cache-dir', join(work, 'cache')],
+                               /http:\/\/127\.0\.0\.1:\d+\//, TIMEOUT);
+const server = serve.child;
+const url = serve.match[0];
 
 const browser = await launchChromium(args.chromium);
 const logs = [];
@@ -75,12 +64,8 @@ try {
 
   await drawn(1);
   const first = await pixels();
-  const background = first.slice(0, 3);
-  let covered = 0;
-  for (let i = 0; i < first.length; i += 4)
-    if (Math.max(...[0, 1, 2].map((c) => Math.abs(first[i + c] - background[c]))) > 24) ++covered;
-  check(covered / (W * H) > 0.05,
-        `the molecule is drawn: ${(100 * covered / (W * H)).toFixed(1)} % of pixels`);
+  const covered = coveredShare(first);
+  check(covered > 0.05, `the molecule is drawn: ${(100 * covered).toFixed(1)} % of pixels`);
   const firstBudget = await budgetText();
   check(/dof\.compose/.test(firstBudget) && /PASS/.test(firstBudget),
         'the budget table lists the bundle\'s passes and verdict');
@@ -177,5 +162,5 @@ const exitCode = await new Promise((resolve) => {
 });
 check(exitCode === 0, `jcfc serve stops on SIGTERM with status 0 (${exitCode})`);
 console.log(summary());
-if (failures.length) console.log(serverLog);
+if (failures.length) console.log(serve.log());
 process.exit(failures.length ? 1 : 0);

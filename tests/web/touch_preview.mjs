@@ -8,7 +8,6 @@
 //
 //   node touch_preview.mjs --jcfc BIN --root REPO --web DIR --out DIR [--chromium BIN]
 //                          [--screenshot FILE]
-import { spawn } from 'node:child_process';
 import { copyFileSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { parseArgs } from 'node:util';
@@ -16,6 +15,7 @@ import { parseArgs } from 'node:util';
 import { launchChromium } from './browser.mjs';
 import { check, failures, summary } from './checks.mjs';
 import { compare } from './image_compare.mjs';
+import { coveredShare, startServe } from './serve_harness.mjs';
 
 const { values: args } = parseArgs({
   options: {
@@ -39,32 +39,13 @@ writeFileSync(config, readFileSync(join(args.root, 'configs/future.json'), 'utf8
 const molecule = join(work, 'mg-hcp-cluster.xyz');
 copyFileSync(join(args.root, 'data/molecules/mg-hcp-cluster.xyz'), molecule);
 
-const server = spawn(args.jcfc, ['serve', config, '--molecule', molecule, '--port', '0',
-                                 '--web-root', args.web, '--cache-dir', join(work, 'cache')],
-                     { stdio: ['ignore', 'pipe', 'pipe'] });
-// However this script ends, jcfc serve ends with it.
-process.on('exit', () => { if (server.exitCode === null) server.kill('SIGTERM'); });
-let serverLog = '';
-server.stderr.on('data', (d) => { serverLog += d; });
-const url = await new Promise((resolve, reject) => {
-  const timer = setTimeout(() => reject(new Error(`jcfc serve did not start:\n${serverLog}`)),
-                           TIMEOUT);
-  server.stdout.on('data', (d) => {
-    serverLog += d;
-    const m = /http:\/\/127\.0\.0\.1:\d+\//.exec(serverLog);
-    if (m) { clearTimeout(timer); resolve(m[0]); }
-  });
-  server.on('exit', (code) => reject(new Error(`jcfc serve exited ${code}:\n${serverLog}`)));
-});
+const serve = await startServe(args.jcfc, [config, '--molecule', molecule, '--port', '0',
+                                           '--web-root', args.web,
+                                           '--cache-dir', join(work, 'cache')],
+                               /http:\/\/127\.0\.0\.1:\d+\//, TIMEOUT);
+const server = serve.child;
+const url = serve.match[0];
 
-// Share of the picture's pixels away from the background (the top left pixel) by more than
-// 24/255 in some channel, as serve_preview.mjs measures the molecule.
-function coveredShare(rgba) {
-  let covered = 0;
-  for (let i = 0; i < rgba.length; i += 4)
-    if (Math.max(...[0, 1, 2].map((c) => Math.abs(rgba[i + c] - rgba[c]))) > 24) ++covered;
-  return covered / (rgba.length / 4);
-}
 const percent = (share) => `${(100 * share).toFixed(1)} %`;
 
 // A page of the preview, drawn and with its budget shown; it records the view of every frame
@@ -216,5 +197,5 @@ const exitCode = await new Promise((resolve) => {
 });
 check(exitCode === 0, `jcfc serve stops on SIGTERM with status 0 (${exitCode})`);
 console.log(`${summary()} in ${((Date.now() - started) / 1000).toFixed(1)} s`);
-if (failures.length) console.log(serverLog);
+if (failures.length) console.log(serve.log());
 process.exit(failures.length ? 1 : 0);
