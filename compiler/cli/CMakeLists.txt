@@ -1,20 +1,8 @@
 add_library(jcf_cli STATIC cli_args.cpp check_command.cpp compile_command.cpp compile_jobs.cpp
-                           compile_setup.cpp compile_step.cpp inspect_command.cpp bundle_json.cpp
-                           serve_command.cpp preview_http.cpp guarded_http_server.cpp request_head.cpp preview_state.cpp served_files.cpp
-                           file_watcher.cpp backend_setup.cpp access_token.cpp lan_address.cpp
-                           terminal_qr.cpp device_frame_time.cpp)
+                           inspect_command.cpp bundle_json.cpp backend_setup.cpp)
 target_include_directories(jcf_cli PUBLIC ${PROJECT_SOURCE_DIR}/compiler)
-# Debian's cpp-httplib 0.11 is a shared library (its pkg-config file carries its defines).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-# Debian's libqrencode: the QR code of the --lan URL.
-pkg_check_modules(QRENCODE REQUIRED IMPORTED_TARGET libqrencode)
-target_link_libraries(jcf_cli PUBLIC jcf_model jcf_pipeline jcf_bundle jcf_report jcf_backend jcf_fileio
-                               jcf_variant_cache)
-target_link_libraries(jcf_cli PRIVATE PkgConfig::CPP_HTTPLIB PkgConfig::QRENCODE jcf_molecule)
-target_compile_definitions(jcf_cli PRIVATE JCF_PROFILE_DIR="${PROJECT_SOURCE_DIR}/configs/budgets"
-                                          JCF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                          JCF_VERSION="${PROJECT_VERSION}")
+target_link_libraries(jcf_cli PUBLIC jcf_session jcf_serve jcf_model jcf_pipeline jcf_bundle
+                                     jcf_report jcf_backend jcf_fileio jcf_variant_cache)
 jcf_project_warnings(jcf_cli)
 
 add_executable(jcfc main.cpp)

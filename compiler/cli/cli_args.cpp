@@ -2,9 +2,11 @@
 
 #include <string>
 
-#include "cli/lan_address.h"
+#include "serve/lan_address.h"
 
 namespace jcf::cli {
+
+using serve::isIpv4Address;
 
 std::optional<ReportFormat> reportFormatOf(const std::string& path) {
   auto endsWith = [&](std::string_view suffix) {
@@ -283,7 +285,7 @@ ArgsResult parseArgs(const std::vector<std::string>& argv) {
       }
   } else if (command == "serve") {
     args.command = Command::Serve;
-    ServeOptions& serve = args.serve;
+    serve::ServeOptions& serve = args.serve;
     for (std::size_t i = 1; i < argv.size(); ++i) {
       const std::string& a = argv[i];
       const bool takesValue = a == "--molecule" || a == "--port" || a == "--profile" ||

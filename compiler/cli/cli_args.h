@@ -7,7 +7,7 @@
 
 #include "cli/compile_command.h"
 #include "cli/inspect_command.h"
-#include "cli/serve_command.h"
+#include "serve/serve_command.h"
 
 namespace jcf::cli {
 
@@ -25,7 +25,7 @@ struct Args {
   CheckOptions check;
   CompileOptions compile;
   InspectOptions inspect;
-  ServeOptions serve;
+  serve::ServeOptions serve;
 };
 
 struct ArgsResult {

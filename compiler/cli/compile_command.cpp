@@ -8,12 +8,12 @@
 
 #include "cli/backend_setup.h"
 #include "cli/compile_jobs.h"
-#include "cli/compile_setup.h"
-#include "cli/compile_step.h"
 #include "jcf/budget/profile.h"
 #include "jcf/fileio/atomic_write.h"
 #include "pipeline/compile_config.h"
 #include "report/budget_report.h"
+#include "session/compile_setup.h"
+#include "session/compile_step.h"
 
 namespace jcf::cli {
 namespace {
@@ -94,20 +94,19 @@ void printOrigins(const pipeline::CompileOutput& compiled, std::ostream& out) {
     out << "  program " << name << ": " << (fromCache ? "from the cache" : "compiled") << "\n";
 }
 
-struct Session {
+struct CompileRun {
   const CompileOptions& options;
   const std::string& profileFile;
-  const CompileContext& context;
+  const session::CompileContext& context;
 };
 
 // One config: load -> compile -> budget (compile_step.cpp), then write. Returns 0 when its
 // bundle is written.
-int compileOne(const CompileJob& job, const Session& session, std::ostream& out,
-               std::ostream& err) {
-  CompileStep step = compileFile(job.config, session.context);
+int compileOne(const CompileJob& job, const CompileRun& run, std::ostream& out, std::ostream& err) {
+  session::CompileStep step = session::compileFile(job.config, run.context);
   err << formatText(step.diagnostics);
   if (!step.config) return 1;
-  if (session.options.warningsAsErrors && step.diagnostics.count(Severity::Warning) > 0) {
+  if (run.options.warningsAsErrors && step.diagnostics.count(Severity::Warning) > 0) {
     err << job.config << ": error: " << step.diagnostics.count(Severity::Warning)
         << " warning(s) with --warnings-as-errors: " << job.output << " not written\n";
     return 1;
@@ -118,11 +117,11 @@ int compileOne(const CompileJob& job, const Session& session, std::ostream& out,
         << "with this JCF); " << job.output << " not written\n";
     return 1;
   }
-  const std::vector<std::string> inputs{job.config, session.profileFile};
+  const std::vector<std::string> inputs{job.config, run.profileFile};
   const report::BudgetReport& budgetReport = *step.report;
   const std::vector<std::uint8_t>& bytes = step.bundleBytes;
-  if (!session.options.quiet) printPlan(job, *step.compiled, bytes.size(), out);
-  if (session.options.verbose) printOrigins(*step.compiled, out);
+  if (!run.options.quiet) printPlan(job, *step.compiled, bytes.size(), out);
+  if (run.options.verbose) printOrigins(*step.compiled, out);
   out << report::renderText(budgetReport);
   for (const auto& failure : report::backendFailures(budgetReport))
     err << job.config << ": warning: --backend " << budgetReport.backend.backend << ": "
@@ -138,7 +137,7 @@ int compileOne(const CompileJob& job, const Session& session, std::ostream& out,
     return 1;
   }
   if (!writeOutput(job.output, bytes, inputs, err)) return 1;
-  if (!session.options.quiet) out << job.config << ": wrote " << job.output << "\n";
+  if (!run.options.quiet) out << job.config << ": wrote " << job.output << "\n";
   return 0;
 }
 
@@ -150,7 +149,7 @@ int runCompile(const CompileOptions& options, std::ostream& out, std::ostream& e
     err << "jcfc: " << planned.error << "\n";
     return 2;
   }
-  const std::string profileFile = profilePath(options.profile);
+  const std::string profileFile = session::profilePath(options.profile);
   std::vector<std::string> inputs{profileFile};
   for (const auto& job : planned.jobs) inputs.push_back(job.config);
   if (options.configs.size() > 1) {
@@ -172,22 +171,22 @@ int runCompile(const CompileOptions& options, std::ostream& out, std::ostream& e
     err << "jcfc: --profile " << options.profile << ": " << profile.error() << "\n";
     return 2;
   }
-  std::unique_ptr<cache::VariantCache> cache = openCache(
+  std::unique_ptr<cache::VariantCache> cache = session::openCache(
       {options.cacheDir, options.noCache, options.cacheMaxMegabytes, options.verbose}, out);
   // One builder for every config: its memo and the disk cache serve them all.
   variants::ProgramBuilder builder(cache.get());
   report::CostMemo costs;
   // One backend for every config: a program they share goes through Mesa once.
   const BackendSession backend = setUpBackend(options, profile.profile(), err);
-  const CompileContext context{profile.profile(), builder, costs, threadCount(options.jobs),
-                               &backend.choice};
-  const Session session{options, profileFile, context};
+  const session::CompileContext context{profile.profile(), builder, costs,
+                                        session::threadCount(options.jobs), &backend.choice};
+  const CompileRun run{options, profileFile, context};
   int status = 0;
   for (const CompileJob& job : planned.jobs)
-    status = std::max(status, compileOne(job, session, out, err));
+    status = std::max(status, compileOne(job, run, out, err));
   if (cache) {
     cache->evictIfOverLimit();
-    reportCache(*cache, options.verbose, out, err);
+    session::reportCache(*cache, options.verbose, out, err);
   }
   return status;
 }

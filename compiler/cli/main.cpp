@@ -37,7 +37,7 @@ int run(int argc, char** argv) {
     case jcf::cli::Command::Inspect:
       return jcf::cli::runInspect(parsed.args->inspect, std::cout, std::cerr);
     case jcf::cli::Command::Serve:
-      return jcf::cli::runServe(parsed.args->serve, std::cout, std::cerr);
+      return jcf::serve::runServe(parsed.args->serve, std::cout, std::cerr);
   }
   return 2;
 }

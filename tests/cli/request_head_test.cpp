@@ -1,12 +1,12 @@
-// The request head's limits, checked as bytes arrive (compiler/cli/request_head.h): what jcfc
+// The request head's limits, checked as bytes arrive (compiler/serve/request_head.h): what jcfc
 // serve refuses before cpp-httplib stores anything, and that a trickled head reads the same.
-#include "cli/request_head.h"
+#include "serve/request_head.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-namespace jcf::cli {
+namespace jcf::serve {
 namespace {
 
 using State = HeadVerdict::State;
@@ -93,4 +93,4 @@ TEST(RequestHead, OneHostHeaderOnly) {
 }
 
 }  // namespace
-}  // namespace jcf::cli
+}  // namespace jcf::serve

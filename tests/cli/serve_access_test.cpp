@@ -5,13 +5,13 @@
 #include <set>
 #include <string>
 
-#include "cli/access_token.h"
-#include "cli/device_frame_time.h"
-#include "cli/lan_address.h"
+#include "serve/access_token.h"
+#include "serve/device_frame_time.h"
+#include "serve/lan_address.h"
 
 namespace {
 
-using namespace jcf::cli;
+using namespace jcf::serve;
 
 TEST(AccessToken, Is128RandomBitsInHexNewEachTime) {
   std::set<std::string> seen;

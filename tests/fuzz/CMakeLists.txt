@@ -18,7 +18,7 @@ else()
 endif()
 
 # jcfc serve's request head scanner: any bytes, split anywhere (request_head_fuzz.cpp).
-add_executable(request_head_fuzz request_head_fuzz.cpp ${PROJECT_SOURCE_DIR}/compiler/cli/request_head.cpp)
+add_executable(request_head_fuzz request_head_fuzz.cpp ${PROJECT_SOURCE_DIR}/compiler/serve/request_head.cpp)
 target_include_directories(request_head_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/compiler)
 jcf_project_warnings(request_head_fuzz)
 if(JCF_FUZZ)

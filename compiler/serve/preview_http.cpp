@@ -1,16 +1,16 @@
-#include "cli/preview_http.h"
+#include "serve/preview_http.h"
 
 #include <httplib.h>
 
 #include <atomic>
 #include <chrono>
 
-#include "cli/access_token.h"
-#include "cli/guarded_http_server.h"
 #include "jcf/fileio/read_file.h"
 #include "jcf/molecule/compact.hpp"
+#include "serve/access_token.h"
+#include "serve/guarded_http_server.h"
 
-namespace jcf::cli {
+namespace jcf::serve {
 
 struct PreviewServer::Impl {
   Impl(const ServedFiles& f, PreviewState& s, std::string json, Access a, FrameTimeHandler h)
@@ -191,4 +191,4 @@ void PreviewServer::stop() {
   impl_->server.stop();
 }
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

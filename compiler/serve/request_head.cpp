@@ -1,8 +1,8 @@
-#include "cli/request_head.h"
+#include "serve/request_head.h"
 
 #include <cctype>
 
-namespace jcf::cli {
+namespace jcf::serve {
 namespace {
 
 bool isHostHeader(std::string_view line) {
@@ -64,4 +64,4 @@ HeadVerdict RequestHeadScanner::feed(std::string_view bytes) {
   return verdict_;
 }
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

@@ -1,4 +1,4 @@
-#include "cli/guarded_http_server.h"
+#include "serve/guarded_http_server.h"
 
 #include <netdb.h>
 #include <poll.h>
@@ -11,7 +11,7 @@
 #include <cstring>
 #include <utility>
 
-namespace jcf::cli {
+namespace jcf::serve {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -216,4 +216,4 @@ bool GuardedHttpServer::process_and_close_socket(socket_t sock) {
   return served;
 }
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

@@ -7,10 +7,10 @@
 #include <memory>
 #include <string>
 
-#include "cli/preview_state.h"
-#include "cli/served_files.h"
+#include "serve/preview_state.h"
+#include "serve/served_files.h"
 
-namespace jcf::cli {
+namespace jcf::serve {
 
 // Limits of one request (docs/compiler.md "Live preview: jcfc serve"); the connection's own
 // (deadlines, connections per client) are guarded_http_server.h's.
@@ -48,4 +48,4 @@ class PreviewServer {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

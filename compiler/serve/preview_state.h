@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "cli/compile_step.h"
-#include "cli/device_frame_time.h"
+#include "serve/device_frame_time.h"
+#include "session/compile_step.h"
 
-namespace jcf::cli {
+namespace jcf::serve {
 
 class PreviewState {
  public:
@@ -25,7 +25,7 @@ class PreviewState {
   PreviewState(std::vector<std::string> configs, const budget::Profile& profile);
 
   // A compile of config `index` finished after `milliseconds`.
-  void publish(std::size_t index, const CompileStep& step, double milliseconds);
+  void publish(std::size_t index, const session::CompileStep& step, double milliseconds);
   // The last built bundle at that URL path, or null.
   std::shared_ptr<const std::vector<std::uint8_t>> bundle(const std::string& urlPath) const;
   // The budget's estimate for config `index`, if `bundleVersion` is its latest built bundle.
@@ -55,4 +55,4 @@ class PreviewState {
   bool stopped_ = false;
 };
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-namespace jcf::cli {
+namespace jcf::serve {
 
 struct HeadLimits {
   std::size_t requestLine = 8192;   // method, target and version: 414 beyond (cpp-httplib's own)
@@ -45,4 +45,4 @@ class RequestHeadScanner {
   HeadVerdict verdict_;
 };
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

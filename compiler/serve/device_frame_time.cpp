@@ -1,10 +1,10 @@
-#include "cli/device_frame_time.h"
+#include "serve/device_frame_time.h"
 
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-namespace jcf::cli {
+namespace jcf::serve {
 namespace {
 
 using json = nlohmann::json;
@@ -104,4 +104,4 @@ std::string recordLine(const DeviceFrameTime& device, const BudgetEstimate& budg
   return j.dump();
 }
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

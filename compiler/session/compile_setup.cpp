@@ -1,4 +1,4 @@
-#include "cli/compile_setup.h"
+#include "session/compile_setup.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -20,11 +20,7 @@
 #define JCF_PROFILE_DIR "configs/budgets"
 #endif
 
-#ifndef JCF_SOURCE_DIR
-#define JCF_SOURCE_DIR "."
-#endif
-
-namespace jcf::cli {
+namespace jcf::session {
 namespace {
 
 // The uber-shaders are compiled into jcfc, so the executable's identity covers them already;
@@ -62,12 +58,6 @@ std::string profilePath(const std::string& profile) {
   return std::string(JCF_PROFILE_DIR) + "/" + profile + ".json";
 }
 
-std::string webRootPath() {
-  std::error_code error;
-  if (std::filesystem::is_directory("build-web/web", error)) return "build-web/web";
-  return std::string(JCF_SOURCE_DIR) + "/build-web/web";
-}
-
 std::unique_ptr<cache::VariantCache> openCache(const CacheSettings& settings, std::ostream& out) {
   if (settings.disabled) return nullptr;
   std::optional<std::filesystem::path> dir;
@@ -101,4 +91,4 @@ int threadCount(int requested) {
                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-}  // namespace jcf::cli
+}  // namespace jcf::session

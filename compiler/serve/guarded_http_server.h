@@ -13,9 +13,9 @@
 #include <mutex>
 #include <string>
 
-#include "cli/request_head.h"
+#include "serve/request_head.h"
 
-namespace jcf::cli {
+namespace jcf::serve {
 
 struct ConnectionLimits {
   HeadLimits head;
@@ -43,4 +43,4 @@ class GuardedHttpServer : public httplib::Server {
   std::map<std::string, int> open_;  // connections per peer address
 };
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

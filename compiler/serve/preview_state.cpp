@@ -1,4 +1,4 @@
-#include "cli/preview_state.h"
+#include "serve/preview_state.h"
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -8,7 +8,7 @@
 #include "jcf/diagnostics_json.h"
 #include "jcf/spirv/types.hpp"
 
-namespace jcf::cli {
+namespace jcf::serve {
 namespace {
 
 using ojson = nlohmann::ordered_json;
@@ -55,7 +55,8 @@ PreviewState::PreviewState(std::vector<std::string> configs, const budget::Profi
   }
 }
 
-void PreviewState::publish(std::size_t index, const CompileStep& step, double milliseconds) {
+void PreviewState::publish(std::size_t index, const session::CompileStep& step,
+                           double milliseconds) {
   ojson diagnostics = ojson::array();
   for (const Diagnostic& d : step.diagnostics.items()) {
     ojson item = toJson(d);
@@ -140,4 +141,4 @@ bool PreviewState::stopped() const {
   return stopped_;
 }
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <variant>
 
-namespace jcf::cli {
+namespace jcf::serve {
 
 struct DeviceFrameTime {
   std::size_t config = 0;           // the config's index on the command line
@@ -43,4 +43,4 @@ std::string comparisonLine(const DeviceFrameTime& device, const BudgetEstimate& 
 std::string recordLine(const DeviceFrameTime& device, const BudgetEstimate& budget,
                        const std::string& utcTime);
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

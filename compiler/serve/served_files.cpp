@@ -1,8 +1,12 @@
-#include "cli/served_files.h"
+#include "serve/served_files.h"
 
 #include <algorithm>
 
-namespace jcf::cli {
+#ifndef JCF_SOURCE_DIR
+#define JCF_SOURCE_DIR "."
+#endif
+
+namespace jcf::serve {
 namespace {
 
 std::string contentTypeOf(const std::string& name) {
@@ -34,6 +38,12 @@ bool isInside(const std::filesystem::path& file, const std::filesystem::path& ro
 }
 
 }  // namespace
+
+std::string webRootPath() {
+  std::error_code error;
+  if (std::filesystem::is_directory("build-web/web", error)) return "build-web/web";
+  return std::string(JCF_SOURCE_DIR) + "/build-web/web";
+}
 
 const std::vector<std::string>& ServedFiles::assetNames() {
   static const std::vector<std::string> names{"serve.html", "app.js", "serve.js", "jcf_web.js",
@@ -94,4 +104,4 @@ Resolved ServedFiles::resolve(const std::string& urlPath) const {
   return {ServedFile{canonical, contentTypeOf(name), molecules_.count(urlPath) > 0}, 200, ""};
 }
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

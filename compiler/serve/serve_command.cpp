@@ -1,4 +1,4 @@
-#include "cli/serve_command.h"
+#include "serve/serve_command.h"
 
 #include <unistd.h>
 
@@ -12,18 +12,18 @@
 #include <ostream>
 #include <thread>
 
-#include "cli/access_token.h"
-#include "cli/compile_step.h"
-#include "cli/device_frame_time.h"
-#include "cli/file_watcher.h"
-#include "cli/lan_address.h"
-#include "cli/preview_http.h"
-#include "cli/preview_state.h"
-#include "cli/served_files.h"
-#include "cli/terminal_qr.h"
 #include "jcf/budget/profile.h"
+#include "serve/access_token.h"
+#include "serve/device_frame_time.h"
+#include "serve/file_watcher.h"
+#include "serve/lan_address.h"
+#include "serve/preview_http.h"
+#include "serve/preview_state.h"
+#include "serve/served_files.h"
+#include "serve/terminal_qr.h"
+#include "session/compile_step.h"
 
-namespace jcf::cli {
+namespace jcf::serve {
 namespace {
 
 volatile std::sig_atomic_t stopRequested = 0;
@@ -41,18 +41,18 @@ void installStopHandlers() {
   std::signal(SIGPIPE, SIG_IGN);
 }
 
-struct Session {
+struct ServeSession {
   const ServeOptions& options;
-  const CompileContext& context;
+  const session::CompileContext& context;
   cache::VariantCache* cache;
   PreviewState& state;
   std::size_t warningsShown = 0;
 };
 
-void compileAndPublish(Session& s, std::size_t index, std::ostream& out, std::ostream& err) {
+void compileAndPublish(ServeSession& s, std::size_t index, std::ostream& out, std::ostream& err) {
   const std::string& file = s.options.configs[index];
   const auto start = std::chrono::steady_clock::now();
-  CompileStep step = compileFile(file, s.context);
+  session::CompileStep step = session::compileFile(file, s.context);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   s.state.publish(index, step, ms);
@@ -182,7 +182,7 @@ int runServe(const ServeOptions& options, std::ostream& out, std::ostream& err) 
       err << "jcfc serve: " << e << "\n";
       return 2;
     }
-  budget::ProfileResult profile = budget::loadProfile(profilePath(options.profile));
+  budget::ProfileResult profile = budget::loadProfile(session::profilePath(options.profile));
   if (!profile.ok()) {
     err << "jcfc serve: --profile " << options.profile << ": " << profile.error() << "\n";
     return 2;
@@ -192,13 +192,14 @@ int runServe(const ServeOptions& options, std::ostream& out, std::ostream& err) 
     err << "jcfc serve: " << e << "\n";
     return 1;
   }
-  std::unique_ptr<cache::VariantCache> cache = openCache(options.cache, out);
+  std::unique_ptr<cache::VariantCache> cache = session::openCache(options.cache, out);
   // One builder for the whole session: an edit recompiles only the programs it changed.
   variants::ProgramBuilder builder(cache.get());
   report::CostMemo costs;
-  const CompileContext context{profile.profile(), builder, costs, threadCount(options.jobs)};
+  const session::CompileContext context{profile.profile(), builder, costs,
+                                        session::threadCount(options.jobs)};
   PreviewState state(options.configs, profile.profile());
-  Session session{options, context, cache.get(), state};
+  ServeSession live{options, context, cache.get(), state};
 
   Access access;
   std::string error;
@@ -214,7 +215,7 @@ int runServe(const ServeOptions& options, std::ostream& out, std::ostream& err) 
     err << "jcfc serve: " << error << "\n";
     return 1;
   }
-  for (std::size_t i = 0; i < options.configs.size(); ++i) compileAndPublish(session, i, out, err);
+  for (std::size_t i = 0; i < options.configs.size(); ++i) compileAndPublish(live, i, out, err);
   installStopHandlers();
   std::atomic<bool> listening{true};
   std::thread http([&server, &listening] {
@@ -226,7 +227,7 @@ int runServe(const ServeOptions& options, std::ostream& out, std::ostream& err) 
     const std::set<std::string> changed =
         watcher.wait(std::chrono::milliseconds(200), std::chrono::milliseconds(30));
     for (std::size_t i = 0; i < options.configs.size(); ++i)
-      if (changed.count(options.configs[i])) compileAndPublish(session, i, out, err);
+      if (changed.count(options.configs[i])) compileAndPublish(live, i, out, err);
   }
   // stop() before the listen loop has started would be missed: repeat until it has ended.
   while (listening) {
@@ -238,4 +239,4 @@ int runServe(const ServeOptions& options, std::ostream& out, std::ostream& err) 
   return 0;
 }
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

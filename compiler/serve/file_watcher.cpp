@@ -1,4 +1,4 @@
-#include "cli/file_watcher.h"
+#include "serve/file_watcher.h"
 
 #include <poll.h>
 #include <sys/inotify.h>
@@ -9,7 +9,7 @@
 #include <cstring>
 #include <filesystem>
 
-namespace jcf::cli {
+namespace jcf::serve {
 
 FileWatcher::~FileWatcher() {
   if (fd_ >= 0) ::close(fd_);
@@ -64,4 +64,4 @@ std::set<std::string> FileWatcher::wait(std::chrono::milliseconds timeout,
   return changed;
 }
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace jcf::cli {
+namespace jcf::serve {
 
 // The dotted address, or "" with `error` saying why and what to give instead.
 std::string lanAddress(std::string& error);
@@ -13,4 +13,4 @@ std::string lanAddress(std::string& error);
 // Whether `text` is a dotted IPv4 address (inet_pton).
 bool isIpv4Address(const std::string& text);
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

@@ -5,10 +5,10 @@
 
 #include <string>
 
-namespace jcf::cli {
+namespace jcf::serve {
 
 // The lines of the code (each ends with '\n'); "" when the text does not fit a QR code. With
 // `colours`, each line is wrapped in ANSI black-on-white, so it scans on a dark terminal too.
 std::string terminalQr(const std::string& text, bool colours);
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

@@ -1,4 +1,4 @@
-#include "cli/access_token.h"
+#include "serve/access_token.h"
 
 #include <sys/random.h>
 
@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <cstring>
 
-namespace jcf::cli {
+namespace jcf::serve {
 
 std::string newAccessToken(std::string& error) {
   unsigned char bytes[kAccessTokenBytes];
@@ -45,4 +45,4 @@ bool pathCarriesToken(std::string_view path, std::string_view token) {
   return constantTimeEquals(segment, token);
 }
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

@@ -1,10 +1,10 @@
-#include "cli/terminal_qr.h"
+#include "serve/terminal_qr.h"
 
 #include <qrencode.h>
 
 #include <memory>
 
-namespace jcf::cli {
+namespace jcf::serve {
 namespace {
 
 constexpr int kQuietZone = 4;
@@ -35,4 +35,4 @@ std::string terminalQr(const std::string& text, bool colours) {
   return out;
 }
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

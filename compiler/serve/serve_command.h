@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/compile_setup.h"
+#include "session/compile_setup.h"
 
-namespace jcf::cli {
+namespace jcf::serve {
 
 struct ServeOptions {
   std::vector<std::string> configs;
@@ -23,10 +23,10 @@ struct ServeOptions {
   std::string bindAddress;
   std::string recordFile;  // --record: each device measurement appended as a JSON line
   int jobs = 0;
-  CacheSettings cache;
+  session::CacheSettings cache;
 };
 
 // Runs until SIGINT or SIGTERM; 0 then, 1 when it cannot start, 2 on usage errors.
 int runServe(const ServeOptions& options, std::ostream& out, std::ostream& err);
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

@@ -15,7 +15,7 @@
 #include "report/mesa_figures.h"
 #include "variants/program_builder.h"
 
-namespace jcf::cli {
+namespace jcf::session {
 
 // What every compile of a session shares: the profile, one builder (its memo and the disk
 // variant cache, so a second compile of an edited JCF rebuilds only what changed), the budget's
@@ -42,4 +42,4 @@ struct CompileStep {
 // `path` is read (at most kMaxDocumentBytes); diagnostics name it as given.
 CompileStep compileFile(const std::string& path, const CompileContext& context);
 
-}  // namespace jcf::cli
+}  // namespace jcf::session

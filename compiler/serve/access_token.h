@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace jcf::cli {
+namespace jcf::serve {
 
 inline constexpr std::size_t kAccessTokenBytes = 16;
 
@@ -20,4 +20,4 @@ bool constantTimeEquals(std::string_view a, std::string_view b);
 // Whether `path` is "/TOKEN" or starts with "/TOKEN/"; constant time in the token's length.
 bool pathCarriesToken(std::string_view path, std::string_view token);
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

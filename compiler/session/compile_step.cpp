@@ -1,4 +1,4 @@
-#include "cli/compile_step.h"
+#include "session/compile_step.h"
 
 #include <filesystem>
 
@@ -8,7 +8,7 @@
 #include "jcf/validate.h"
 #include "report/msaa_choice.h"
 
-namespace jcf::cli {
+namespace jcf::session {
 
 CompileStep compileFile(const std::string& path, const CompileContext& context) {
   CompileStep step;
@@ -37,4 +37,4 @@ CompileStep compileFile(const std::string& path, const CompileContext& context) 
   return step;
 }
 
-}  // namespace jcf::cli
+}  // namespace jcf::session

@@ -1,6 +1,6 @@
 #pragma once
 // What a jcfc session sets up before its first compile, shared by `compile` and `serve`: where a
-// budget profile (or the web page) is found, the disk variant cache, the thread count.
+// budget profile is found, the disk variant cache, the thread count.
 
 #include <cstdint>
 #include <iosfwd>
@@ -9,15 +9,11 @@
 
 #include "cache/variant_cache.h"
 
-namespace jcf::cli {
+namespace jcf::session {
 
 // NAME -> configs/budgets/NAME.json (next to the working directory, else beside an installed
 // jcfc, else the source tree); anything with a slash or ending in .json is a path.
 std::string profilePath(const std::string& profile);
-
-// The web build's page and module (scripts/build-web): build-web/web in the working directory,
-// else in the source tree jcfc was built from.
-std::string webRootPath();
 
 struct CacheSettings {
   std::string directory;  // "" = the default (XDG cache directory)
@@ -36,4 +32,4 @@ void reportCache(const cache::VariantCache& cache, bool verbose, std::ostream& o
 // -j N, or one thread per hardware thread for 0.
 int threadCount(int requested);
 
-}  // namespace jcf::cli
+}  // namespace jcf::session

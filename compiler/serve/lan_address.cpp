@@ -1,4 +1,4 @@
-#include "cli/lan_address.h"
+#include "serve/lan_address.h"
 
 #include <arpa/inet.h>
 #include <ifaddrs.h>
@@ -8,7 +8,7 @@
 #include <cerrno>
 #include <cstring>
 
-namespace jcf::cli {
+namespace jcf::serve {
 
 std::string lanAddress(std::string& error) {
   ifaddrs* list = nullptr;
@@ -38,4 +38,4 @@ bool isIpv4Address(const std::string& text) {
   return ::inet_pton(AF_INET, text.c_str(), &address) == 1;
 }
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace jcf::cli {
+namespace jcf::serve {
 
 struct ServedFile {
   std::filesystem::path path;  // canonical
@@ -26,6 +26,10 @@ struct Resolved {
   int status = 404;  // when !file: 404 not ours, 403 ours but not servable now
   std::string why;
 };
+
+// The web build's page and module (scripts/build-web): build-web/web in the working directory,
+// else in the source tree jcfc was built from.
+std::string webRootPath();
 
 class ServedFiles {
  public:
@@ -45,4 +49,4 @@ class ServedFiles {
   std::vector<std::string> moleculeUrls_;
 };
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve

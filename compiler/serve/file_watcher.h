@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace jcf::cli {
+namespace jcf::serve {
 
 class FileWatcher {
  public:
@@ -35,4 +35,4 @@ class FileWatcher {
   std::vector<Watched> watched_;
 };
 
-}  // namespace jcf::cli
+}  // namespace jcf::serve
