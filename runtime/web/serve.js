@@ -8,6 +8,7 @@
 // intervals, which the display's refresh rate bounds) and posts it to the server, which puts it
 // beside the budget's estimate in the line the page and the terminal show.
 // Every URL is relative: behind `jcfc serve --lan` the page lives under /TOKEN/.
+// The JSON it reads and posts: docs/compiler.md "The page contract".
 //
 // window.jcfServe is what the tests wait on: applied (events handled), last (the latest event),
 // drawnVersion (bundle version on screen, per config), measured (frame times posted),
