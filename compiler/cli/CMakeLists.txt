@@ -1,6 +1,9 @@
-add_library(jcf_cli STATIC cli_args.cpp check_command.cpp compile_command.cpp compile_jobs.cpp
+add_library(jcf_cli STATIC cli_args.cpp usage_text.cpp check_command.cpp compile_command.cpp compile_jobs.cpp
                            inspect_command.cpp bundle_json.cpp backend_setup.cpp)
 target_include_directories(jcf_cli PUBLIC ${PROJECT_SOURCE_DIR}/compiler)
+# Debian's CLI11 (header-only): the argument parser (--opt=value, --, -j4, SUB --help).
+find_package(CLI11 CONFIG REQUIRED)
+target_link_libraries(jcf_cli PRIVATE CLI11::CLI11)
 target_link_libraries(jcf_cli PUBLIC jcf_session jcf_serve jcf_model jcf_pipeline jcf_bundle
                                      jcf_report jcf_backend jcf_fileio jcf_variant_cache)
 jcf_project_warnings(jcf_cli)

@@ -6,7 +6,8 @@
 
 namespace jcf::cli {
 
-// Validates every file; returns the process exit status (0 valid, 1 errors).
-int runCheck(const CheckOptions& options, std::ostream& out);
+// Validates every file ("-": `in`): diagnostics on `err`, a verdict line per file (or with
+// --json the whole document) on `out`. Returns the exit status (0 valid, 1 errors).
+int runCheck(const CheckOptions& options, std::istream& in, std::ostream& out, std::ostream& err);
 
 }  // namespace jcf::cli

@@ -22,6 +22,7 @@ struct CheckOptions {
 
 struct Args {
   Command command = Command::Help;
+  std::string helpFor;  // Help: the command whose help is asked for; "" for all
   CheckOptions check;
   CompileOptions compile;
   InspectOptions inspect;
@@ -34,6 +35,5 @@ struct ArgsResult {
 };
 
 ArgsResult parseArgs(const std::vector<std::string>& argv);
-std::string usageText();
 
 }  // namespace jcf::cli

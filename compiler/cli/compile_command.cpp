@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <span>
+#include <sstream>
 
 #include "cli/backend_setup.h"
 #include "cli/compile_jobs.h"
 #include "jcf/budget/profile.h"
+#include "jcf/diagnostics_json.h"
 #include "jcf/fileio/atomic_write.h"
 #include "pipeline/compile_config.h"
 #include "report/budget_report.h"
@@ -101,10 +104,12 @@ struct CompileRun {
 };
 
 // One config: load -> compile -> budget (compile_step.cpp), then write. Returns 0 when its
-// bundle is written.
-int compileOne(const CompileJob& job, const CompileRun& run, std::ostream& out, std::ostream& err) {
+// bundle is written; its JCF diagnostics are printed (text) and left in `diagnostics`.
+int compileOne(const CompileJob& job, const CompileRun& run, Diagnostics& diagnostics,
+               std::ostream& out, std::ostream& err) {
   session::CompileStep step = session::compileFile(job.config, run.context);
-  err << formatText(step.diagnostics);
+  diagnostics = step.diagnostics;
+  if (!run.options.json) err << formatText(step.diagnostics);
   if (!step.config) return 1;
   if (run.options.warningsAsErrors && step.diagnostics.count(Severity::Warning) > 0) {
     err << job.config << ": error: " << step.diagnostics.count(Severity::Warning)
@@ -139,6 +144,44 @@ int compileOne(const CompileJob& job, const CompileRun& run, std::ostream& out, 
   if (!writeOutput(job.output, bytes, inputs, err)) return 1;
   if (!run.options.quiet) out << job.config << ": wrote " << job.output << "\n";
   return 0;
+}
+
+// --json: one config's entry of {"files": [...]}, as check --json writes it, with whether its
+// bundle was written and every other error line (budget, reports, the write) under "errors".
+nlohmann::ordered_json jsonEntry(const CompileJob& job, int status, bool warningsAsErrors,
+                                 const Diagnostics& diagnostics, const std::string& errorText) {
+  nlohmann::ordered_json errors = nlohmann::ordered_json::array();
+  std::istringstream lines(errorText);
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty()) errors.push_back(line);
+  return {{"file", job.config},
+          {"valid", diagnostics.count(Severity::Error) == 0 &&
+                        !(warningsAsErrors && diagnostics.count(Severity::Warning) > 0)},
+          {"written", status == 0},
+          {"diagnostics", toJson(diagnostics)},
+          {"errors", errors}};
+}
+
+int compileAll(const std::vector<CompileJob>& jobs, const CompileRun& run, std::ostream& out,
+               std::ostream& err) {
+  int status = 0;
+  nlohmann::ordered_json files = nlohmann::ordered_json::array();
+  for (const CompileJob& job : jobs) {
+    Diagnostics diagnostics;
+    if (!run.options.json) {
+      status = std::max(status, compileOne(job, run, diagnostics, out, err));
+      continue;
+    }
+    std::ostringstream ignored, errors;
+    const int one = compileOne(job, run, diagnostics, ignored, errors);
+    files.push_back(jsonEntry(job, one, run.options.warningsAsErrors, diagnostics, errors.str()));
+    status = std::max(status, one);
+  }
+  if (run.options.json)
+    out << nlohmann::ordered_json{{"files", files}}.dump(
+               2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
+        << "\n";
+  return status;
 }
 
 }  // namespace
@@ -181,9 +224,7 @@ int runCompile(const CompileOptions& options, std::ostream& out, std::ostream& e
   const session::CompileContext context{profile.profile(), builder, costs,
                                         session::threadCount(options.jobs), &backend.choice};
   const CompileRun run{options, profileFile, context};
-  int status = 0;
-  for (const CompileJob& job : planned.jobs)
-    status = std::max(status, compileOne(job, run, out, err));
+  const int status = compileAll(planned.jobs, run, out, err);
   if (cache) {
     cache->evictIfOverLimit();
     session::reportCache(*cache, options.verbose, out, err);

@@ -25,6 +25,7 @@ struct CompileOptions {
   std::vector<std::string> reports;
   bool quiet = false;             // no pass list (the budget table is still printed)
   bool verbose = false;           // say which programs came from the variant cache
+  bool json = false;              // diagnostics and errors as JSON on stdout, nothing else there
   bool warningsAsErrors = false;  // a JCF with warnings gets no bundle (as jcfc check)
   int jobs = 0;                   // threads (-j); 0 = one per hardware thread
   std::string cacheDir;           // --cache-dir; "" = the default (XDG cache directory)

@@ -8,6 +8,7 @@
 
 #include "cli/check_command.h"
 #include "cli/cli_args.h"
+#include "cli/usage_text.h"
 #include "jcf/spirv/versions.hpp"
 
 #ifndef JCF_VERSION
@@ -20,18 +21,21 @@ int run(int argc, char** argv) {
   std::vector<std::string> arguments(argv + 1, argv + argc);
   jcf::cli::ArgsResult parsed = jcf::cli::parseArgs(arguments);
   if (!parsed.args) {
-    std::cerr << "jcfc: " << parsed.error << "\n\n" << jcf::cli::usageText();
+    const bool command = !arguments.empty() && jcf::cli::isCommand(arguments[0]);
+    std::cerr << "jcfc: " << parsed.error << "\n"
+              << "run 'jcfc " << (command ? arguments[0] + " --help" : std::string("--help"))
+              << "' for the usage\n";
     return 2;
   }
   switch (parsed.args->command) {
     case jcf::cli::Command::Help:
-      std::cout << jcf::cli::usageText();
+      std::cout << jcf::cli::usageText(parsed.args->helpFor);
       return 0;
     case jcf::cli::Command::Version:
       std::cout << "jcfc " << JCF_VERSION << " (" << jcf::spirv::libraryVersions() << ")\n";
       return 0;
     case jcf::cli::Command::Check:
-      return jcf::cli::runCheck(parsed.args->check, std::cout);
+      return jcf::cli::runCheck(parsed.args->check, std::cin, std::cout, std::cerr);
     case jcf::cli::Command::Compile:
       return jcf::cli::runCompile(parsed.args->compile, std::cout, std::cerr);
     case jcf::cli::Command::Inspect:

@@ -26,6 +26,43 @@ expect 2 "unknown option" -- "$jcfc" check --frobnicate "$root/configs/future.js
 expect 2 "unknown command" -- "$jcfc" frobnicate
 expect 0 "help" -- "$jcfc" --help
 expect 0 "version" -- "$jcfc" --version
+for command in check compile inspect serve; do
+  expect 0 "$command --help" -- "$jcfc" "$command" --help
+  "$jcfc" "$command" --help | grep -q "^  jcfc $command " || { echo "FAIL: $command --help lacks its usage line"; fail=1; }
+  "$jcfc" help "$command" | cmp -s - <("$jcfc" "$command" --help) || { echo "FAIL: help $command differs"; fail=1; }
+done
+"$jcfc" compile --help | grep -q -- "--quiet" || { echo "FAIL: compile's usage lacks --quiet"; fail=1; }
+expect 2 "help of an unknown command" -- "$jcfc" help frobnicate
+expect 0 "check - reads standard input" -- bash -c "'$jcfc' check - <'$root/configs/scientific.json'"
+expect 1 "check - with errors" -- bash -c "'$jcfc' check - <'$root/tests/jcf/bad/out_of_range.json'"
+"$jcfc" check - <"$root/tests/jcf/bad/out_of_range.json" 2>/tmp/jcfc_cli_err.$$ | grep -q "^<stdin>: invalid" &&
+  grep -q "^<stdin>:2:35: error: /camera/bgcolor/2" /tmp/jcfc_cli_err.$$ &&
+  ! "$jcfc" check "$root/tests/jcf/bad/out_of_range.json" 2>/dev/null | grep -q "error:" &&
+  echo "ok: diagnostics on standard error, the verdict on standard output" ||
+  { echo "FAIL: check's streams"; fail=1; }
+expect 0 "-- ends the options" -- "$jcfc" check -- "$root/configs/future.json"
+expect 2 "-j=0 is refused for serve as for compile" -- "$jcfc" serve --jobs=0 "$root/configs/future.json"
+expect 2 "-j0 (attached) is refused" -- "$jcfc" compile -j0 "$root/configs/future.json" -o /tmp/jcfc_cli_never.bundle
+out_bundle=/tmp/jcfc_cli_out.$$.bundle
+expect 0 "compile CONFIG --output=OUT.bundle -j2" -- "$jcfc" compile "$root/configs/scientific.json" \
+  --output="$out_bundle" -j2 --no-cache --quiet
+[[ -s $out_bundle ]] && echo "ok: --output=OUT wrote the bundle" || { echo "FAIL: no bundle at --output="; fail=1; }
+rm -f "$out_bundle"
+
+# compile --json: the diagnostics as check --json writes them, whether the bundle was written,
+# and nothing else on standard output.
+"$jcfc" compile --json --no-cache "$root/tests/jcf/bad/out_of_range.json" "$root/configs/education.json" \
+  -o /tmp/jcfc_cli_dir.$$ >/tmp/jcfc_cli_cjson.$$ 2>/dev/null
+python3 - /tmp/jcfc_cli_cjson.$$ <<'PY' || fail=1
+import json, sys
+files = json.load(open(sys.argv[1]))["files"]
+assert [(f["valid"], f["written"]) for f in files] == [(False, False), (True, True)], files
+d = files[0]["diagnostics"][0]
+assert set(d) == {"severity", "file", "line", "column", "pointer", "message", "fix"}, d
+assert d["pointer"] == "/camera/bgcolor/2" and files[1]["diagnostics"][0]["severity"] == "warning"
+print("ok: compile --json output")
+PY
+rm -rf /tmp/jcfc_cli_dir.$$ /tmp/jcfc_cli_cjson.$$ /tmp/jcfc_cli_err.$$
 
 # --json is valid JSON with the documented fields.
 "$jcfc" check --json --summary "$root/configs/education.json" "$root/tests/jcf/bad/out_of_range.json" >/tmp/jcfc_cli_json.$$
