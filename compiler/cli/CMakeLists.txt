@@ -1,5 +1,5 @@
 add_library(jcf_cli STATIC cli_args.cpp usage_text.cpp check_command.cpp compile_command.cpp compile_jobs.cpp
-                           inspect_command.cpp bundle_json.cpp backend_setup.cpp)
+                           inspect_command.cpp bundle_json.cpp backend_setup.cpp depfile.cpp)
 target_include_directories(jcf_cli PUBLIC ${PROJECT_SOURCE_DIR}/compiler)
 # Debian's CLI11 (header-only): the argument parser (--opt=value, --, -j4, SUB --help).
 find_package(CLI11 CONFIG REQUIRED)
@@ -22,6 +22,10 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/budgets/
 install(EXPORT jcfcTargets NAMESPACE jcf:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/jcfc)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/jcfcConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
-install(FILES ${PROJECT_SOURCE_DIR}/cmake/jcfcConfig.cmake
+# check_required_components() and the components (compiler, runtime): CMake's own helpers.
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/jcfcConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/jcfcConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/jcfc)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/jcfcConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/jcfcConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/jcfc)

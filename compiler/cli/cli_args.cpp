@@ -113,6 +113,7 @@ class CompileCommand {
     app.add_option("-o,--output", o.output);
     app.add_option("--profile", o.profile);
     addRepeatable(app, "--report", o.reports);
+    app.add_option("--depfile", o.depfile);
     app.add_flag("--quiet", o.quiet);
     app.add_flag("--verbose", o.verbose);
     app.add_flag("--json", o.json);

@@ -10,6 +10,7 @@
 
 #include "cli/backend_setup.h"
 #include "cli/compile_jobs.h"
+#include "cli/depfile.h"
 #include "jcf/budget/profile.h"
 #include "jcf/diagnostics_json.h"
 #include "jcf/fileio/atomic_write.h"
@@ -59,6 +60,7 @@ std::string checkOutputs(const std::vector<CompileJob>& jobs, std::span<const st
   for (const CompileJob& job : jobs) {
     std::vector<std::string> outputs{job.output};
     outputs.insert(outputs.end(), job.reports.begin(), job.reports.end());
+    if (!job.depfile.empty()) outputs.push_back(job.depfile);
     for (const auto& path : outputs) {
       if (std::string e = fileio::checkOutputPath(path, inputs); !e.empty()) return e;
       const std::filesystem::path canonical = canonicalOf(path);
@@ -66,7 +68,8 @@ std::string checkOutputs(const std::vector<CompileJob>& jobs, std::span<const st
         return path + " is in the variant cache's directory " + cacheDir +
                ": write outputs elsewhere, or give --cache-dir another directory";
       for (const auto& other : seen)
-        if (other == canonical) return path + " is named twice as an output (-o, --report)";
+        if (other == canonical)
+          return path + " is named twice as an output (-o, --report, --depfile)";
       seen.push_back(canonical);
     }
   }
@@ -142,6 +145,11 @@ int compileOne(const CompileJob& job, const CompileRun& run, Diagnostics& diagno
     return 1;
   }
   if (!writeOutput(job.output, bytes, inputs, err)) return 1;
+  if (!job.depfile.empty()) {
+    const std::string text = depfileText(job.output, inputs);
+    if (!writeOutput(job.depfile, std::vector<std::uint8_t>(text.begin(), text.end()), inputs, err))
+      return 1;
+  }
   if (!run.options.quiet) out << job.config << ": wrote " << job.output << "\n";
   return 0;
 }

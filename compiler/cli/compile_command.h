@@ -23,6 +23,9 @@ struct CompileOptions {
   // --report FILE.json / FILE.md (checked by parseArgs); with several configs only the
   // extension counts: each config's report is DIR/STEM.report.json or .md.
   std::vector<std::string> reports;
+  // --depfile FILE: with the bundle, a Make-style depfile naming every file the compile read
+  // (the JCF, the profile), for Ninja and CMake's DEPFILE. One CONFIG only.
+  std::string depfile;
   bool quiet = false;             // no pass list (the budget table is still printed)
   bool verbose = false;           // say which programs came from the variant cache
   bool json = false;              // diagnostics and errors as JSON on stdout, nothing else there

@@ -18,7 +18,13 @@ std::string stemOf(const std::string& config) {
 CompileJobs planJobs(const CompileOptions& options) {
   CompileJobs out;
   if (options.configs.size() == 1) {
-    out.jobs.push_back({options.configs[0], options.output, options.reports});
+    out.jobs.push_back({options.configs[0], options.output, options.reports, options.depfile});
+    return out;
+  }
+  if (!options.depfile.empty()) {
+    out.error =
+        "--depfile takes one CONFIG (a depfile names one output): compile the configs "
+        "in separate calls";
     return out;
   }
   std::error_code ec;
@@ -37,7 +43,7 @@ CompileJobs planJobs(const CompileOptions& options) {
                   ".bundle: rename one, or compile them in separate calls";
       return out;
     }
-    CompileJob job{config, (dir / (stem + ".bundle")).string(), {}};
+    CompileJob job{config, (dir / (stem + ".bundle")).string(), {}, {}};
     for (const std::string& report : options.reports)
       job.reports.push_back(
           (dir / (stem + ".report" + std::filesystem::path(report).extension().string())).string());

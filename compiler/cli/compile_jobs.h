@@ -14,6 +14,7 @@ struct CompileJob {
   std::string config;
   std::string output;
   std::vector<std::string> reports;
+  std::string depfile;  // --depfile (one CONFIG only), "" for none
 };
 
 struct CompileJobs {

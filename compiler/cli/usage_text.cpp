@@ -14,6 +14,7 @@ Usage:
   jcfc compile CONFIG -o OUT.bundle [--profile NAME|FILE] [--report FILE.json|FILE.md]... [-j N]
                [--cache-dir DIR | --no-cache] [--cache-size MB] [--quiet] [--verbose] [--json]
                [--warnings-as-errors] [--backend mesa-valhall[=PATH]] [--backend-timeout S]
+               [--depfile FILE]
   jcfc compile CONFIG... -o DIR [options as above]
   jcfc inspect [--json] [--source PROGRAM] BUNDLE
   jcfc serve CONFIG... [--molecule FILE]... [--port P] [--lan [--bind ADDR]] [--record FILE]
@@ -52,6 +53,8 @@ Commands:
             --profile NAME|FILE    budget profile: low-end, mid-range (default), es3-minimum
                                    (configs/budgets/NAME.json) or a profile file
             --report FILE.json|.md also write the budget report there (repeatable)
+            --depfile FILE         with the bundle, a Make-style depfile of the files read (the
+                                   JCF, the profile) for Ninja or CMake's DEPFILE; one CONFIG
             --quiet                print only the budget table
             --json                 print {"files": [{"file", "valid", "written",
                                    "diagnostics": [...]}]} on standard output (as check --json)

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The CMake package as a build system uses it: install jcfc and the runtime, find_package(jcfc)
 # from a consumer project, compile a JCF at build time and render it with jcf::runtime; nothing
-# is redone when nothing changed, an edited JCF is recompiled, an over-budget JCF fails the
-# build with jcfc's message.
+# is redone when nothing changed, an edited JCF or a touched profile (jcfc's depfile) is
+# recompiled, an over-budget JCF fails the build with jcfc's message; bundles attach to the app
+# target; the compiler component needs no GL package.
 set -u
 build=$1 root=$2
 source "$(dirname "$0")/test_lib.sh"
@@ -19,6 +20,11 @@ cmake -S "$root/tests/cmake_package" -B "$work/consumer" -G Ninja -DCMAKE_CXX_CO
   -DCMAKE_PREFIX_PATH="$work/prefix" -DSTYLE_CONFIG="$work/education.json" \
   -DEXTRA_CONFIGS="$work/future.json;$work/scientific.json" >"$work/configure.txt" 2>&1
 check "a consumer project finds the package" "grep -q 'style bundle: .*styles/style.bundle' '$work/configure.txt'"
+check "TARGET lists the bundles on the app" \
+  "grep -q 'render_style bundles: .*styles/style.bundle;.*styles/phone.bundle' '$work/configure.txt'"
+check "each jcfc runs on one thread unless JOBS says otherwise" \
+  "ninja -C '$work/consumer' -t commands all_styles | grep 'future.json' | grep -q -- '-j 1' &&
+   ninja -C '$work/consumer' -t commands style | grep 'style.bundle' | grep -q -- '-j 2'"
 cmake --build "$work/consumer" >"$work/build1.txt" 2>&1
 check "the build compiles the JCF into bundles and a report" \
   "[[ $? -eq 0 && -f '$work/consumer/styles/style.bundle' && -f '$work/consumer/styles/phone.bundle' \
@@ -42,6 +48,16 @@ sed -i 's/"steps": 4/"steps": 5/' "$work/education.json"
 cmake --build "$work/consumer" >"$work/build3.txt" 2>&1
 check "an edited JCF is recompiled" \
   "[[ $? -eq 0 ]] && ! cmp -s '$work/consumer/styles/style.bundle' '$root/generated/education.bundle'"
+rm "$work/consumer/styles/style.bundle"
+cmake --build "$work/consumer" --target render_style >"$work/build6.txt" 2>&1
+check "building the app builds its bundles first (TARGET)" "[[ -f '$work/consumer/styles/style.bundle' ]]"
+check "jcfc wrote a depfile naming the JCF and the profile" \
+  "grep -q 'education.json' '$work/consumer/styles/phone.bundle.d' &&
+   grep -q 'budgets/low-end.json' '$work/consumer/styles/phone.bundle.d'"
+touch "$work/prefix/share/jcf-render/budgets/low-end.json"
+cmake --build "$work/consumer" >"$work/build7.txt" 2>&1
+check "a touched profile rebuilds the bundles costed on it, and only those (depfile)" \
+  "grep -q 'phone.bundle' '$work/build7.txt' && ! grep -q 'jcfc: .*style.bundle' '$work/build7.txt'"
 touch "$work/future.json"
 cmake --build "$work/consumer" >"$work/build5.txt" 2>&1
 check "a touched config rebuilds only its own bundle" \
@@ -50,4 +66,21 @@ cp "$root/tests/cli/over_budget.json" "$work/education.json"
 cmake --build "$work/consumer" >"$work/build4.txt" 2>&1
 check "an over-budget JCF fails the build with jcfc's message" \
   "[[ $? -ne 0 ]] && grep -q 'over budget' '$work/build4.txt'"
+# find_package(jcfc COMPONENTS compiler) with no pkg-config at all: no GL package is needed.
+compiler_only() {  # compiler_only NAME COMPONENTS
+  cmake -S "$root/tests/cmake_package/compiler_only" -B "$work/$1" -G Ninja \
+    -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON \
+    -DJCF_COMPONENTS="$2" -DSTYLE_CONFIG="$root/configs/scientific.json" >"$work/$1.txt" 2>&1
+}
+compiler_only bare compiler
+check "COMPONENTS compiler configures without pkg-config" "[[ $? -eq 0 ]]"
+cmake --build "$work/bare" >"$work/bare-build.txt" 2>&1
+check "and compiles its bundle" \
+  "[[ $? -eq 0 ]] && cmp -s '$work/bare/scientific.bundle' '$root/generated/scientific.bundle'"
+compiler_only gl runtime
+check "COMPONENTS runtime without its GL packages fails, naming them" \
+  "[[ $? -ne 0 ]] && grep -q 'runtime component needs GLESv2 and EGL' '$work/gl.txt'"
+compiler_only nonsense nonsense
+check "an unknown component fails, naming the known ones" \
+  "[[ $? -ne 0 ]] && grep -q \"no component 'nonsense' (it has: compiler;runtime)\" '$work/nonsense.txt'"
 exit $fail
