@@ -48,6 +48,23 @@ expect 0 "compile CONFIG --output=OUT.bundle -j2" -- "$jcfc" compile "$root/conf
   --output="$out_bundle" -j2 --no-cache --quiet
 [[ -s $out_bundle ]] && echo "ok: --output=OUT wrote the bundle" || { echo "FAIL: no bundle at --output="; fail=1; }
 rm -f "$out_bundle"
+dep_dir=$(mktemp -d)
+cp "$root/configs/scientific.json" "$dep_dir/a style.json"
+expect 0 "compile --depfile" -- "$jcfc" compile "$dep_dir/a style.json" -o "$dep_dir/out.bundle" \
+  --depfile "$dep_dir/out.d" --profile low-end --no-cache --quiet
+python3 - "$dep_dir" "$root" <<'PY' && echo "ok: the depfile names the bundle, the JCF and the profile" || fail=1
+import sys
+d, root = sys.argv[1], sys.argv[2]
+text = open(d + "/out.d").read()
+expected = (d + "/out.bundle: \\\n  " + d + "/a\\ style.json \\\n  " + root +
+            "/configs/budgets/low-end.json\n")
+assert text == expected, (text, expected)
+PY
+expect 2 "--depfile with several configs" -- "$jcfc" compile "$root/configs/scientific.json" \
+  "$root/configs/future.json" -o "$dep_dir/many" --depfile "$dep_dir/many.d"
+expect 2 "--depfile over the JCF" -- "$jcfc" compile "$dep_dir/a style.json" -o "$dep_dir/o.bundle" \
+  --depfile "$dep_dir/a style.json"
+rm -rf "$dep_dir"
 
 # compile --json: the diagnostics as check --json writes them, whether the bundle was written,
 # and nothing else on standard output.
