@@ -17,8 +17,8 @@
 #include "backend/tool_location.h"
 #include "crosscheck_programs.h"
 #include "ir3_statistics.h"
-#include "jcf/budget/crosscheck.h"
 #include "jcf/budget/profile.h"
+#include "model_agreement.h"
 
 namespace {
 

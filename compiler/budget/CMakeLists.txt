@@ -1,6 +1,6 @@
 # jcf_budget: static mobile cost model of the final SPIR-V of every variant (docs/budget.md).
 add_library(jcf_budget STATIC src/module.cpp src/cost.cpp src/profile.cpp src/verdict.cpp
-                              src/crosscheck.cpp src/instruction_cost.cpp src/live_components.cpp
+                              src/instruction_cost.cpp src/live_components.cpp
                               src/traffic.cpp)
 target_include_directories(jcf_budget PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

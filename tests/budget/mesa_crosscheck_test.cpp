@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "jcf/budget/cost.h"
-#include "jcf/budget/crosscheck.h"
 #include "jcf/validate.h"
 #include "mesa_nir.h"
+#include "model_agreement.h"
 #include "pipeline/compile_config.h"
 
 namespace jcf::budget {

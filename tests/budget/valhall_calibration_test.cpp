@@ -11,8 +11,8 @@
 #include <fstream>
 
 #include "crosscheck_programs.h"
-#include "jcf/budget/crosscheck.h"
 #include "jcf/budget/profile.h"
+#include "model_agreement.h"
 #include "under_asan.h"
 
 namespace jcf::budget {

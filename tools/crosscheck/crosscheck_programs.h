@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "jcf/budget/cost.h"
-#include "jcf/budget/crosscheck.h"
+#include "model_agreement.h"
 
 namespace jcf::crosscheck {
 

@@ -1,4 +1,4 @@
-#include "jcf/budget/crosscheck.h"
+#include "model_agreement.h"
 
 #include <algorithm>
 #include <cmath>
