@@ -274,6 +274,15 @@
   view.addEventListener('pointerup', release);
   view.addEventListener('pointercancel', release);
   view.addEventListener('lostpointercapture', release);
+  // A desktop has no pinch: the wheel zooms, a notch (100 pixels of delta) about 1.1 times, and
+  // the page does not scroll under it.
+  view.addEventListener('wheel', (e) => {
+    if (!module) return;
+    e.preventDefault();
+    const pixels = e.deltaMode === WheelEvent.DOM_DELTA_LINE ? e.deltaY * 33 : e.deltaY;
+    setZoom(zoom * Math.exp(-pixels * 0.001));
+    redraw();
+  }, { passive: false });
 
   async function choose() {
     if ((await load(styleSelect.value, moleculeSelect.value)).ok) present();

@@ -97,12 +97,22 @@ const logs = [];
 try {
   // A desktop, the budget table shown: no sideways scrolling, the budget right of the picture.
   const desktop = await browser.newContext({ viewport: { width: 1400, height: 900 } });
-  const wide = await noSideScroll(await openPreview(desktop));
+  const deskPage = await openPreview(desktop);
+  const wide = await noSideScroll(deskPage);
   check(wide.scrollWidth <= wide.innerWidth,
         `no horizontal scrolling at 1400 px: scrollWidth ${wide.scrollWidth}`);
   check(wide.budgetLeft >= wide.viewRight && Math.abs(wide.viewWidth - 514) < 1,
         `the budget is beside the picture (left ${wide.budgetLeft.toFixed(0)} px, picture ` +
         `${wide.viewWidth.toFixed(0)} px wide, right edge at ${wide.viewRight.toFixed(0)})`);
+  // The wheel zooms on a desktop, and the page does not scroll under it.
+  const deskBox = await deskPage.locator('#view').boundingBox();
+  await deskPage.mouse.move(deskBox.x + deskBox.width / 2, deskBox.y + deskBox.height / 2);
+  await deskPage.mouse.wheel(0, -500);
+  await deskPage.waitForFunction(() => window.jcf.view().zoom > 1.5, null, { timeout: TIMEOUT });
+  const wheeled = await deskPage.evaluate(() => ({ zoom: window.jcf.view().zoom,
+                                                   scrollY: window.scrollY }));
+  check(wheeled.zoom > 1.5 && wheeled.scrollY === 0,
+        `the wheel zooms (500 px of wheel: zoom ${wheeled.zoom.toFixed(2)}), the page stays put`);
   await desktop.close();
 
   const phone = await browser.newContext(PHONE);
