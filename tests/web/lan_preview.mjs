@@ -19,7 +19,7 @@ import { PNG } from 'pngjs';
 
 import { launchChromium } from './browser.mjs';
 import { check, failures, summary } from './checks.mjs';
-import { coveredShare, startServe } from './serve_harness.mjs';
+import { coveredShare, loggedPage, startServe } from './serve_harness.mjs';
 
 const { values: args } = parseArgs({
   options: {
@@ -160,9 +160,7 @@ loop.child.kill('SIGTERM');
 const browser = await launchChromium(args.chromium);
 const logs = [];
 try {
-  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
-  page.on('console', (m) => logs.push(`${m.type()}: ${m.text()}`));
-  page.on('pageerror', (e) => logs.push(`pageerror: ${e.message}`));
+  const page = await loggedPage(browser, logs, { viewport: { width: 1400, height: 900 } });
   await page.goto(lan.url);
   await page.waitForFunction(() => window.jcfServe && window.jcfServe.drawnVersion[0] === 1,
                              null, { timeout: TIMEOUT });

@@ -21,6 +21,23 @@ export function startServe(jcfc, args, pattern, timeout) {
   });
 }
 
+// Stops the server (SIGTERM); resolves to its exit status.
+export function stopServe(child) {
+  return new Promise((resolve) => {
+    if (child.exitCode !== null) return resolve(child.exitCode);
+    child.on('exit', (code) => resolve(code));
+    child.kill('SIGTERM');
+  });
+}
+
+// A new page of a browser or a browser context, its console messages and errors kept in `logs`.
+export async function loggedPage(owner, logs, options) {
+  const page = await owner.newPage(options);
+  page.on('console', (m) => logs.push(`${m.type()}: ${m.text()}`));
+  page.on('pageerror', (e) => logs.push(`pageerror: ${e.message}`));
+  return page;
+}
+
 // Share of an RGBA picture's pixels away from the background (its top left pixel) by more than
 // 24/255 in some channel: the molecule's share of the picture.
 export function coveredShare(rgba) {

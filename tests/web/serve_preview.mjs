@@ -15,7 +15,7 @@ import { parseArgs } from 'node:util';
 import { launchChromium } from './browser.mjs';
 import { check, failures, summary } from './checks.mjs';
 import { compare } from './image_compare.mjs';
-import { coveredShare, startServe } from './serve_harness.mjs';
+import { coveredShare, loggedPage, startServe, stopServe } from './serve_harness.mjs';
 
 const { values: args } = parseArgs({
   options: {
@@ -53,9 +53,7 @@ const url = serve.match[0];
 const browser = await launchChromium(args.chromium);
 const logs = [];
 try {
-  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
-  page.on('console', (m) => logs.push(`${m.type()}: ${m.text()}`));
-  page.on('pageerror', (e) => logs.push(`pageerror: ${e.message}`));
+  const page = await loggedPage(browser, logs, { viewport: { width: 1400, height: 900 } });
   await page.goto(url);
   const drawn = (version) => page.waitForFunction(
     (v) => window.jcfServe && window.jcfServe.drawnVersion[0] === v, version, { timeout: TIMEOUT });
@@ -154,12 +152,8 @@ try {
   if (failures.length) console.log(logs.join('\n'));
 } finally {
   await browser.close();
-  server.kill('SIGTERM');
 }
-const exitCode = await new Promise((resolve) => {
-  if (server.exitCode !== null) resolve(server.exitCode);
-  else server.on('exit', (code) => resolve(code));
-});
+const exitCode = await stopServe(server);
 check(exitCode === 0, `jcfc serve stops on SIGTERM with status 0 (${exitCode})`);
 console.log(summary());
 if (failures.length) console.log(serve.log());

@@ -15,7 +15,7 @@ import { parseArgs } from 'node:util';
 import { launchChromium } from './browser.mjs';
 import { check, failures, summary } from './checks.mjs';
 import { compare } from './image_compare.mjs';
-import { coveredShare, startServe } from './serve_harness.mjs';
+import { coveredShare, loggedPage, startServe, stopServe } from './serve_harness.mjs';
 
 const { values: args } = parseArgs({
   options: {
@@ -51,9 +51,7 @@ const percent = (share) => `${(100 * share).toFixed(1)} %`;
 // A page of the preview, drawn and with its budget shown; it records the view of every frame
 // drawn, so a test can wait until the picture shows the view the events left.
 async function openPreview(context) {
-  const page = await context.newPage();
-  page.on('console', (m) => logs.push(`${m.type()}: ${m.text()}`));
-  page.on('pageerror', (e) => logs.push(`pageerror: ${e.message}`));
+  const page = await loggedPage(context, logs);
   await page.goto(url);
   await page.waitForFunction(() => window.jcfServe && window.jcfServe.drawnVersion[0] === 1 &&
                                    document.querySelector('#budget table'),
@@ -199,12 +197,8 @@ try {
   if (failures.length) console.log(logs.join('\n'));
 } finally {
   await browser.close();
-  server.kill('SIGTERM');
 }
-const exitCode = await new Promise((resolve) => {
-  if (server.exitCode !== null) resolve(server.exitCode);
-  else server.on('exit', (code) => resolve(code));
-});
+const exitCode = await stopServe(server);
 check(exitCode === 0, `jcfc serve stops on SIGTERM with status 0 (${exitCode})`);
 console.log(`${summary()} in ${((Date.now() - started) / 1000).toFixed(1)} s`);
 if (failures.length) console.log(serve.log());
