@@ -97,9 +97,21 @@ PreviewServer::PreviewServer(const ServedFiles& files, PreviewState& state, std:
                  std::to_string(m.port));
       return R::Handled;
     }
+    // A page of another site may send requests here with the right Host (the browser sends the
+    // real one); its Origin gives it away.
+    if (req.has_header("Origin") &&
+        req.get_header_value("Origin") != "http://" + req.get_header_value("Host")) {
+      refuse(res, 403, "refused: a request from a page of another origin");
+      return R::Handled;
+    }
     const bool frameTimePost = req.method == "POST" && req.path == m.prefix + "/frame-time";
     if (req.method != "GET" && req.method != "HEAD" && !frameTimePost) {
       refuse(res, 405, "only GET and HEAD (and POST of frame-time)");
+      return R::Handled;
+    }
+    // JSON only: a cross-site form or text/plain post needs no preflight, this type does.
+    if (frameTimePost && req.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
+      refuse(res, 415, "POST frame-time takes Content-Type: application/json");
       return R::Handled;
     }
     if (req.path == m.prefix) {  // "/TOKEN": the page's relative URLs need the slash

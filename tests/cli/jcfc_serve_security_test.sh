@@ -92,6 +92,12 @@ for bad in '{}' '[1]' 'not json' '{"config":7}' \
   check "a malformed frame time is refused (400): ${bad: -45}" \
     '[[ $(post "$bad") == 400 ]] && grep -q "\"error\"" "$work/body"'
 done
+check "a frame time that is not JSON by its type is refused (415: no preflight for it)" \
+  '[[ $(code -X POST -H "Content-Type: text/plain" --data "$(measurement "$version" X)" "$base/frame-time") == 415 ]]'
+check "a frame time from a page of another origin is refused" \
+  '[[ $(code -X POST -H "Origin: http://evil.example" -H "Content-Type: application/json" --data "$(measurement "$version" X)" "$base/frame-time") == 403 ]]'
+check "so is any request of another origin" '[[ $(code -H "Origin: http://evil.example" "$base/session.json") == 403 ]]'
+check "the page's own origin is served" '[[ $(code -H "Origin: http://127.0.0.1:$main" "$base/session.json") == 200 ]]'
 check "a frame time from a foreign Host is refused" \
   '[[ $(code -X POST -H "Host: evil.example:$main" --data "$(measurement "$version" X)" "$base/frame-time") == 403 ]]'
 head -c 200000 /dev/zero | tr "\0" a >"$work/big"
