@@ -57,8 +57,9 @@ struct ReadResult {
 };
 
 // Format from the file name (case-insensitive): .xyz; .mol, .sdf, .sd, .mdl; .pdb, .ent; .cif,
-// .mmcif; .cml; .jcfmol; PDB and mmCIF also with .gz (.pdb.gz, .ent.gz, .cif.gz, .mmcif.gz). std::nullopt
-// for anything else (including other .gz files: readMolecule then says to decompress first).
+// .mmcif; .cml; .jcfmol; PDB and mmCIF also with .gz (.pdb.gz, .ent.gz, .cif.gz, .mmcif.gz).
+// std::nullopt for anything else (including other .gz files: readMolecule then says to decompress
+// first).
 std::optional<Format> formatFromPath(std::string_view path);
 
 // Reads a file (at most 1 GiB), choosing the format by extension. Files without bonds (XYZ,
