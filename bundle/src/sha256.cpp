@@ -91,4 +91,15 @@ std::array<std::uint8_t, 32> sha256(std::span<const std::uint8_t> bytes) {
   return out;
 }
 
+std::string hex(std::span<const std::uint8_t> bytes) {
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(2 * bytes.size());
+  for (std::uint8_t b : bytes) {
+    out += kDigits[b >> 4];
+    out += kDigits[b & 15];
+  }
+  return out;
+}
+
 }  // namespace jcf::bundle

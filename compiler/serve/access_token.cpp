@@ -6,10 +6,12 @@
 #include <cstdint>
 #include <cstring>
 
+#include "jcf/bundle/checksum.h"
+
 namespace jcf::serve {
 
 std::string newAccessToken(std::string& error) {
-  unsigned char bytes[kAccessTokenBytes];
+  std::uint8_t bytes[kAccessTokenBytes];
   std::size_t got = 0;
   while (got < sizeof bytes) {
     const ssize_t n = ::getrandom(bytes + got, sizeof bytes - got, 0);
@@ -20,13 +22,7 @@ std::string newAccessToken(std::string& error) {
     }
     got += static_cast<std::size_t>(n);
   }
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string token;
-  for (unsigned char b : bytes) {
-    token += kHex[b >> 4];
-    token += kHex[b & 15];
-  }
-  return token;
+  return bundle::hex(bytes);
 }
 
 bool constantTimeEquals(std::string_view a, std::string_view b) {

@@ -29,15 +29,8 @@ std::string lineOf(std::string_view text, int line) {
 }
 
 std::string sha256Hex(std::string_view text) {
-  const auto digest =
-      bundle::sha256({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string out;
-  for (std::uint8_t b : digest) {
-    out += kHex[b >> 4];
-    out += kHex[b & 15];
-  }
-  return out;
+  return bundle::hex(
+      bundle::sha256({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}));
 }
 
 }  // namespace

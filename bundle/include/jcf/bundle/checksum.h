@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <string>
 
 namespace jcf::bundle {
 
@@ -14,5 +15,8 @@ std::uint32_t crc32(std::span<const std::uint8_t> bytes);
 
 // SHA-256 (FIPS 180-4). Used for the source JCF hash the bundle records.
 std::array<std::uint8_t, 32> sha256(std::span<const std::uint8_t> bytes);
+
+// Lowercase hex, two digits a byte (how digests and tokens are printed).
+std::string hex(std::span<const std::uint8_t> bytes);
 
 }  // namespace jcf::bundle
